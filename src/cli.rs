@@ -1,0 +1,134 @@
+//! The headless commands behind `trackside check | report | export | new | keys`.
+//! Each returns the process exit code: 0 ok, 1 invalid input, 2 usage.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupError, SetupFile, fields};
+use crate::solve::solve;
+use crate::{export, report};
+
+pub const OK: u8 = 0;
+pub const INVALID: u8 = 1;
+pub const USAGE: u8 = 2;
+
+/// Loads a setup (or the built-in default), printing what is wrong on failure.
+pub fn open(path: Option<&Path>, overrides: &[Override]) -> Result<SetupFile, u8> {
+    setup::load_or_builtin(path, overrides).map_err(|e| {
+        eprintln!("{e}");
+        match e {
+            SetupError::Read { .. } | SetupError::Invalid(_) => INVALID,
+        }
+    })
+}
+
+/// `trackside check SETUP...`: every problem of every file; exit 1 if any.
+pub fn check(paths: &[std::path::PathBuf]) -> u8 {
+    let mut code = OK;
+    for path in paths {
+        match setup::load(path, &[]) {
+            Ok(file) => println!("{}: ok ({})", path.display(), file.setup.meta.name),
+            Err(e) => {
+                eprintln!("{e}");
+                code = INVALID;
+            }
+        }
+    }
+    code
+}
+
+/// `trackside report [SETUP] [--json] [--set KEY=VALUE]...`.
+pub fn report(path: Option<&Path>, json: bool, overrides: &[Override]) -> u8 {
+    let file = match open(path, overrides) {
+        Ok(f) => f,
+        Err(code) => return code,
+    };
+    let results = solve(&file.setup);
+    let text = if json {
+        serde_json::to_string_pretty(&report::json(&file, &results)).unwrap_or_default() + "\n"
+    } else {
+        report::text(&file, &results)
+    };
+    print_out(&text)
+}
+
+/// `trackside export [SETUP] --out DIR [--set KEY=VALUE]...`.
+pub fn export(path: Option<&Path>, out: &Path, overrides: &[Override]) -> u8 {
+    let file = match open(path, overrides) {
+        Ok(f) => f,
+        Err(code) => return code,
+    };
+    match export::export(&solve(&file.setup), out) {
+        Ok(files) => {
+            let list: String = files.iter().map(|f| format!("{}\n", f.display())).collect();
+            print_out(&list)
+        }
+        Err(e) => {
+            eprintln!("{}: cannot export: {e}", out.display());
+            INVALID
+        }
+    }
+}
+
+/// `trackside new PATH [--force]`: the default setup, with its comments.
+pub fn new(path: &Path, force: bool) -> u8 {
+    if path.exists() && !force {
+        eprintln!("{}: exists; pass --force to overwrite it", path.display());
+        return INVALID;
+    }
+    match setup::atomic_write(path, DEFAULT_SETUP_TOML.as_bytes()) {
+        Ok(()) => {
+            println!("wrote {}", path.display());
+            OK
+        }
+        Err(e) => {
+            eprintln!("{}: cannot write: {e}", path.display());
+            INVALID
+        }
+    }
+}
+
+/// `trackside tyre eval`: the tyre models arrive with their own issue.
+pub fn tyre_eval() -> u8 {
+    eprintln!("trackside tyre eval: no tyre model yet");
+    USAGE
+}
+
+/// `trackside keys`: every setup key as a Markdown table (the README's setup reference).
+pub fn keys() -> u8 {
+    let default = setup::builtin(&[]).map(|f| f.setup).ok();
+    let mut out =
+        String::from("| key | unit | range | default (fs-ev) | meaning |\n|---|---|---|---|---|\n");
+    for f in fields() {
+        let value = default
+            .as_ref()
+            .map(|s| f.value(s).display())
+            .unwrap_or_default();
+        let required = if f.is_required() { "" } else { " (optional)" };
+        out += &format!(
+            "| `{}` | {} | {} | {} | {}{required} |\n",
+            f.key,
+            f.unit,
+            f.range_summary(),
+            value,
+            f.label
+        );
+    }
+    print_out(&out)
+}
+
+/// Prints to stdout; a closed pipe (`| head`) is not an error worth a panic.
+fn print_out(text: &str) -> u8 {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => OK,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => OK,
+        Err(e) => {
+            eprintln!("cannot write output: {e}");
+            INVALID
+        }
+    }
+}

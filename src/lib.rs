@@ -1,0 +1,14 @@
+//! trackside: a terminal workbench for Formula Student vehicle dynamics.
+//!
+//! Physics (`setup`, `derived`, `solve`, `table`) never touches the terminal; `tui` reads
+//! [`solve::Results`] and draws them; `report` and `export` render the same tables as text,
+//! JSON and CSV.
+
+pub mod cli;
+pub mod derived;
+pub mod export;
+pub mod report;
+pub mod setup;
+pub mod solve;
+pub mod table;
+pub mod tui;

@@ -1,0 +1,215 @@
+//! From text to a checked [`Setup`]: parse, apply `--set` overrides, check every key, then
+//! the rules between keys. All problems are reported together.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use toml_edit::{Document, DocumentMut};
+
+use super::document::Spanned;
+use super::fields::{field, fields};
+use super::model::Setup;
+use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, line_col};
+use super::rules;
+use super::write::write_value;
+
+/// The built-in default setup, also written by `trackside new`.
+pub const DEFAULT_SETUP_TOML: &str = include_str!("../../setups/fs-ev.toml");
+
+/// A setup together with the document it came from, so that saving keeps the comments.
+pub struct SetupFile {
+    pub setup: Setup,
+    /// `None` for the built-in default.
+    pub path: Option<PathBuf>,
+    /// The document as last loaded or saved, comments and order intact.
+    pub doc: DocumentMut,
+    /// The file's text as last read or written, to notice changes made by others.
+    pub disk_text: Option<String>,
+}
+
+/// `--set KEY=VALUE`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    pub key: String,
+    pub value: String,
+}
+
+impl std::str::FromStr for Override {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let (key, value) = s
+            .split_once('=')
+            .ok_or_else(|| format!("`{s}` is not KEY=VALUE (e.g. vehicle.cg_height_m=0.30)"))?;
+        Ok(Override {
+            key: key.trim().to_string(),
+            value: value.trim().to_string(),
+        })
+    }
+}
+
+impl SetupFile {
+    /// The name used in messages and on screen.
+    pub fn display_name(&self) -> String {
+        self.path.as_ref().map_or_else(
+            || "(built-in fs-ev)".to_string(),
+            |p| p.display().to_string(),
+        )
+    }
+
+    /// Where relative paths in the setup point from.
+    pub fn base_dir(&self) -> PathBuf {
+        base_dir_of(self.path.as_deref())
+    }
+}
+
+/// The folder relative paths are read from; the built-in default reads the project's `setups/`.
+pub fn base_dir_of(path: Option<&Path>) -> PathBuf {
+    match path {
+        Some(p) => p.parent().map_or_else(
+            || PathBuf::from("."),
+            |d| {
+                if d.as_os_str().is_empty() {
+                    PathBuf::from(".")
+                } else {
+                    d.to_path_buf()
+                }
+            },
+        ),
+        None => PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/setups")),
+    }
+}
+
+/// Reads and checks a setup file.
+pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SetupError::Read {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let (setup, doc) = parse(
+        &path.display().to_string(),
+        &text,
+        &base_dir_of(Some(path)),
+        overrides,
+    )
+    .map_err(SetupError::Invalid)?;
+    Ok(SetupFile {
+        setup,
+        path: Some(path.to_path_buf()),
+        doc,
+        disk_text: Some(text),
+    })
+}
+
+/// The built-in default setup.
+pub fn builtin(overrides: &[Override]) -> Result<SetupFile, SetupError> {
+    let (setup, doc) = parse(
+        "(built-in fs-ev)",
+        DEFAULT_SETUP_TOML,
+        &base_dir_of(None),
+        overrides,
+    )
+    .map_err(SetupError::Invalid)?;
+    Ok(SetupFile {
+        setup,
+        path: None,
+        doc,
+        disk_text: None,
+    })
+}
+
+/// Loads `path`, or the built-in default when there is none.
+pub fn load_or_builtin(
+    path: Option<&Path>,
+    overrides: &[Override],
+) -> Result<SetupFile, SetupError> {
+    match path {
+        Some(p) => load(p, overrides),
+        None => builtin(overrides),
+    }
+}
+
+/// Parses and checks setup text; `file` names it in messages.
+pub fn parse(
+    file: &str,
+    text: &str,
+    base_dir: &Path,
+    overrides: &[Override],
+) -> Result<(Setup, DocumentMut), Problems> {
+    let invalid = |problems| Problems {
+        file: file.to_string(),
+        problems,
+    };
+    let syntax = |e: toml_edit::TomlError, text: &str| {
+        let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+        invalid(vec![Problem {
+            location: Location::At { line, col },
+            key: "toml".into(),
+            message: e.message().trim().to_string(),
+        }])
+    };
+    let mut doc = text.parse::<DocumentMut>().map_err(|e| syntax(e, text))?;
+    apply_overrides(&mut doc, overrides).map_err(invalid)?;
+    let text = doc.to_string();
+    let spanned_doc = Document::parse(text.clone()).map_err(|e| syntax(e, &text))?;
+    let overridden: BTreeSet<String> = overrides.iter().map(|o| o.key.clone()).collect();
+    let spanned = Spanned {
+        doc: &spanned_doc,
+        overridden: &overridden,
+    };
+
+    let problems = spanned.check();
+    if !problems.is_empty() {
+        return Err(invalid(problems));
+    }
+    let setup: Setup = toml::from_str(&text).map_err(|e| {
+        let (line, col) = e.span().map_or((1, 1), |s| line_col(&text, s.start));
+        invalid(vec![Problem {
+            location: Location::At { line, col },
+            key: "toml".into(),
+            message: e.message().trim().to_string(),
+        }])
+    })?;
+    let broken = rules::check(&setup, base_dir);
+    if !broken.is_empty() {
+        return Err(invalid(
+            broken
+                .into_iter()
+                .map(|(key, message)| Problem {
+                    location: spanned.locate(&key),
+                    key,
+                    message,
+                })
+                .collect(),
+        ));
+    }
+    Ok((setup, doc))
+}
+
+fn apply_overrides(doc: &mut DocumentMut, overrides: &[Override]) -> Result<(), Vec<Problem>> {
+    let mut problems = Vec::new();
+    for o in overrides {
+        let problem = |message| Problem {
+            location: Location::Override,
+            key: o.key.clone(),
+            message,
+        };
+        let Some(f) = field(&o.key) else {
+            let near = did_you_mean(&o.key, fields().iter().map(|f| f.key));
+            problems.push(problem(match near {
+                Some(n) => format!("unknown key; did you mean `{n}`?"),
+                None => "unknown key; `trackside keys` lists them all".into(),
+            }));
+            continue;
+        };
+        match f.parse(&o.value) {
+            Ok(value) => write_value(doc, f, &value),
+            Err(message) => problems.push(problem(message)),
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(problems)
+    }
+}

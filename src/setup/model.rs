@@ -1,0 +1,209 @@
+//! The setup: every input of every analysis, in SI units (or with the unit in the key name).
+//!
+//! Keys, units and ranges are listed once, in [`crate::setup::fields`]; this file is the
+//! typed shape serde reads and writes.
+
+use serde::{Deserialize, Serialize};
+
+use super::choice::{FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreModel};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Setup {
+    pub meta: Meta,
+    pub vehicle: Vehicle,
+    pub aero: Aero,
+    pub environment: Environment,
+    pub tyres: Tyres,
+    pub wheels: PerAxle<Wheel>,
+    pub powertrain: Powertrain,
+    pub driver: Driver,
+    pub suspension: Suspension,
+    pub ride: Ride,
+    pub handling: Handling,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerAxle<T> {
+    pub front: T,
+    pub rear: T,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Meta {
+    pub name: String,
+    #[serde(default)]
+    pub notes: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Total mass with driver.
+    pub mass_kg: f64,
+    pub cg_height_m: f64,
+    pub wheelbase_m: f64,
+    /// Static share of the weight on the front axle.
+    pub front_weight_fraction: f64,
+    pub track_front_m: f64,
+    pub track_rear_m: f64,
+    pub yaw_inertia_kgm2: f64,
+    /// Pitch inertia of the sprung mass about its CG.
+    pub pitch_inertia_kgm2: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aero {
+    /// −C_L: positive for downforce.
+    pub downforce_coefficient: f64,
+    pub drag_coefficient: f64,
+    pub reference_area_m2: f64,
+    /// Front axle's share of the downforce.
+    pub front_balance_fraction: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    pub altitude_m: f64,
+    pub air_temperature_c: f64,
+    /// Road slope, positive uphill.
+    pub slope_deg: f64,
+    /// Scales every tyre's friction (1 dry, about 0.6-0.7 wet).
+    pub grip_scale: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tyres {
+    pub model: TyreModel,
+    pub pressure_bar: f64,
+    /// The constant term of c_rr = base + (1/p)·(0.01 + 0.0095·(v/100)²) (NOTES.md, §1.2.2).
+    pub rolling_resistance_base: f64,
+    pub front: AxleTyre,
+    pub rear: AxleTyre,
+}
+
+/// One axle's tyre: a property file and the simple Magic Formula coefficients.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxleTyre {
+    /// `.tir` property file, relative to the setup file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tir: Option<String>,
+    pub simple_b: f64,
+    pub simple_c: f64,
+    /// Peak friction coefficient at `simple_fz_nominal_n`.
+    pub simple_mu_peak: f64,
+    /// dμ/μ per unit of (Fz − Fz0)/Fz0; negative for a real tyre.
+    pub simple_mu_load_sensitivity: f64,
+    pub simple_fz_nominal_n: f64,
+    pub simple_e: f64,
+    pub simple_sh: f64,
+    pub simple_sv_n: f64,
+}
+
+/// One wheel of the axle (both wheels of an axle are alike).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wheel {
+    pub rim_mass_kg: f64,
+    pub tyre_mass_kg: f64,
+    pub rim_radius_m: f64,
+    /// Unloaded outer radius of the tyre.
+    pub tyre_radius_m: f64,
+    pub loaded_radius_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Powertrain {
+    pub layout: Layout,
+    /// AWD: share of the drive torque sent to the front axle.
+    pub front_torque_fraction: f64,
+    /// Torque curve of the engine or motor(s) at the engine shaft: speeds…
+    pub torque_rpm: Vec<f64>,
+    /// …and the full-load torque at each speed.
+    pub torque_nm: Vec<f64>,
+    pub gear_ratios: Vec<f64>,
+    pub primary_ratio: f64,
+    pub final_drive_ratio: f64,
+    pub efficiency: f64,
+    pub shift_time_s: f64,
+    pub rev_limit_rpm: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power_cap_kw: Option<f64>,
+    pub launch_rpm: f64,
+    /// Engine-side rotating inertia (crank, motor rotors, gearbox input).
+    #[serde(default)]
+    pub driveline_inertia_kgm2: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Driver {
+    pub target_slip_ratio: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Suspension {
+    pub frequency_mass_basis: FrequencyMassBasis,
+    pub front: AxleSuspension,
+    pub rear: AxleSuspension,
+}
+
+/// One axle's suspension, both wheels together (the half car lumps them).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxleSuspension {
+    /// Give either the ride frequency…
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ride_frequency_hz: Option<f64>,
+    /// …or the wheel rate, not both.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheel_rate_n_per_m: Option<f64>,
+    pub damper_ns_per_m: f64,
+    pub unsprung_mass_kg: f64,
+    pub tyre_stiffness_n_per_m: f64,
+    /// Suspension travel available from static ride height.
+    pub clearance_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ride {
+    pub road: RoadKind,
+    pub road_class: RoadClass,
+    /// `x_m,z_m` CSV, relative to the setup file; used when `road = "profile"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub road_profile: Option<String>,
+    pub bump_height_m: f64,
+    pub bump_length_m: f64,
+    pub speed_kmh: f64,
+    pub band_min_cycles_per_m: f64,
+    pub band_max_cycles_per_m: f64,
+    pub weight_rear_patch: f64,
+    pub weight_front_patch: f64,
+    pub weight_heave: f64,
+    pub weight_pitch: f64,
+    /// Damper search box, as damping ratios of each axle's critical damping.
+    pub search_zeta_min: f64,
+    pub search_zeta_max: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Handling {
+    pub cornering_stiffness: StiffnessSource,
+    /// Axle (both tyres) cornering stiffness, used when `cornering_stiffness = "given"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub front_cornering_stiffness_n_per_rad: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rear_cornering_stiffness_n_per_rad: Option<f64>,
+    pub step_steer_rad: f64,
+    pub speeds_mps: Vec<f64>,
+}

@@ -1,0 +1,82 @@
+//! `Results = solve(&Setup)`: every analysis, each cached on the part of the setup it reads.
+//!
+//! An analysis joins by adding its inputs type (a plain copy of the setup values it reads),
+//! a [`Cached`] slot in [`Solver`] and a field in [`Results`]. Results are shared through
+//! `Arc`, so a worker thread can hand them to the screens unchanged.
+
+use std::sync::Arc;
+
+use crate::derived::Derived;
+use crate::setup::Setup;
+use crate::table::Table;
+
+/// One solve's output. `generation` counts solves, so a screen can tell a current result
+/// from a stale one.
+#[derive(Debug, Clone)]
+pub struct Results {
+    pub generation: u64,
+    pub derived: Arc<Derived>,
+}
+
+impl Results {
+    /// Every table, in report and export order.
+    pub fn tables(&self) -> Vec<&Table> {
+        vec![&self.derived.table]
+    }
+}
+
+/// Remembers the last inputs and output of one analysis.
+#[derive(Debug)]
+pub struct Cached<I, O> {
+    last: Option<(I, Arc<O>)>,
+    /// How many times the analysis actually ran.
+    pub runs: u64,
+}
+
+impl<I, O> Default for Cached<I, O> {
+    fn default() -> Self {
+        Cached {
+            last: None,
+            runs: 0,
+        }
+    }
+}
+
+impl<I: PartialEq, O> Cached<I, O> {
+    /// The output for `inputs`, running `analysis` only when they changed.
+    pub fn get(&mut self, inputs: I, analysis: impl FnOnce(&I) -> O) -> Arc<O> {
+        if let Some((last_inputs, out)) = &self.last
+            && *last_inputs == inputs
+        {
+            return Arc::clone(out);
+        }
+        let out = Arc::new(analysis(&inputs));
+        self.runs += 1;
+        self.last = Some((inputs, Arc::clone(&out)));
+        out
+    }
+}
+
+/// Solves setups one after another, re-running only what changed.
+#[derive(Debug, Default)]
+pub struct Solver {
+    generation: u64,
+    pub derived: Cached<Setup, Derived>,
+}
+
+impl Solver {
+    pub fn solve(&mut self, setup: &Setup) -> Results {
+        self.generation += 1;
+        // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
+        let derived = self.derived.get(setup.clone(), Derived::new);
+        Results {
+            generation: self.generation,
+            derived,
+        }
+    }
+}
+
+/// One solve from scratch.
+pub fn solve(setup: &Setup) -> Results {
+    Solver::default().solve(setup)
+}

@@ -1,0 +1,104 @@
+//! The one table model: every number a person sees, on screen, in `report` or in CSV,
+//! comes from a [`Table`] built once by its analysis.
+
+use serde::Serialize;
+
+/// A column: its machine key (the CSV header and JSON name, with the unit in it) and label.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Column {
+    pub key: String,
+    pub label: String,
+    /// Unit of the numbers in this column ("" for text, "-" for dimensionless).
+    pub unit: String,
+}
+
+/// A value, or the reason it is missing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Cell {
+    Number(f64),
+    Text(String),
+    Missing { missing: String },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table {
+    /// File stem of the CSV export and the JSON name: `setup_derived`.
+    pub id: String,
+    pub title: String,
+    pub columns: Vec<Column>,
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl Column {
+    pub fn new(key: &str, label: &str, unit: &str) -> Self {
+        Column {
+            key: key.into(),
+            label: label.into(),
+            unit: unit.into(),
+        }
+    }
+}
+
+impl Cell {
+    /// A number, or a missing value with its reason when it is not finite.
+    pub fn number(v: f64, why_not: &str) -> Cell {
+        if v.is_finite() {
+            Cell::Number(v)
+        } else {
+            Cell::Missing {
+                missing: why_not.into(),
+            }
+        }
+    }
+
+    /// The cell for people: numbers to `digits` significant figures.
+    pub fn display(&self, digits: usize) -> String {
+        match self {
+            Cell::Number(v) => format_significant(*v, digits),
+            Cell::Text(t) => t.clone(),
+            Cell::Missing { missing } => format!("n/a ({missing})"),
+        }
+    }
+}
+
+impl From<&str> for Cell {
+    fn from(s: &str) -> Self {
+        Cell::Text(s.into())
+    }
+}
+
+/// `v` with `digits` significant figures, without exponent for everyday magnitudes.
+pub fn format_significant(v: f64, digits: usize) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    if !(-4..15).contains(&magnitude) {
+        return format!("{:.*e}", digits.saturating_sub(1), v);
+    }
+    let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+    format!("{v:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_figures() {
+        assert_eq!(format_significant(64487.93, 5), "64488");
+        assert_eq!(format_significant(0.095400, 4), "0.09540");
+        assert_eq!(format_significant(1.2250, 4), "1.225");
+        assert_eq!(format_significant(-3.14159, 3), "-3.14");
+        assert_eq!(format_significant(0.0, 4), "0");
+    }
+
+    #[test]
+    fn missing_values_say_why() {
+        assert_eq!(
+            Cell::number(f64::NAN, "no sprung mass").display(4),
+            "n/a (no sprung mass)"
+        );
+    }
+}

@@ -1,0 +1,456 @@
+//! The workbench's state and `update(Action)`: everything the keys do, without drawing.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use crate::export;
+use crate::setup::rules::{self, Broken};
+use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
+use crate::solve::{Results, Solver};
+
+/// What a key asks for. The key table in `keys.rs` maps keys to these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Action {
+    /// Move the field cursor by this many fields (`i32::MIN`/`MAX`: first/last).
+    Move(i32),
+    Nudge {
+        steps: i32,
+        coarse: bool,
+    },
+    StartEdit,
+    Input(char),
+    Backspace,
+    Clear,
+    Submit,
+    Cancel,
+    Undo,
+    Redo,
+    Save,
+    SaveAs,
+    Export,
+    /// Next (1) or previous (-1) screen.
+    Tab(i32),
+    /// A digit key; `keys::action_for` turns it into `GoToScreen`.
+    GoTo,
+    GoToScreen(usize),
+    Help,
+    Quit,
+    Yes,
+    No,
+}
+
+/// What the keys are doing now.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    Browse,
+    /// Typing a new value for the selected field; `error` says why the last try was refused.
+    Editing {
+        buffer: String,
+        error: Option<String>,
+    },
+    /// Typing a file or folder name.
+    Prompt {
+        purpose: Purpose,
+        buffer: String,
+        error: Option<String>,
+    },
+    ConfirmQuit,
+    /// The file changed on disk (`target` None) or the save-as target exists.
+    ConfirmOverwrite {
+        target: Option<PathBuf>,
+    },
+    Help,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Purpose {
+    SaveAs,
+    Export,
+}
+
+/// The workbench's screens, in tab order. A screen is listed once its analysis exists.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Screen {
+    Setup,
+}
+
+impl Screen {
+    pub const ALL: &'static [Screen] = &[Screen::Setup];
+
+    pub fn title(self) -> &'static str {
+        match self {
+            Screen::Setup => "Setup",
+        }
+    }
+}
+
+/// A one-line message in the status bar.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Status {
+    pub text: String,
+    pub error: bool,
+}
+
+const UNDO_LIMIT: usize = 1000;
+
+pub struct App {
+    /// The setup as loaded or last saved, with its document.
+    pub file: SetupFile,
+    /// The setup being edited.
+    pub setup: Setup,
+    undo: Vec<Setup>,
+    redo: Vec<Setup>,
+    /// Index into [`fields`] of the selected field.
+    pub selected: usize,
+    pub screen: Screen,
+    pub mode: Mode,
+    pub status: Option<Status>,
+    solver: Solver,
+    /// The current setup's results; `None` while it breaks a rule between keys.
+    pub results: Option<Results>,
+    /// Rules between keys the current setup breaks.
+    pub problems: Vec<Broken>,
+    pub last_solve: Option<Duration>,
+    pub quit: bool,
+}
+
+impl App {
+    pub fn new(file: SetupFile) -> App {
+        let setup = file.setup.clone();
+        let mut app = App {
+            file,
+            setup,
+            undo: Vec::new(),
+            redo: Vec::new(),
+            selected: 0,
+            screen: Screen::Setup,
+            mode: Mode::Browse,
+            status: None,
+            solver: Solver::default(),
+            results: None,
+            problems: Vec::new(),
+            last_solve: None,
+            quit: false,
+        };
+        app.resolve();
+        app
+    }
+
+    pub fn field(&self) -> &'static Field {
+        &fields()[self.selected]
+    }
+
+    /// Unsaved changes against the file.
+    pub fn is_dirty(&self) -> bool {
+        self.setup != self.file.setup
+    }
+
+    pub fn is_field_dirty(&self, f: &Field) -> bool {
+        f.value(&self.setup) != f.value(&self.file.setup)
+    }
+
+    /// The broken rule that names this key, if any.
+    pub fn problem_for(&self, key: &str) -> Option<&str> {
+        self.problems
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, m)| m.as_str())
+    }
+
+    pub fn can_undo(&self) -> bool {
+        !self.undo.is_empty()
+    }
+
+    pub fn update(&mut self, action: Action) {
+        match self.mode.clone() {
+            Mode::Browse => self.browse(action),
+            Mode::Editing { buffer, .. } => self.edit(action, buffer),
+            Mode::Prompt {
+                purpose, buffer, ..
+            } => self.prompt(action, purpose, buffer),
+            Mode::ConfirmQuit => match action {
+                Action::Yes => self.quit = true,
+                Action::No | Action::Cancel => self.mode = Mode::Browse,
+                _ => {}
+            },
+            Mode::ConfirmOverwrite { target } => match action {
+                Action::Yes => {
+                    self.mode = Mode::Browse;
+                    self.save(target, true);
+                }
+                Action::No | Action::Cancel => {
+                    self.mode = Mode::Browse;
+                    self.info("not saved");
+                }
+                _ => {}
+            },
+            Mode::Help => {
+                if action == Action::Cancel {
+                    self.mode = Mode::Browse;
+                }
+            }
+        }
+    }
+
+    fn browse(&mut self, action: Action) {
+        match action {
+            Action::Move(n) => {
+                let last = fields().len() as i64 - 1;
+                self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
+            }
+            Action::Nudge { steps, coarse } => self.nudge(steps, coarse),
+            Action::StartEdit => {
+                let buffer = match self.field().value(&self.setup) {
+                    Value::Absent => String::new(),
+                    v => v.display(),
+                };
+                self.mode = Mode::Editing {
+                    buffer,
+                    error: None,
+                };
+            }
+            Action::Undo => self.step_history(true),
+            Action::Redo => self.step_history(false),
+            Action::Save => self.save(None, false),
+            Action::SaveAs => self.start_prompt(Purpose::SaveAs),
+            Action::Export => self.start_prompt(Purpose::Export),
+            Action::Tab(step) => {
+                let n = Screen::ALL.len() as i32;
+                let i = Screen::ALL
+                    .iter()
+                    .position(|s| *s == self.screen)
+                    .unwrap_or(0) as i32;
+                self.screen = Screen::ALL[(i + step).rem_euclid(n) as usize];
+            }
+            Action::GoToScreen(i) => match Screen::ALL.get(i) {
+                Some(s) => self.screen = *s,
+                None => self.error(format!("there is no screen {}", i + 1)),
+            },
+            Action::Help => self.mode = Mode::Help,
+            Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
+            Action::Quit => self.quit = true,
+            _ => {}
+        }
+    }
+
+    fn nudge(&mut self, steps: i32, coarse: bool) {
+        let f = self.field();
+        match f.nudged(&self.setup, steps as f64, coarse) {
+            Some(v) if v == f.value(&self.setup) => self.info(format!("{} is at its limit", f.key)),
+            Some(v) => self.apply(f, v),
+            None => {
+                let why = match f.kind {
+                    Kind::OptionalReal { .. } => "is not set",
+                    _ => "is not nudged",
+                };
+                self.info(format!("{} {why}; press Enter to type a value", f.key));
+            }
+        }
+    }
+
+    fn edit(&mut self, action: Action, mut buffer: String) {
+        match action {
+            Action::Submit => {
+                let f = self.field();
+                match f.parse(&buffer) {
+                    Ok(v) => {
+                        self.mode = Mode::Browse;
+                        if v != f.value(&self.setup) {
+                            self.apply(f, v);
+                        }
+                    }
+                    Err(e) => {
+                        self.mode = Mode::Editing {
+                            buffer,
+                            error: Some(e),
+                        }
+                    }
+                }
+            }
+            Action::Cancel => self.mode = Mode::Browse,
+            _ => {
+                if type_into(&mut buffer, action) {
+                    self.mode = Mode::Editing {
+                        buffer,
+                        error: None,
+                    };
+                }
+            }
+        }
+    }
+
+    fn prompt(&mut self, action: Action, purpose: Purpose, mut buffer: String) {
+        match action {
+            Action::Submit if buffer.trim().is_empty() => {
+                self.mode = Mode::Prompt {
+                    purpose,
+                    buffer,
+                    error: Some("type a name first".into()),
+                };
+            }
+            Action::Submit => {
+                self.mode = Mode::Browse;
+                let path = PathBuf::from(buffer.trim());
+                match purpose {
+                    Purpose::SaveAs => self.save(Some(path), false),
+                    Purpose::Export => self.export(&path),
+                }
+            }
+            Action::Cancel => self.mode = Mode::Browse,
+            _ => {
+                if type_into(&mut buffer, action) {
+                    self.mode = Mode::Prompt {
+                        purpose,
+                        buffer,
+                        error: None,
+                    };
+                }
+            }
+        }
+    }
+
+    fn start_prompt(&mut self, purpose: Purpose) {
+        let stem = self
+            .file
+            .path
+            .as_ref()
+            .and_then(|p| p.file_stem())
+            .map_or_else(|| "fs-ev".to_string(), |s| s.to_string_lossy().into_owned());
+        let dir = self
+            .file
+            .path
+            .as_ref()
+            .and_then(|p| p.parent())
+            .map(PathBuf::from)
+            .unwrap_or_default();
+        let name = match purpose {
+            Purpose::SaveAs => format!("{stem}-copy.toml"),
+            Purpose::Export => format!("{stem}-csv"),
+        };
+        let buffer = dir.join(name).display().to_string();
+        self.mode = Mode::Prompt {
+            purpose,
+            buffer,
+            error: None,
+        };
+    }
+
+    /// Applies an edit as one undo step and re-solves.
+    fn apply(&mut self, f: &Field, value: Value) {
+        let before = self.setup.clone();
+        f.apply(&mut self.setup, value);
+        if self.setup == before {
+            return;
+        }
+        self.undo.push(before);
+        if self.undo.len() > UNDO_LIMIT {
+            self.undo.remove(0);
+        }
+        self.redo.clear();
+        self.status = None;
+        self.resolve();
+    }
+
+    fn step_history(&mut self, back: bool) {
+        let (from, to) = if back {
+            (&mut self.undo, &mut self.redo)
+        } else {
+            (&mut self.redo, &mut self.undo)
+        };
+        match from.pop() {
+            Some(setup) => {
+                to.push(std::mem::replace(&mut self.setup, setup));
+                self.info(if back { "undone" } else { "redone" });
+                self.resolve();
+            }
+            None => self.info(if back {
+                "nothing to undo"
+            } else {
+                "nothing to redo"
+            }),
+        }
+    }
+
+    /// Checks the rules between keys and, when they hold, solves.
+    fn resolve(&mut self) {
+        self.problems = rules::check(&self.setup, &self.file.base_dir());
+        if self.problems.is_empty() {
+            let start = Instant::now();
+            self.results = Some(self.solver.solve(&self.setup));
+            self.last_solve = Some(start.elapsed());
+        } else {
+            self.results = None;
+        }
+    }
+
+    /// Saves to the file (`target` None) or to a new path.
+    fn save(&mut self, target: Option<PathBuf>, force: bool) {
+        if !self.problems.is_empty() {
+            let n = self.problems.len();
+            self.error(format!(
+                "not saved: the setup breaks {n} rule(s), listed on the Setup screen"
+            ));
+            return;
+        }
+        let result = match &target {
+            Some(path) => self.file.save_as(path, &self.setup, force),
+            None => self.file.save(&self.setup, force),
+        };
+        match result {
+            Ok(()) => {
+                self.info(format!("saved {}", self.file.display_name()));
+                if target.is_some() {
+                    self.resolve();
+                }
+            }
+            Err(SaveError::NoPath) => self.start_prompt(Purpose::SaveAs),
+            Err(e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_))) => {
+                self.status = Some(Status {
+                    text: format!("{e}? (y/n)"),
+                    error: true,
+                });
+                self.mode = Mode::ConfirmOverwrite { target };
+            }
+            Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    fn export(&mut self, dir: &std::path::Path) {
+        let Some(results) = &self.results else {
+            self.error("nothing to export: the setup breaks a rule (see the Setup screen)".into());
+            return;
+        };
+        match export::export(results, dir) {
+            Ok(files) => self.info(format!(
+                "exported {} CSV file(s) to {}",
+                files.len(),
+                dir.display()
+            )),
+            Err(e) => self.error(format!("export to {} failed: {e}", dir.display())),
+        }
+    }
+
+    fn info(&mut self, text: impl Into<String>) {
+        self.status = Some(Status {
+            text: text.into(),
+            error: false,
+        });
+    }
+
+    fn error(&mut self, text: String) {
+        self.status = Some(Status { text, error: true });
+    }
+}
+
+/// Applies a typing action to a buffer; false for actions that are not typing.
+fn type_into(buffer: &mut String, action: Action) -> bool {
+    match action {
+        Action::Input(c) => buffer.push(c),
+        Action::Backspace => {
+            buffer.pop();
+        }
+        Action::Clear => buffer.clear(),
+        _ => return false,
+    }
+    true
+}

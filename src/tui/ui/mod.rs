@@ -1,0 +1,187 @@
+//! Drawing: the frame (tabs, status, key bar, overlays) and one file per screen.
+
+mod help;
+mod setup;
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+
+use super::app::{App, Mode, Purpose, Screen};
+use super::keys::{self, Context};
+use super::theme::Theme;
+
+/// The smallest terminal every screen is drawn for.
+pub const MIN_WIDTH: u16 = 80;
+pub const MIN_HEIGHT: u16 = 24;
+
+pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
+    let area = frame.area();
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        let text = format!(
+            "terminal too small: {}x{}; trackside needs at least {MIN_WIDTH}x{MIN_HEIGHT}",
+            area.width, area.height
+        );
+        frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), area);
+        return;
+    }
+    let [tabs, body, info, status, bar] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(0),
+        Constraint::Length(1),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    frame.render_widget(tab_line(app, theme), tabs);
+    match app.screen {
+        Screen::Setup => frame.render_widget(setup::SetupScreen { app, theme }, body),
+    }
+    frame.render_widget(info_line(app, theme), info);
+    frame.render_widget(status_line(app, theme), status);
+    frame.render_widget(key_bar(app, theme), bar);
+    match &app.mode {
+        Mode::Help => help::render(theme, frame, body),
+        Mode::Prompt {
+            purpose,
+            buffer,
+            error,
+        } => prompt(theme, frame, body, *purpose, buffer, error.as_deref()),
+        Mode::ConfirmQuit => question(theme, frame, body, "Quit and discard unsaved changes?"),
+        Mode::ConfirmOverwrite { .. } => {
+            let text = app
+                .status
+                .as_ref()
+                .map_or("Overwrite?", |s| s.text.as_str());
+            question(theme, frame, body, text)
+        }
+        Mode::Browse | Mode::Editing { .. } => {}
+    }
+}
+
+fn tab_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
+    let mut spans = vec![Span::styled(" trackside ", theme.title())];
+    for (i, s) in Screen::ALL.iter().enumerate() {
+        let label = format!(" {} {} ", i + 1, s.title());
+        let style = if *s == app.screen {
+            theme.selected()
+        } else {
+            theme.dim()
+        };
+        spans.push(Span::styled(label, style));
+    }
+    spans.push(Span::raw(format!("  {}", app.setup.meta.name)));
+    Line::from(spans)
+}
+
+/// The selected key's range and steps, or why a typed value was refused.
+fn info_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
+    if let Mode::Editing { error: Some(e), .. } = &app.mode {
+        return Line::styled(format!(" {}: {e}", app.field().key), theme.error());
+    }
+    let f = app.field();
+    let mut text = format!(" {}: {}", f.key, f.expected());
+    if let crate::setup::Kind::Real { step, coarse, .. }
+    | crate::setup::Kind::OptionalReal { step, coarse, .. } = f.kind
+    {
+        text += &format!(
+            "; step {} (Shift {})",
+            crate::setup::fields::format_number(step),
+            crate::setup::fields::format_number(coarse)
+        );
+    }
+    match app.problem_for(f.key) {
+        Some(p) => Line::styled(format!(" {}: {p}", f.key), theme.error()),
+        None => Line::styled(text, theme.dim()),
+    }
+}
+
+fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
+    let mut spans = vec![Span::raw(format!(" {}", app.file.display_name()))];
+    if app.is_dirty() {
+        spans.push(Span::styled(" [modified]", theme.changed()));
+    }
+    match (&app.results, app.last_solve) {
+        (Some(_), Some(t)) => spans.push(Span::raw(format!(
+            " · solved in {:.2} ms",
+            t.as_secs_f64() * 1e3
+        ))),
+        _ => spans.push(Span::styled(
+            format!(" · not solved: {} problem(s)", app.problems.len()),
+            theme.error(),
+        )),
+    }
+    if let Some(s) = &app.status
+        && !matches!(app.mode, Mode::ConfirmOverwrite { .. })
+    {
+        let style = if s.error {
+            theme.error()
+        } else {
+            Style::default()
+        };
+        spans.push(Span::styled(format!(" · {}", s.text), style));
+    }
+    Line::from(spans)
+}
+
+use ratatui::style::Style;
+
+fn key_bar<'a>(app: &App, theme: &Theme) -> Line<'a> {
+    let mut spans = vec![Span::raw(" ")];
+    for (keys, word) in keys::bar(keys::context(&app.mode)) {
+        spans.push(Span::styled(keys, theme.title()));
+        spans.push(Span::raw(format!(" {word}  ")));
+    }
+    Line::from(spans)
+}
+
+/// A box of `width`×`height` in the middle of `area`.
+fn centered(area: Rect, width: u16, height: u16) -> Rect {
+    area.centered(
+        Constraint::Length(width.min(area.width)),
+        Constraint::Length(height.min(area.height)),
+    )
+}
+
+fn prompt(
+    theme: &Theme,
+    frame: &mut Frame,
+    area: Rect,
+    purpose: Purpose,
+    buffer: &str,
+    error: Option<&str>,
+) {
+    let title = match purpose {
+        Purpose::SaveAs => " Save as: file name ",
+        Purpose::Export => " Export CSV: folder ",
+    };
+    let popup = centered(area, 70, 5);
+    frame.render_widget(Clear, popup);
+    let mut lines = vec![Line::raw(format!("{buffer}{}", theme.cursor()))];
+    if let Some(e) = error {
+        lines.push(Line::styled(e.to_string(), theme.error()));
+    }
+    let block = Block::bordered().border_set(theme.border()).title(title);
+    frame.render_widget(Paragraph::new(lines).block(block), popup);
+}
+
+fn question(theme: &Theme, frame: &mut Frame, area: Rect, text: &str) {
+    let popup = centered(area, 70, 5);
+    frame.render_widget(Clear, popup);
+    let hint: Vec<String> = keys::bar(Context::Question)
+        .iter()
+        .map(|(k, w)| format!("{k} {w}"))
+        .collect();
+    let lines = vec![
+        Line::raw(text.to_string()),
+        Line::styled(hint.join("   "), theme.dim()),
+    ];
+    let block = Block::bordered()
+        .border_set(theme.border())
+        .title(" Confirm ");
+    frame.render_widget(
+        Paragraph::new(lines).wrap(Wrap { trim: true }).block(block),
+        popup,
+    );
+}
