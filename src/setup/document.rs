@@ -84,8 +84,9 @@ impl Spanned<'_> {
                 }
             } else {
                 let names = children(path);
+                let what = if path.is_empty() { "table" } else { "key" };
                 let message = match did_you_mean(name, names.iter().copied()) {
-                    Some(near) => format!("unknown key; did you mean `{}`?", join(path, near)),
+                    Some(near) => format!("unknown {what}; did you mean `{}`?", join(path, near)),
                     None if path.is_empty() => {
                         format!("unknown table; known tables: {}", names.join(", "))
                     }

@@ -440,7 +440,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_b"),
-                "simple MF stiffness factor B",
+                "simple MF B",
                 "-",
                 0.1,
                 50.0,
@@ -450,7 +450,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_c"),
-                "simple MF shape factor C",
+                "simple MF C",
                 "-",
                 0.5,
                 3.0,
@@ -460,7 +460,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_mu_peak"),
-                "simple MF peak friction at Fz0",
+                "simple MF peak mu",
                 "-",
                 0.1,
                 4.0,
@@ -470,7 +470,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_mu_load_sensitivity"),
-                "simple MF load sensitivity of mu",
+                "simple MF mu load sens.",
                 "-",
                 -1.0,
                 0.5,
@@ -480,7 +480,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_fz_nominal_n"),
-                "simple MF nominal load Fz0",
+                "simple MF Fz0",
                 "N",
                 50.0,
                 20000.0,
@@ -490,7 +490,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_e"),
-                "simple MF curvature factor E",
+                "simple MF E",
                 "-",
                 -10.0,
                 1.0,
@@ -500,7 +500,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_sh"),
-                "simple MF horizontal shift SH",
+                "simple MF SH",
                 "-",
                 -0.1,
                 0.1,
@@ -510,7 +510,7 @@ macro_rules! tyre_fields {
             ),
             real!(
                 concat!("tyres.", stringify!($axle), ".simple_sv_n"),
-                "simple MF vertical shift SV",
+                "simple MF SV",
                 "N",
                 -2000.0,
                 2000.0,
@@ -604,7 +604,7 @@ macro_rules! suspension_fields {
             ),
             real!(
                 concat!("suspension.", stringify!($axle), ".damper_ns_per_m"),
-                "damping at the wheel, axle",
+                "damper at wheel, axle",
                 "N·s/m",
                 0.0,
                 1.0e5,
@@ -624,7 +624,7 @@ macro_rules! suspension_fields {
             ),
             real!(
                 concat!("suspension.", stringify!($axle), ".tyre_stiffness_n_per_m"),
-                "tyre vertical stiffness, axle",
+                "tyre stiffness, axle",
                 "N/m",
                 1.0e4,
                 1.0e7,
@@ -634,7 +634,7 @@ macro_rules! suspension_fields {
             ),
             real!(
                 concat!("suspension.", stringify!($axle), ".clearance_m"),
-                "suspension travel clearance",
+                "travel clearance",
                 "m",
                 0.001,
                 0.5,
@@ -700,7 +700,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "vehicle.front_weight_fraction",
-            "static front weight share",
+            "front weight share",
             "-",
             0.05,
             0.95,
@@ -750,7 +750,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "aero.downforce_coefficient",
-            "downforce coefficient -CL",
+            "downforce coeff. -CL",
             "-",
             -2.0,
             10.0,
@@ -780,7 +780,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "aero.front_balance_fraction",
-            "aero balance, front share",
+            "aero balance, front",
             "-",
             0.0,
             1.0,
@@ -841,7 +841,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "tyres.rolling_resistance_base",
-            "rolling resistance base c_rr",
+            "rolling resist. base",
             "-",
             0.0,
             0.05,
@@ -973,7 +973,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "powertrain.driveline_inertia_kgm2",
-            "engine-side rotating inertia",
+            "engine-side inertia",
             "kg·m²",
             0.0,
             10.0,
@@ -1010,7 +1010,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         path!(
             "ride.road_profile",
-            "road profile file (x_m,z_m)",
+            "road profile (x_m,z_m)",
             ride.road_profile
         ),
         real!(
@@ -1065,7 +1065,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.weight_rear_patch",
-            "cost weight, rear patch load",
+            "weight: rear patch",
             "-",
             0.0,
             1.0,
@@ -1075,7 +1075,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.weight_front_patch",
-            "cost weight, front patch load",
+            "weight: front patch",
             "-",
             0.0,
             1.0,
@@ -1085,7 +1085,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.weight_heave",
-            "cost weight, heave acceleration",
+            "weight: heave acc.",
             "-",
             0.0,
             1.0,
@@ -1095,7 +1095,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.weight_pitch",
-            "cost weight, pitch acceleration",
+            "weight: pitch acc.",
             "-",
             0.0,
             1.0,
@@ -1105,7 +1105,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.search_zeta_min",
-            "damper search, lowest zeta",
+            "damper search, min zeta",
             "-",
             0.01,
             5.0,
@@ -1115,7 +1115,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "ride.search_zeta_max",
-            "damper search, highest zeta",
+            "damper search, max zeta",
             "-",
             0.01,
             5.0,
@@ -1131,7 +1131,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         optional_real!(
             "handling.front_cornering_stiffness_n_per_rad",
-            "front axle cornering stiffness",
+            "front axle C_alpha",
             "N/rad",
             100.0,
             1.0e6,
@@ -1141,7 +1141,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         optional_real!(
             "handling.rear_cornering_stiffness_n_per_rad",
-            "rear axle cornering stiffness",
+            "rear axle C_alpha",
             "N/rad",
             100.0,
             1.0e6,
@@ -1151,7 +1151,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         ),
         real!(
             "handling.step_steer_rad",
-            "step steer angle (road wheels)",
+            "step steer angle",
             "rad",
             0.0001,
             0.5,

@@ -73,10 +73,12 @@ pub fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'a str> {
+    let close = |d: usize, c: &str| d <= (c.len().max(name.len()) / 3).max(2);
+    let shares_stem = |c: &str| name.len() >= 3 && (c.starts_with(name) || name.starts_with(c));
     candidates
         .into_iter()
         .map(|c| (edit_distance(name, c), c))
-        .filter(|(d, c)| *d <= (c.len().max(name.len()) / 3).max(2))
+        .filter(|(d, c)| close(*d, c) || shares_stem(c))
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c)
 }
@@ -117,5 +119,6 @@ mod tests {
         assert_eq!(did_you_mean("mas_kg", keys), Some("mass_kg"));
         assert_eq!(did_you_mean("cg_hieght_m", keys), Some("cg_height_m"));
         assert_eq!(did_you_mean("colour", keys), None);
+        assert_eq!(did_you_mean("wheelbase", keys), Some("wheelbase_m"));
     }
 }

@@ -31,8 +31,8 @@ pub struct Binding {
     pub label: &'static str,
     pub help: &'static str,
     pub action: Action,
-    /// The word for the key bar at the bottom of the screen, for the bindings shown there.
-    pub bar: Option<&'static str>,
+    /// (keys, word) for the key bar at the bottom of the screen, for the bindings shown there.
+    pub bar: Option<(&'static str, &'static str)>,
 }
 
 const fn key(code: KeyCode) -> Key {
@@ -75,11 +75,8 @@ const fn bind(
 }
 
 impl Binding {
-    const fn in_bar(self, word: &'static str) -> Binding {
-        Binding {
-            bar: Some(word),
-            ..self
-        }
+    const fn in_bar(self, keys: &'static str, word: &'static str) -> Binding {
+        Binding { bar: Some((keys, word)), ..self }
     }
 }
 
@@ -103,7 +100,7 @@ pub static BINDINGS: &[Binding] = &[
         "next field",
         Action::Move(1),
     )
-    .in_bar("move"),
+    .in_bar("↑↓", "move"),
     bind(
         Browse,
         &[key(PageUp)],
@@ -142,7 +139,7 @@ pub static BINDINGS: &[Binding] = &[
             coarse: false,
         },
     )
-    .in_bar("nudge"),
+    .in_bar("←→", "nudge"),
     bind(
         Browse,
         &[key(Right), ch('l')],
@@ -180,7 +177,7 @@ pub static BINDINGS: &[Binding] = &[
         "type a value",
         Action::StartEdit,
     )
-    .in_bar("edit"),
+    .in_bar("Enter", "edit"),
     bind(
         Browse,
         &[ch('u'), ctrl('z')],
@@ -188,9 +185,9 @@ pub static BINDINGS: &[Binding] = &[
         "undo",
         Action::Undo,
     )
-    .in_bar("undo"),
+    .in_bar("u", "undo"),
     bind(Browse, &[ctrl('r')], "Ctrl-r", "redo", Action::Redo),
-    bind(Browse, &[ctrl('s')], "Ctrl-s", "save", Action::Save).in_bar("save"),
+    bind(Browse, &[ctrl('s')], "Ctrl-s", "save", Action::Save).in_bar("^S", "save"),
     bind(
         Browse,
         &[ch('S')],
@@ -205,7 +202,7 @@ pub static BINDINGS: &[Binding] = &[
         "export every table as CSV",
         Action::Export,
     )
-    .in_bar("export"),
+    .in_bar("e", "export"),
     bind(Browse, &[key(Tab)], "Tab", "next screen", Action::Tab(1)),
     bind(
         Browse,
@@ -221,7 +218,7 @@ pub static BINDINGS: &[Binding] = &[
         "go to screen N",
         Action::GoTo,
     ),
-    bind(Browse, &[ch('?')], "?", "help", Action::Help).in_bar("help"),
+    bind(Browse, &[ch('?')], "?", "help", Action::Help).in_bar("?", "help"),
     bind(
         Browse,
         &[ch('q'), ctrl('c')],
@@ -229,9 +226,9 @@ pub static BINDINGS: &[Binding] = &[
         "quit (asks if unsaved)",
         Action::Quit,
     )
-    .in_bar("quit"),
-    bind(Typing, &[key(Enter)], "Enter", "accept", Action::Submit).in_bar("accept"),
-    bind(Typing, &[key(Esc)], "Esc", "cancel", Action::Cancel).in_bar("cancel"),
+    .in_bar("q", "quit"),
+    bind(Typing, &[key(Enter)], "Enter", "accept", Action::Submit).in_bar("Enter", "accept"),
+    bind(Typing, &[key(Esc)], "Esc", "cancel", Action::Cancel).in_bar("Esc", "cancel"),
     bind(
         Typing,
         &[key(Backspace)],
@@ -239,9 +236,9 @@ pub static BINDINGS: &[Binding] = &[
         "delete a character",
         Action::Backspace,
     ),
-    bind(Typing, &[ctrl('u')], "Ctrl-u", "clear", Action::Clear).in_bar("clear"),
-    bind(Question, &[ch('y')], "y", "yes", Action::Yes).in_bar("yes"),
-    bind(Question, &[ch('n')], "n", "no", Action::No).in_bar("no"),
+    bind(Typing, &[ctrl('u')], "Ctrl-u", "clear", Action::Clear).in_bar("^U", "clear"),
+    bind(Question, &[ch('y')], "y", "yes", Action::Yes).in_bar("y", "yes"),
+    bind(Question, &[ch('n')], "n", "no", Action::No).in_bar("n", "no"),
     bind(
         Question,
         &[key(Esc)],
@@ -249,7 +246,7 @@ pub static BINDINGS: &[Binding] = &[
         "back to the workbench",
         Action::Cancel,
     )
-    .in_bar("back"),
+    .in_bar("Esc", "back"),
     bind(
         Help,
         &[ch('?'), key(Esc), ch('q')],
@@ -257,7 +254,7 @@ pub static BINDINGS: &[Binding] = &[
         "close help",
         Action::Cancel,
     )
-    .in_bar("close"),
+    .in_bar("?/Esc", "close"),
 ];
 
 /// The context a mode reads keys in.
@@ -321,6 +318,6 @@ pub fn bar(context: Context) -> Vec<(&'static str, &'static str)> {
     BINDINGS
         .iter()
         .filter(|b| b.context == context)
-        .filter_map(|b| b.bar.map(|word| (b.label, word)))
+        .filter_map(|b| b.bar)
         .collect()
 }

@@ -4,10 +4,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 
 use crate::report::DIGITS;
-use crate::setup::fields;
+use crate::setup::{Kind, fields};
+use crate::table::Cell;
 use crate::tui::app::{App, Mode};
 use crate::tui::theme::Theme;
 
@@ -22,13 +23,13 @@ enum Row {
     Field(usize),
 }
 
-const VALUE_WIDTH: usize = 11;
+const VALUE_WIDTH: usize = 9;
 const UNIT_WIDTH: usize = 8;
 
 impl Widget for SetupScreen<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let [left, right] =
-            Layout::horizontal([Constraint::Percentage(56), Constraint::Percentage(44)])
+            Layout::horizontal([Constraint::Percentage(54), Constraint::Percentage(46)])
                 .areas(area);
         self.render_fields(left, buf);
         self.render_derived(right, buf);
@@ -74,73 +75,89 @@ impl SetupScreen<'_> {
         Paragraph::new(lines).render(inner, buf);
     }
 
+    /// `!*  label   value unit`; text and paths use the label's spare room for the value.
     fn field_line(&self, index: usize, label_width: usize) -> Line<'static> {
         let (app, theme) = (self.app, self.theme);
         let f = &fields()[index];
         let selected = index == app.selected;
-        let value = match (&app.mode, selected) {
-            (Mode::Editing { buffer, .. }, true) => format!("{buffer}{}", theme.cursor()),
-            _ => f.value(&app.setup).display(),
-        };
-        let dirty = if app.is_field_dirty(f) { "*" } else { " " };
-        let problem = if app.problem_for(f.key).is_some() {
-            "!"
+        let dirty = app.is_field_dirty(f);
+        let is_text = matches!(f.kind, Kind::Text { .. } | Kind::Path { .. });
+        let (label_width, value_width) = if is_text {
+            let used = f.label.chars().count().min(label_width);
+            (used, label_width + VALUE_WIDTH + UNIT_WIDTH - used)
         } else {
-            " "
+            (label_width, VALUE_WIDTH)
         };
-        let unit = if f.unit == "-" { "" } else { f.unit };
+        let value = match (&app.mode, selected) {
+            (Mode::Editing { buffer, .. }, true) => {
+                fit_left(&format!("{buffer}{}", theme.cursor()), value_width, theme.ellipsis())
+            }
+            _ => fit(&f.value(&app.setup).display(), value_width, theme.ellipsis()),
+        };
         let label = fit(f.label, label_width, theme.ellipsis());
-        let value = fit_left(&value, VALUE_WIDTH, theme.ellipsis());
-        let mut style = Style::default();
-        if app.is_field_dirty(f) {
-            style = theme.changed();
-        }
+        let unit = if f.unit == "-" { "" } else { f.unit };
+        let body = if is_text {
+            format!(" {label:<label_width$} {value:<value_width$}")
+        } else {
+            format!(" {label:<label_width$}{value:>value_width$} {unit:<UNIT_WIDTH$}")
+        };
+        let mut style = if dirty { theme.changed() } else { Style::default() };
         if selected {
             style = style.patch(theme.selected());
         }
-        let mut spans = vec![
-            Span::styled(problem, theme.error()),
-            Span::styled(dirty, theme.changed()),
-            Span::styled(
-                format!(" {label:<label_width$}{value:>VALUE_WIDTH$} {unit:<UNIT_WIDTH$}"),
-                style,
-            ),
-        ];
-        if selected && matches!(app.mode, Mode::Editing { .. }) {
-            spans[2] = Span::styled(spans[2].content.clone().into_owned(), theme.selected());
-        }
-        Line::from(spans)
+        Line::from(vec![
+            Span::styled(if app.problem_for(f.key).is_some() { "!" } else { " " }, theme.error()),
+            Span::styled(if dirty { "*" } else { " " }, theme.changed()),
+            Span::styled(body, style),
+        ])
     }
 
+    /// Derived quantities; a front/rear pair shares one line.
     fn render_derived(&self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let block = Block::bordered()
-            .border_set(theme.border())
-            .title(" Derived ");
+        let block = Block::new().borders(Borders::TOP).border_set(theme.border()).title(" Derived ");
         let inner = block.inner(area);
         block.render(area, buf);
-        let mut lines: Vec<Line> = Vec::new();
         if !app.problems.is_empty() {
-            lines.push(Line::styled("Not solved; the setup breaks:", theme.error()));
+            let mut lines = vec![Line::styled("Not solved; the setup breaks:", theme.error())];
             for (key, message) in &app.problems {
                 lines.push(Line::styled(format!("{key}: {message}"), theme.error()));
             }
-            Paragraph::new(lines)
-                .wrap(Wrap { trim: true })
-                .render(inner, buf);
+            Paragraph::new(lines).wrap(Wrap { trim: true }).render(inner, buf);
             return;
         }
         let Some(results) = &app.results else { return };
-        let width = inner.width as usize;
-        let (value_width, unit_width) = (9, 6);
-        let label_width = width.saturating_sub(value_width + unit_width + 2);
-        for row in &results.derived.table.rows {
-            let label = fit(&row[1].display(DIGITS), label_width, theme.ellipsis());
-            let value = row[2].display(DIGITS);
-            let unit = row[3].display(DIGITS);
-            lines.push(Line::raw(format!(
-                "{label:<label_width$} {value:>value_width$} {unit:<unit_width$}"
-            )));
+        let rows = &results.derived.table.rows;
+        let (value_width, unit_width) = (8, 5);
+        let label_width = (inner.width as usize).saturating_sub(2 * value_width + unit_width + 3);
+        let line = |label: &str, front: String, rear: String, unit: &str| {
+            let label = fit(label, label_width, theme.ellipsis());
+            Line::raw(format!("{label:<label_width$} {front:>value_width$} {rear:>value_width$} {unit:<unit_width$}"))
+        };
+        let text = |row: &[Cell], i: usize| row[i].display(DIGITS);
+        let mut lines = vec![Line::styled(
+            format!("{:<label_width$} {:>value_width$} {:>value_width$}", "", "front", "rear"),
+            theme.dim(),
+        )];
+        for row in rows {
+            let key = text(row, 0);
+            if key.starts_with("rear_") {
+                continue;
+            }
+            let partner = key
+                .strip_prefix("front_")
+                .and_then(|rest| rows.iter().find(|r| text(r, 0) == format!("rear_{rest}")));
+            let label = text(row, 1);
+            lines.push(match partner {
+                Some(rear) => line(label.trim_start_matches("front "), text(row, 2), text(rear, 2), &text(row, 3)),
+                None => line(&label, text(row, 2), String::new(), &text(row, 3)),
+            });
+        }
+        let height = inner.height as usize;
+        if lines.len() > height {
+            let hidden = lines.len() - height + 1;
+            lines.truncate(height - 1);
+            lines.push(Line::styled(format!("{hidden} more: taller terminal or `trackside report`"), theme.dim()));
         }
         Paragraph::new(lines).render(inner, buf);
     }
