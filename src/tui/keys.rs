@@ -76,7 +76,10 @@ const fn bind(
 
 impl Binding {
     const fn in_bar(self, keys: &'static str, word: &'static str) -> Binding {
-        Binding { bar: Some((keys, word)), ..self }
+        Binding {
+            bar: Some((keys, word)),
+            ..self
+        }
     }
 }
 

@@ -21,7 +21,10 @@ pub fn shared(relative: &str) -> Option<PathBuf> {
         return Some(path);
     }
     if std::env::var("TRACKSIDE_REQUIRE_SHARED").is_ok_and(|v| v == "1") {
-        panic!("{} is required (TRACKSIDE_REQUIRE_SHARED=1) but missing", path.display());
+        panic!(
+            "{} is required (TRACKSIDE_REQUIRE_SHARED=1) but missing",
+            path.display()
+        );
     }
     eprintln!("skipped: {} is absent", path.display());
     None

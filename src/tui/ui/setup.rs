@@ -89,10 +89,16 @@ impl SetupScreen<'_> {
             (label_width, VALUE_WIDTH)
         };
         let value = match (&app.mode, selected) {
-            (Mode::Editing { buffer, .. }, true) => {
-                fit_left(&format!("{buffer}{}", theme.cursor()), value_width, theme.ellipsis())
-            }
-            _ => fit(&f.value(&app.setup).display(), value_width, theme.ellipsis()),
+            (Mode::Editing { buffer, .. }, true) => fit_left(
+                &format!("{buffer}{}", theme.cursor()),
+                value_width,
+                theme.ellipsis(),
+            ),
+            _ => fit(
+                &f.value(&app.setup).display(),
+                value_width,
+                theme.ellipsis(),
+            ),
         };
         let label = fit(f.label, label_width, theme.ellipsis());
         let unit = if f.unit == "-" { "" } else { f.unit };
@@ -101,12 +107,23 @@ impl SetupScreen<'_> {
         } else {
             format!(" {label:<label_width$}{value:>value_width$} {unit:<UNIT_WIDTH$}")
         };
-        let mut style = if dirty { theme.changed() } else { Style::default() };
+        let mut style = if dirty {
+            theme.changed()
+        } else {
+            Style::default()
+        };
         if selected {
             style = style.patch(theme.selected());
         }
         Line::from(vec![
-            Span::styled(if app.problem_for(f.key).is_some() { "!" } else { " " }, theme.error()),
+            Span::styled(
+                if app.problem_for(f.key).is_some() {
+                    "!"
+                } else {
+                    " "
+                },
+                theme.error(),
+            ),
             Span::styled(if dirty { "*" } else { " " }, theme.changed()),
             Span::styled(body, style),
         ])
@@ -115,7 +132,10 @@ impl SetupScreen<'_> {
     /// Derived quantities; a front/rear pair shares one line.
     fn render_derived(&self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let block = Block::new().borders(Borders::TOP).border_set(theme.border()).title(" Derived ");
+        let block = Block::new()
+            .borders(Borders::TOP)
+            .border_set(theme.border())
+            .title(" Derived ");
         let inner = block.inner(area);
         block.render(area, buf);
         if !app.problems.is_empty() {
@@ -123,7 +143,9 @@ impl SetupScreen<'_> {
             for (key, message) in &app.problems {
                 lines.push(Line::styled(format!("{key}: {message}"), theme.error()));
             }
-            Paragraph::new(lines).wrap(Wrap { trim: true }).render(inner, buf);
+            Paragraph::new(lines)
+                .wrap(Wrap { trim: true })
+                .render(inner, buf);
             return;
         }
         let Some(results) = &app.results else { return };
@@ -132,11 +154,16 @@ impl SetupScreen<'_> {
         let label_width = (inner.width as usize).saturating_sub(2 * value_width + unit_width + 3);
         let line = |label: &str, front: String, rear: String, unit: &str| {
             let label = fit(label, label_width, theme.ellipsis());
-            Line::raw(format!("{label:<label_width$} {front:>value_width$} {rear:>value_width$} {unit:<unit_width$}"))
+            Line::raw(format!(
+                "{label:<label_width$} {front:>value_width$} {rear:>value_width$} {unit:<unit_width$}"
+            ))
         };
         let text = |row: &[Cell], i: usize| row[i].display(DIGITS);
         let mut lines = vec![Line::styled(
-            format!("{:<label_width$} {:>value_width$} {:>value_width$}", "", "front", "rear"),
+            format!(
+                "{:<label_width$} {:>value_width$} {:>value_width$}",
+                "", "front", "rear"
+            ),
             theme.dim(),
         )];
         for row in rows {
@@ -149,7 +176,12 @@ impl SetupScreen<'_> {
                 .and_then(|rest| rows.iter().find(|r| text(r, 0) == format!("rear_{rest}")));
             let label = text(row, 1);
             lines.push(match partner {
-                Some(rear) => line(label.trim_start_matches("front "), text(row, 2), text(rear, 2), &text(row, 3)),
+                Some(rear) => line(
+                    label.trim_start_matches("front "),
+                    text(row, 2),
+                    text(rear, 2),
+                    &text(row, 3),
+                ),
                 None => line(&label, text(row, 2), String::new(), &text(row, 3)),
             });
         }
@@ -157,7 +189,10 @@ impl SetupScreen<'_> {
         if lines.len() > height {
             let hidden = lines.len() - height + 1;
             lines.truncate(height - 1);
-            lines.push(Line::styled(format!("{hidden} more: taller terminal or `trackside report`"), theme.dim()));
+            lines.push(Line::styled(
+                format!("{hidden} more: taller terminal or `trackside report`"),
+                theme.dim(),
+            ));
         }
         Paragraph::new(lines).render(inner, buf);
     }

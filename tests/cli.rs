@@ -1,0 +1,197 @@
+//! The real binary: exit codes and output of every command on setups/ and the bad fixtures.
+
+mod common;
+
+use std::process::{Command, Output};
+
+fn trackside(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_trackside"))
+        .args(args)
+        .current_dir(common::root())
+        .output()
+        .expect("run trackside")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn check_accepts_every_shipped_setup() {
+    let o = trackside(&[
+        "check",
+        "setups/fs-ev.toml",
+        "setups/fs-combustion.toml",
+        "setups/audi-r8-ride.toml",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o).lines().count(), 3);
+}
+
+#[test]
+fn check_reports_every_problem_with_its_place_and_exits_1() {
+    let o = trackside(&[
+        "check",
+        "setups/fs-ev.toml",
+        "tests/fixtures/bad/several-errors.toml",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains(
+            "tests/fixtures/bad/several-errors.toml:10:11: vehicle.mass_kg: 0 is out of range"
+        ),
+        "{err}"
+    );
+    assert!(
+        err.contains("several-errors.toml:26:14: environment.altitude_m: 9000 is out of range"),
+        "{err}"
+    );
+    assert!(
+        err.contains("environment.grip: unknown key; did you mean `environment.grip_scale`?"),
+        "{err}"
+    );
+    assert!(stdout(&o).contains("setups/fs-ev.toml: ok"));
+}
+
+#[test]
+fn check_of_every_bad_fixture_exits_1() {
+    let dir = common::root().join("tests/fixtures/bad");
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let o = trackside(&["check", path.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(1), "{}", path.display());
+        assert!(
+            stderr(&o).starts_with(path.to_str().unwrap()) || stderr(&o).starts_with("--set"),
+            "{}",
+            stderr(&o)
+        );
+    }
+}
+
+#[test]
+fn a_missing_file_is_an_input_error() {
+    let o = trackside(&["check", "setups/no-such.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("setups/no-such.toml: cannot read"));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    assert_eq!(trackside(&["check"]).status.code(), Some(2));
+    assert_eq!(trackside(&["report", "--bogus"]).status.code(), Some(2));
+    assert_eq!(
+        trackside(&["export"]).status.code(),
+        Some(2),
+        "--out is required"
+    );
+}
+
+#[test]
+fn report_prints_the_derived_table() {
+    let o = trackside(&["report", "setups/audi-r8-ride.toml"]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = stdout(&o);
+    assert!(out.contains("Derived quantities"));
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("front_wheel_rate_n_per_m") && l.contains("64488")),
+        "{out}"
+    );
+}
+
+#[test]
+fn report_json_has_the_derived_object_and_honours_set() {
+    let o = trackside(&[
+        "report",
+        "setups/audi-r8-ride.toml",
+        "--json",
+        "--set",
+        "ride.speed_kmh=50",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let delay = json["derived"]["wheelbase_delay_s"].as_f64().unwrap();
+    assert!((delay - 2.65 / (50.0 / 3.6)).abs() < 1e-12);
+    assert_eq!(json["setup"]["name"], "Audi R8, portfolio §2 ride car");
+    assert!(json["tables"]["setup_derived"]["rows"].is_array());
+}
+
+#[test]
+fn report_with_a_bad_set_exits_1_and_names_it() {
+    let o = trackside(&["report", "--set", "vehicle.mass_kg=-1"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("--set vehicle.mass_kg: -1 is out of range"),
+        "{}",
+        stderr(&o)
+    );
+    let o = trackside(&["report", "--set", "vehicle.mass_kg"]);
+    assert_eq!(o.status.code(), Some(2), "not KEY=VALUE is a usage error");
+}
+
+#[test]
+fn export_writes_csv_with_units_in_the_header() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("csv");
+    let o = trackside(&[
+        "export",
+        "setups/fs-ev.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(out.join("setup_derived.csv")).unwrap();
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    assert_eq!(
+        reader.headers().unwrap().iter().collect::<Vec<_>>(),
+        ["key", "quantity", "value", "unit", "source"]
+    );
+    let density = reader
+        .records()
+        .map(|r| r.unwrap())
+        .find(|r| &r[0] == "air_density_kg_m3")
+        .map(|r| r[2].parse::<f64>().unwrap())
+        .unwrap();
+    assert!((density - trackside::derived::air_density_kg_m3(110.0, 20.0)).abs() < 1e-12);
+}
+
+#[test]
+fn new_writes_the_commented_default_and_refuses_to_overwrite() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("car.toml");
+    let p = path.to_str().unwrap();
+    assert_eq!(trackside(&["new", p]).status.code(), Some(0));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.starts_with("# trackside setup"));
+    assert_eq!(trackside(&["check", p]).status.code(), Some(0));
+    assert_eq!(trackside(&["new", p]).status.code(), Some(1));
+    assert_eq!(trackside(&["new", p, "--force"]).status.code(), Some(0));
+}
+
+#[test]
+fn tyre_eval_says_there_is_no_model_yet() {
+    let o = trackside(&["tyre", "eval", "--grid", "grid.csv"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no tyre model yet"));
+}
+
+#[test]
+fn keys_lists_every_setup_key_and_the_readme_documents_them() {
+    let o = trackside(&["keys"]);
+    assert_eq!(o.status.code(), Some(0));
+    let listing = stdout(&o);
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    for f in trackside::setup::fields() {
+        assert!(listing.contains(&format!("`{}`", f.key)), "{}", f.key);
+        assert!(
+            readme.contains(&format!("`{}`", f.key)),
+            "README does not document {}",
+            f.key
+        );
+    }
+}

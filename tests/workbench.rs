@@ -1,0 +1,304 @@
+//! The workbench driven by real key events: `App::update` sequences without drawing, and
+//! insta snapshots of the Setup screen at 80x24 and 120x40 (ratatui TestBackend).
+
+mod common;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use trackside::setup;
+use trackside::tui::app::{App, Mode};
+use trackside::tui::keys;
+use trackside::tui::theme::Theme;
+use trackside::tui::ui;
+
+fn press(app: &mut App, code: KeyCode, modifiers: KeyModifiers) {
+    if let Some(action) = keys::action_for(&app.mode, KeyEvent::new(code, modifiers)) {
+        app.update(action);
+    }
+}
+
+fn key(app: &mut App, code: KeyCode) {
+    press(app, code, KeyModifiers::NONE);
+}
+
+fn typed(app: &mut App, text: &str) {
+    text.chars().for_each(|c| key(app, KeyCode::Char(c)));
+}
+
+fn builtin_app() -> App {
+    App::new(setup::builtin(&[]).unwrap())
+}
+
+/// Moves the cursor to a field by pressing ↓ from the top.
+fn go_to(app: &mut App, key_name: &str) {
+    key(app, KeyCode::Home);
+    while app.field().key != key_name {
+        let before = app.selected;
+        key(app, KeyCode::Down);
+        assert_ne!(before, app.selected, "{key_name} not reached");
+    }
+}
+
+fn screen(app: &App, width: u16, height: u16) -> String {
+    let theme = Theme {
+        color: false,
+        ascii: false,
+    };
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| ui::render(app, &theme, f)).unwrap();
+    let buffer = terminal.backend().buffer();
+    (0..height)
+        .map(|y| {
+            (0..width)
+                .map(|x| buffer[(x, y)].symbol())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn snapshot(name: &str, app: &App) {
+    for (w, h) in [(80, 24), (120, 40)] {
+        let text = screen(app, w, h);
+        insta::with_settings!({filters => vec![(r"solved in \d+\.\d\d ms", "solved in [t] ms")]}, {
+            insta::assert_snapshot!(format!("{name}_{w}x{h}"), text);
+        });
+    }
+}
+
+#[test]
+fn nudges_use_the_field_steps_and_undo_redo_walk_back_and_forth() {
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.mass_kg");
+    key(&mut app, KeyCode::Right);
+    assert_eq!(app.setup.vehicle.mass_kg, 286.0);
+    press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
+    assert_eq!(app.setup.vehicle.mass_kg, 296.0);
+    key(&mut app, KeyCode::Char('h'));
+    assert_eq!(app.setup.vehicle.mass_kg, 295.0);
+    assert!(app.is_dirty());
+    key(&mut app, KeyCode::Char('u'));
+    key(&mut app, KeyCode::Char('u'));
+    assert_eq!(app.setup.vehicle.mass_kg, 286.0);
+    press(&mut app, KeyCode::Char('r'), KeyModifiers::CONTROL);
+    assert_eq!(app.setup.vehicle.mass_kg, 296.0);
+    press(&mut app, KeyCode::Char('z'), KeyModifiers::CONTROL);
+    key(&mut app, KeyCode::Char('u'));
+    assert_eq!(app.setup.vehicle.mass_kg, 285.0);
+    assert!(!app.is_dirty());
+}
+
+#[test]
+fn nudging_stops_at_the_range_and_does_not_drift() {
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.cg_height_m");
+    for _ in 0..7 {
+        key(&mut app, KeyCode::Right);
+    }
+    // 0.27 + 7 × 0.005, with no binary noise.
+    assert_eq!(app.setup.vehicle.cg_height_m, 0.305);
+    go_to(&mut app, "vehicle.front_weight_fraction");
+    for _ in 0..100 {
+        press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
+    }
+    assert_eq!(app.setup.vehicle.front_weight_fraction, 0.95);
+}
+
+#[test]
+fn choices_cycle_with_the_arrows() {
+    let mut app = builtin_app();
+    go_to(&mut app, "powertrain.layout");
+    key(&mut app, KeyCode::Right);
+    assert_eq!(app.setup.powertrain.layout, setup::choice::Layout::Fwd);
+    key(&mut app, KeyCode::Right);
+    assert_eq!(app.setup.powertrain.layout, setup::choice::Layout::Rwd);
+}
+
+#[test]
+fn a_typed_value_is_checked_and_a_bad_one_changes_nothing() {
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.wheelbase_m");
+    key(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    typed(&mut app, "9");
+    key(&mut app, KeyCode::Enter);
+    match &app.mode {
+        Mode::Editing { error: Some(e), .. } => {
+            assert!(e.contains("9 is out of range; allowed 0.5..=5 m"), "{e}")
+        }
+        other => panic!("expected an inline error, got {other:?}"),
+    }
+    assert_eq!(app.setup.vehicle.wheelbase_m, 1.53);
+    key(&mut app, KeyCode::Backspace);
+    typed(&mut app, "1.6");
+    key(&mut app, KeyCode::Enter);
+    assert_eq!(app.mode, Mode::Browse);
+    assert_eq!(app.setup.vehicle.wheelbase_m, 1.6);
+    // Esc leaves a value alone.
+    key(&mut app, KeyCode::Enter);
+    typed(&mut app, "77");
+    key(&mut app, KeyCode::Esc);
+    assert_eq!(app.setup.vehicle.wheelbase_m, 1.6);
+}
+
+#[test]
+fn a_rule_broken_by_an_edit_is_shown_and_blocks_saving_not_editing() {
+    let (_dir, path) = common::copy_to_temp(&common::setup_path("fs-ev.toml"));
+    let mut app = App::new(setup::load(&path, &[]).unwrap());
+    go_to(&mut app, "ride.weight_heave");
+    key(&mut app, KeyCode::Right);
+    assert!(app.results.is_none());
+    assert!(
+        app.problem_for("ride.weight_rear_patch")
+            .unwrap()
+            .contains("sum to 101.0 %")
+    );
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    assert!(app.status.as_ref().unwrap().text.starts_with("not saved"));
+    key(&mut app, KeyCode::Left);
+    assert!(app.results.is_some());
+}
+
+#[test]
+fn quit_asks_only_when_there_are_unsaved_changes() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('q'));
+    assert!(app.quit);
+
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.mass_kg");
+    key(&mut app, KeyCode::Right);
+    key(&mut app, KeyCode::Char('q'));
+    assert_eq!(app.mode, Mode::ConfirmQuit);
+    key(&mut app, KeyCode::Char('n'));
+    assert!(!app.quit);
+    key(&mut app, KeyCode::Char('q'));
+    key(&mut app, KeyCode::Char('y'));
+    assert!(app.quit);
+}
+
+#[test]
+fn ctrl_s_saves_and_asks_before_overwriting_a_file_changed_on_disk() {
+    let (_dir, path) = common::copy_to_temp(&common::setup_path("fs-ev.toml"));
+    let mut app = App::new(setup::load(&path, &[]).unwrap());
+    go_to(&mut app, "vehicle.mass_kg");
+    key(&mut app, KeyCode::Right);
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    assert!(!app.is_dirty());
+    assert_eq!(
+        setup::load(&path, &[]).unwrap().setup.vehicle.mass_kg,
+        286.0
+    );
+
+    let theirs = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("notes =", "notes = \"theirs\" #");
+    std::fs::write(&path, &theirs).unwrap();
+    key(&mut app, KeyCode::Right);
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    assert!(matches!(app.mode, Mode::ConfirmOverwrite { .. }));
+    key(&mut app, KeyCode::Char('n'));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), theirs);
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    key(&mut app, KeyCode::Char('y'));
+    assert_eq!(
+        setup::load(&path, &[]).unwrap().setup.vehicle.mass_kg,
+        287.0
+    );
+}
+
+#[test]
+fn the_built_in_setup_saves_under_a_typed_name_and_exports_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = builtin_app();
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    assert!(matches!(app.mode, Mode::Prompt { .. }));
+    press(&mut app, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    let target = dir.path().join("mine.toml");
+    typed(&mut app, target.to_str().unwrap());
+    key(&mut app, KeyCode::Enter);
+    assert_eq!(app.file.path.as_deref(), Some(target.as_path()));
+    assert!(
+        std::fs::read_to_string(&target)
+            .unwrap()
+            .contains("# trackside setup")
+    );
+
+    key(&mut app, KeyCode::Char('e'));
+    press(&mut app, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    let out = dir.path().join("csv");
+    typed(&mut app, out.to_str().unwrap());
+    key(&mut app, KeyCode::Enter);
+    assert!(out.join("setup_derived.csv").is_file(), "{:?}", app.status);
+}
+
+#[test]
+fn help_lists_every_binding_of_the_key_table() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('?'));
+    let text = screen(&app, 120, 40);
+    for b in keys::BINDINGS {
+        assert!(text.contains(b.help), "help misses {:?}", b.help);
+    }
+    key(&mut app, KeyCode::Esc);
+    assert_eq!(app.mode, Mode::Browse);
+}
+
+#[test]
+fn a_small_terminal_is_told_so() {
+    let app = builtin_app();
+    assert!(screen(&app, 79, 24).contains("terminal too small: 79x24"));
+    assert!(screen(&app, 80, 23).contains("needs at least 80x24"));
+}
+
+#[test]
+fn snapshot_start() {
+    snapshot("setup_start", &builtin_app());
+}
+
+#[test]
+fn snapshot_after_move_and_nudge() {
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.cg_height_m");
+    key(&mut app, KeyCode::Right);
+    key(&mut app, KeyCode::Right);
+    snapshot("setup_nudged", &app);
+}
+
+#[test]
+fn snapshot_bad_value_typed() {
+    let mut app = builtin_app();
+    go_to(&mut app, "vehicle.mass_kg");
+    key(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    typed(&mut app, "-5");
+    key(&mut app, KeyCode::Enter);
+    snapshot("setup_bad_value", &app);
+}
+
+#[test]
+fn snapshot_after_undo() {
+    let mut app = builtin_app();
+    go_to(&mut app, "suspension.front.damper_ns_per_m");
+    press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
+    key(&mut app, KeyCode::Char('u'));
+    snapshot("setup_undone", &app);
+}
+
+#[test]
+fn snapshot_help() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('?'));
+    snapshot("setup_help", &app);
+}
+
+#[test]
+fn snapshot_broken_rule() {
+    let mut app = builtin_app();
+    go_to(&mut app, "ride.weight_pitch");
+    press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
+    snapshot("setup_broken_rule", &app);
+}
