@@ -1,1 +1,42 @@
-fn main() {}
+//! `cargo bench`: solving the default setup, and drawing each screen into a TestBackend.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use std::hint::black_box;
+use trackside::setup;
+use trackside::solve::{Solver, solve};
+use trackside::tui::app::App;
+use trackside::tui::theme::Theme;
+use trackside::tui::ui;
+
+fn bench_solve(c: &mut Criterion) {
+    let file = setup::builtin(&[]).unwrap();
+    c.bench_function("solve default setup (cold)", |b| {
+        b.iter(|| solve(black_box(&file.setup)))
+    });
+    let mut solver = Solver::default();
+    c.bench_function("solve default setup (cached, unchanged)", |b| {
+        b.iter(|| solver.solve(black_box(&file.setup)))
+    });
+    c.bench_function("load and check the default setup", |b| {
+        b.iter(|| setup::builtin(&[]).unwrap())
+    });
+}
+
+fn bench_render(c: &mut Criterion) {
+    let app = App::new(setup::builtin(&[]).unwrap());
+    let theme = Theme {
+        color: true,
+        ascii: false,
+    };
+    for (w, h) in [(80, 24), (120, 40)] {
+        let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
+        c.bench_function(&format!("render Setup screen {w}x{h}"), |b| {
+            b.iter(|| terminal.draw(|f| ui::render(&app, &theme, f)).unwrap().area)
+        });
+    }
+}
+
+criterion_group!(benches, bench_solve, bench_render);
+criterion_main!(benches);

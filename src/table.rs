@@ -90,7 +90,7 @@ mod tests {
         assert_eq!(format_significant(64487.93, 5), "64488");
         assert_eq!(format_significant(0.095400, 4), "0.09540");
         assert_eq!(format_significant(1.2250, 4), "1.225");
-        assert_eq!(format_significant(-3.14159, 3), "-3.14");
+        assert_eq!(format_significant(-1.23456, 3), "-1.23");
         assert_eq!(format_significant(0.0, 4), "0");
     }
 

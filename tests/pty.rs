@@ -15,7 +15,8 @@ fn session(args: &[&str]) -> rexpect::session::PtySession {
         .args(args)
         .env("TERM", "xterm-256color")
         .env("NO_COLOR", "1");
-    spawn_command(command, Some(Duration::from_secs(20).as_millis() as u64)).expect("spawn trackside")
+    spawn_command(command, Some(Duration::from_secs(20).as_millis() as u64))
+        .expect("spawn trackside")
 }
 
 #[test]
@@ -27,25 +28,37 @@ fn starts_takes_keys_and_restores_the_terminal_on_quit() {
     // Down to the mass, nudge it, then quit: the workbench must ask, since there is a change.
     p.send("jjjl").unwrap();
     p.flush().unwrap();
-    p.exp_string("[modified]").expect("the edit marks the setup modified");
+    p.exp_string("[modified]")
+        .expect("the edit marks the setup modified");
     p.send("q").unwrap();
     p.flush().unwrap();
     p.exp_string("discard").expect("asks before losing changes");
     p.send("y").unwrap();
     p.flush().unwrap();
     // Leaving the alternate screen and showing the cursor is the terminal handed back.
-    p.exp_string("\u{1b}[?1049l").expect("alternate screen left");
+    p.exp_string("\u{1b}[?1049l")
+        .expect("alternate screen left");
     p.exp_eof().expect("the program ends");
     let status = p.process.wait().expect("exit status");
-    assert!(matches!(status, rexpect::process::wait::WaitStatus::Exited(_, 0)), "{status:?}");
+    assert!(
+        matches!(status, rexpect::process::wait::WaitStatus::Exited(_, 0)),
+        "{status:?}"
+    );
 }
 
 #[test]
 fn an_invalid_setup_is_refused_before_the_terminal_is_touched() {
-    let fixture = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/bad/negative-mass.toml");
+    let fixture = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/bad/negative-mass.toml"
+    );
     let mut p = session(&[fixture]);
-    p.exp_string("vehicle.mass_kg: -285 is out of range").expect("the problem is printed");
+    p.exp_string("vehicle.mass_kg: -285 is out of range")
+        .expect("the problem is printed");
     p.exp_eof().expect("the program ends");
     let status = p.process.wait().expect("exit status");
-    assert!(matches!(status, rexpect::process::wait::WaitStatus::Exited(_, 1)), "{status:?}");
+    assert!(
+        matches!(status, rexpect::process::wait::WaitStatus::Exited(_, 1)),
+        "{status:?}"
+    );
 }

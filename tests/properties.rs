@@ -1,0 +1,84 @@
+//! Random setups: valid ones never panic and never give a non-finite derived quantity;
+//! invalid ones are refused with a message naming the key.
+
+use proptest::prelude::*;
+use trackside::setup::{self, Kind, Override, SetupError, fields};
+use trackside::solve::solve;
+use trackside::table::Cell;
+
+/// Indices of the numeric fields and their ranges.
+fn numeric_fields() -> Vec<(usize, f64, f64)> {
+    fields()
+        .iter()
+        .enumerate()
+        .filter_map(|(i, f)| match f.kind {
+            Kind::Real { min, max, .. } => Some((i, min, max)),
+            _ => None,
+        })
+        .collect()
+}
+
+fn overrides(picks: &[(usize, f64)]) -> Vec<Override> {
+    let numeric = numeric_fields();
+    picks
+        .iter()
+        .map(|(pick, t)| {
+            let (i, min, max) = numeric[pick % numeric.len()];
+            Override {
+                key: fields()[i].key.to_string(),
+                value: format!("{}", min + t * (max - min)),
+            }
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn in_range_values_solve_to_finite_numbers_or_name_the_rule(
+        picks in prop::collection::vec((0usize..1000, 0.0f64..=1.0), 1..12)
+    ) {
+        match setup::builtin(&overrides(&picks)) {
+            Ok(file) => {
+                let results = solve(&file.setup);
+                for table in results.tables() {
+                    for row in &table.rows {
+                        for cell in row {
+                            if let Cell::Number(v) = cell {
+                                prop_assert!(v.is_finite(), "{row:?}");
+                            }
+                        }
+                    }
+                }
+            }
+            Err(SetupError::Invalid(p)) => {
+                prop_assert!(!p.problems.is_empty());
+                for problem in &p.problems {
+                    prop_assert!(trackside::setup::field(&problem.key).is_some(), "{problem:?}");
+                }
+            }
+            Err(e) => prop_assert!(false, "unexpected {e}"),
+        }
+    }
+
+    #[test]
+    fn out_of_range_values_are_refused_with_the_key_and_range(
+        pick in 0usize..1000, below in any::<bool>(), by in 1e-6f64..1e6
+    ) {
+        let numeric = numeric_fields();
+        let (i, min, max) = numeric[pick % numeric.len()];
+        let value = if below { min - by * (1.0 + min.abs()) } else { max + by * (1.0 + max.abs()) };
+        let key = fields()[i].key;
+        let err = setup::builtin(&[Override { key: key.into(), value: format!("{value}") }]).err();
+        let text = err.map(|e| e.to_string()).unwrap_or_default();
+        prop_assert!(text.contains(&format!("--set {key}: ")) && text.contains("out of range; allowed"), "{text}");
+    }
+
+    #[test]
+    fn any_text_for_any_key_is_an_answer_not_a_panic(pick in 0usize..1000, text in ".{0,12}") {
+        let f = &fields()[pick % fields().len()];
+        let _ = f.parse(&text);
+        let _ = setup::builtin(&[Override { key: f.key.into(), value: text }]);
+    }
+}
