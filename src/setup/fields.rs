@@ -430,222 +430,51 @@ macro_rules! list {
     };
 }
 
+#[rustfmt::skip]
 macro_rules! tyre_fields {
     ($axle:ident) => {
         [
-            path!(
-                concat!("tyres.", stringify!($axle), ".tir"),
-                "property file (.tir)",
-                tyres.$axle.tir
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_b"),
-                "simple MF B",
-                "-",
-                0.1,
-                50.0,
-                0.1,
-                1.0,
-                tyres.$axle.simple_b
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_c"),
-                "simple MF C",
-                "-",
-                0.5,
-                3.0,
-                0.01,
-                0.1,
-                tyres.$axle.simple_c
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_mu_peak"),
-                "simple MF peak mu",
-                "-",
-                0.1,
-                4.0,
-                0.01,
-                0.1,
-                tyres.$axle.simple_mu_peak
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_mu_load_sensitivity"),
-                "simple MF mu load sens.",
-                "-",
-                -1.0,
-                0.5,
-                0.01,
-                0.05,
-                tyres.$axle.simple_mu_load_sensitivity
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_fz_nominal_n"),
-                "simple MF Fz0",
-                "N",
-                50.0,
-                20000.0,
-                10.0,
-                100.0,
-                tyres.$axle.simple_fz_nominal_n
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_e"),
-                "simple MF E",
-                "-",
-                -10.0,
-                1.0,
-                0.01,
-                0.1,
-                tyres.$axle.simple_e
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_sh"),
-                "simple MF SH",
-                "-",
-                -0.1,
-                0.1,
-                0.001,
-                0.01,
-                tyres.$axle.simple_sh
-            ),
-            real!(
-                concat!("tyres.", stringify!($axle), ".simple_sv_n"),
-                "simple MF SV",
-                "N",
-                -2000.0,
-                2000.0,
-                1.0,
-                10.0,
-                tyres.$axle.simple_sv_n
-            ),
+            path!(concat!("tyres.", stringify!($axle), ".tir"), "property file (.tir)", tyres.$axle.tir),
+            real!(concat!("tyres.", stringify!($axle), ".simple_b"), "simple MF B", "-", 0.1, 50.0, 0.1, 1.0, tyres.$axle.simple_b),
+            real!(concat!("tyres.", stringify!($axle), ".simple_c"), "simple MF C", "-", 0.5, 3.0, 0.01, 0.1, tyres.$axle.simple_c),
+            real!(concat!("tyres.", stringify!($axle), ".simple_mu_peak"), "simple MF peak mu", "-", 0.1, 4.0, 0.01, 0.1, tyres.$axle.simple_mu_peak),
+            real!(concat!("tyres.", stringify!($axle), ".simple_mu_load_sensitivity"), "simple MF mu load sens.", "-", -1.0, 0.5, 0.01, 0.05, tyres.$axle.simple_mu_load_sensitivity),
+            real!(concat!("tyres.", stringify!($axle), ".simple_fz_nominal_n"), "simple MF Fz0", "N", 50.0, 20000.0, 10.0, 100.0, tyres.$axle.simple_fz_nominal_n),
+            real!(concat!("tyres.", stringify!($axle), ".simple_e"), "simple MF E", "-", -10.0, 1.0, 0.01, 0.1, tyres.$axle.simple_e),
+            real!(concat!("tyres.", stringify!($axle), ".simple_sh"), "simple MF SH", "-", -0.1, 0.1, 0.001, 0.01, tyres.$axle.simple_sh),
+            real!(concat!("tyres.", stringify!($axle), ".simple_sv_n"), "simple MF SV", "N", -2000.0, 2000.0, 1.0, 10.0, tyres.$axle.simple_sv_n),
         ]
     };
 }
 
+#[rustfmt::skip]
 macro_rules! wheel_fields {
     ($axle:ident) => {
         [
-            real!(
-                concat!("wheels.", stringify!($axle), ".rim_mass_kg"),
-                "rim mass, one wheel",
-                "kg",
-                0.0,
-                50.0,
-                0.1,
-                1.0,
-                wheels.$axle.rim_mass_kg
-            ),
-            real!(
-                concat!("wheels.", stringify!($axle), ".tyre_mass_kg"),
-                "tyre mass, one wheel",
-                "kg",
-                0.1,
-                50.0,
-                0.1,
-                1.0,
-                wheels.$axle.tyre_mass_kg
-            ),
-            real!(
-                concat!("wheels.", stringify!($axle), ".rim_radius_m"),
-                "rim radius",
-                "m",
-                0.05,
-                0.6,
-                0.001,
-                0.01,
-                wheels.$axle.rim_radius_m
-            ),
-            real!(
-                concat!("wheels.", stringify!($axle), ".tyre_radius_m"),
-                "tyre unloaded radius",
-                "m",
-                0.1,
-                0.6,
-                0.001,
-                0.01,
-                wheels.$axle.tyre_radius_m
-            ),
-            real!(
-                concat!("wheels.", stringify!($axle), ".loaded_radius_m"),
-                "tyre loaded radius",
-                "m",
-                0.1,
-                0.6,
-                0.001,
-                0.01,
-                wheels.$axle.loaded_radius_m
-            ),
+            real!(concat!("wheels.", stringify!($axle), ".rim_mass_kg"), "rim mass, one wheel", "kg", 0.0, 50.0, 0.1, 1.0, wheels.$axle.rim_mass_kg),
+            real!(concat!("wheels.", stringify!($axle), ".tyre_mass_kg"), "tyre mass, one wheel", "kg", 0.1, 50.0, 0.1, 1.0, wheels.$axle.tyre_mass_kg),
+            real!(concat!("wheels.", stringify!($axle), ".rim_radius_m"), "rim radius", "m", 0.05, 0.6, 0.001, 0.01, wheels.$axle.rim_radius_m),
+            real!(concat!("wheels.", stringify!($axle), ".tyre_radius_m"), "tyre unloaded radius", "m", 0.1, 0.6, 0.001, 0.01, wheels.$axle.tyre_radius_m),
+            real!(concat!("wheels.", stringify!($axle), ".loaded_radius_m"), "tyre loaded radius", "m", 0.1, 0.6, 0.001, 0.01, wheels.$axle.loaded_radius_m),
         ]
     };
 }
 
+#[rustfmt::skip]
 macro_rules! suspension_fields {
     ($axle:ident) => {
         [
-            optional_real!(
-                concat!("suspension.", stringify!($axle), ".ride_frequency_hz"),
-                "ride frequency",
-                "Hz",
-                0.3,
-                10.0,
-                0.05,
-                0.25,
-                suspension.$axle.ride_frequency_hz
-            ),
-            optional_real!(
-                concat!("suspension.", stringify!($axle), ".wheel_rate_n_per_m"),
-                "wheel rate, axle",
-                "N/m",
-                100.0,
-                2.0e6,
-                500.0,
-                5000.0,
-                suspension.$axle.wheel_rate_n_per_m
-            ),
-            real!(
-                concat!("suspension.", stringify!($axle), ".damper_ns_per_m"),
-                "damper at wheel, axle",
-                "N·s/m",
-                0.0,
-                1.0e5,
-                50.0,
-                500.0,
-                suspension.$axle.damper_ns_per_m
-            ),
-            real!(
-                concat!("suspension.", stringify!($axle), ".unsprung_mass_kg"),
-                "unsprung mass, axle",
-                "kg",
-                1.0,
-                500.0,
-                0.5,
-                5.0,
-                suspension.$axle.unsprung_mass_kg
-            ),
-            real!(
-                concat!("suspension.", stringify!($axle), ".tyre_stiffness_n_per_m"),
-                "tyre stiffness, axle",
-                "N/m",
-                1.0e4,
-                1.0e7,
-                1000.0,
-                10000.0,
-                suspension.$axle.tyre_stiffness_n_per_m
-            ),
-            real!(
-                concat!("suspension.", stringify!($axle), ".clearance_m"),
-                "travel clearance",
-                "m",
-                0.001,
-                0.5,
-                0.001,
-                0.005,
-                suspension.$axle.clearance_m
-            ),
+            optional_real!(concat!("suspension.", stringify!($axle), ".ride_frequency_hz"), "ride frequency", "Hz", 0.3, 10.0, 0.05, 0.25, suspension.$axle.ride_frequency_hz),
+            optional_real!(concat!("suspension.", stringify!($axle), ".wheel_rate_n_per_m"), "wheel rate, axle", "N/m", 100.0, 2.0e6, 500.0, 5000.0, suspension.$axle.wheel_rate_n_per_m),
+            real!(concat!("suspension.", stringify!($axle), ".damper_ns_per_m"), "damper at wheel, axle", "N·s/m", 0.0, 1.0e5, 50.0, 500.0, suspension.$axle.damper_ns_per_m),
+            real!(concat!("suspension.", stringify!($axle), ".unsprung_mass_kg"), "unsprung mass, axle", "kg", 1.0, 500.0, 0.5, 5.0, suspension.$axle.unsprung_mass_kg),
+            real!(concat!("suspension.", stringify!($axle), ".tyre_stiffness_n_per_m"), "tyre stiffness, axle", "N/m", 1.0e4, 1.0e7, 1000.0, 10000.0, suspension.$axle.tyre_stiffness_n_per_m),
+            real!(concat!("suspension.", stringify!($axle), ".clearance_m"), "travel clearance", "m", 0.001, 0.5, 0.001, 0.005, suspension.$axle.clearance_m),
         ]
     };
 }
 
+#[rustfmt::skip]
 static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
     let mut fields = vec![
         Field {
@@ -668,507 +497,69 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
                 set: |s, v| s.meta.notes = v,
             },
         },
-        real!(
-            "vehicle.mass_kg",
-            "mass with driver",
-            "kg",
-            50.0,
-            5000.0,
-            1.0,
-            10.0,
-            vehicle.mass_kg
-        ),
-        real!(
-            "vehicle.cg_height_m",
-            "CG height",
-            "m",
-            0.05,
-            1.5,
-            0.005,
-            0.02,
-            vehicle.cg_height_m
-        ),
-        real!(
-            "vehicle.wheelbase_m",
-            "wheelbase",
-            "m",
-            0.5,
-            5.0,
-            0.005,
-            0.05,
-            vehicle.wheelbase_m
-        ),
-        real!(
-            "vehicle.front_weight_fraction",
-            "front weight share",
-            "-",
-            0.05,
-            0.95,
-            0.005,
-            0.02,
-            vehicle.front_weight_fraction
-        ),
-        real!(
-            "vehicle.track_front_m",
-            "front track",
-            "m",
-            0.5,
-            2.5,
-            0.005,
-            0.05,
-            vehicle.track_front_m
-        ),
-        real!(
-            "vehicle.track_rear_m",
-            "rear track",
-            "m",
-            0.5,
-            2.5,
-            0.005,
-            0.05,
-            vehicle.track_rear_m
-        ),
-        real!(
-            "vehicle.yaw_inertia_kgm2",
-            "yaw inertia",
-            "kg·m²",
-            1.0,
-            20000.0,
-            1.0,
-            10.0,
-            vehicle.yaw_inertia_kgm2
-        ),
-        real!(
-            "vehicle.pitch_inertia_kgm2",
-            "sprung pitch inertia",
-            "kg·m²",
-            1.0,
-            20000.0,
-            1.0,
-            10.0,
-            vehicle.pitch_inertia_kgm2
-        ),
-        real!(
-            "aero.downforce_coefficient",
-            "downforce coeff. -CL",
-            "-",
-            -2.0,
-            10.0,
-            0.05,
-            0.25,
-            aero.downforce_coefficient
-        ),
-        real!(
-            "aero.drag_coefficient",
-            "drag coefficient CD",
-            "-",
-            0.0,
-            5.0,
-            0.01,
-            0.1,
-            aero.drag_coefficient
-        ),
-        real!(
-            "aero.reference_area_m2",
-            "aero reference area",
-            "m²",
-            0.1,
-            10.0,
-            0.01,
-            0.1,
-            aero.reference_area_m2
-        ),
-        real!(
-            "aero.front_balance_fraction",
-            "aero balance, front",
-            "-",
-            0.0,
-            1.0,
-            0.005,
-            0.05,
-            aero.front_balance_fraction
-        ),
-        real!(
-            "environment.altitude_m",
-            "altitude",
-            "m",
-            -500.0,
-            5000.0,
-            10.0,
-            100.0,
-            environment.altitude_m
-        ),
-        real!(
-            "environment.air_temperature_c",
-            "air temperature",
-            "°C",
-            -40.0,
-            60.0,
-            0.5,
-            5.0,
-            environment.air_temperature_c
-        ),
-        real!(
-            "environment.slope_deg",
-            "road slope, + uphill",
-            "deg",
-            -20.0,
-            20.0,
-            0.1,
-            1.0,
-            environment.slope_deg
-        ),
-        real!(
-            "environment.grip_scale",
-            "surface grip scale",
-            "-",
-            0.1,
-            1.5,
-            0.01,
-            0.1,
-            environment.grip_scale
-        ),
+        real!("vehicle.mass_kg", "mass with driver", "kg", 50.0, 5000.0, 1.0, 10.0, vehicle.mass_kg),
+        real!("vehicle.cg_height_m", "CG height", "m", 0.05, 1.5, 0.005, 0.02, vehicle.cg_height_m),
+        real!("vehicle.wheelbase_m", "wheelbase", "m", 0.5, 5.0, 0.005, 0.05, vehicle.wheelbase_m),
+        real!("vehicle.front_weight_fraction", "front weight share", "-", 0.05, 0.95, 0.005, 0.02, vehicle.front_weight_fraction),
+        real!("vehicle.track_front_m", "front track", "m", 0.5, 2.5, 0.005, 0.05, vehicle.track_front_m),
+        real!("vehicle.track_rear_m", "rear track", "m", 0.5, 2.5, 0.005, 0.05, vehicle.track_rear_m),
+        real!("vehicle.yaw_inertia_kgm2", "yaw inertia", "kg·m²", 1.0, 20000.0, 1.0, 10.0, vehicle.yaw_inertia_kgm2),
+        real!("vehicle.pitch_inertia_kgm2", "sprung pitch inertia", "kg·m²", 1.0, 20000.0, 1.0, 10.0, vehicle.pitch_inertia_kgm2),
+        real!("aero.downforce_coefficient", "downforce coeff. -CL", "-", -2.0, 10.0, 0.05, 0.25, aero.downforce_coefficient),
+        real!("aero.drag_coefficient", "drag coefficient CD", "-", 0.0, 5.0, 0.01, 0.1, aero.drag_coefficient),
+        real!("aero.reference_area_m2", "aero reference area", "m²", 0.1, 10.0, 0.01, 0.1, aero.reference_area_m2),
+        real!("aero.front_balance_fraction", "aero balance, front", "-", 0.0, 1.0, 0.005, 0.05, aero.front_balance_fraction),
+        real!("environment.altitude_m", "altitude", "m", -500.0, 5000.0, 10.0, 100.0, environment.altitude_m),
+        real!("environment.air_temperature_c", "air temperature", "°C", -40.0, 60.0, 0.5, 5.0, environment.air_temperature_c),
+        real!("environment.slope_deg", "road slope, + uphill", "deg", -20.0, 20.0, 0.1, 1.0, environment.slope_deg),
+        real!("environment.grip_scale", "surface grip scale", "-", 0.1, 1.5, 0.01, 0.1, environment.grip_scale),
         choice!("tyres.model", "tyre model", TyreModel, tyres.model),
-        real!(
-            "tyres.pressure_bar",
-            "inflation pressure",
-            "bar",
-            0.3,
-            5.0,
-            0.01,
-            0.1,
-            tyres.pressure_bar
-        ),
-        real!(
-            "tyres.rolling_resistance_base",
-            "rolling resist. base",
-            "-",
-            0.0,
-            0.05,
-            0.0005,
-            0.005,
-            tyres.rolling_resistance_base
-        ),
+        real!("tyres.pressure_bar", "inflation pressure", "bar", 0.3, 5.0, 0.01, 0.1, tyres.pressure_bar),
+        real!("tyres.rolling_resistance_base", "rolling resist. base", "-", 0.0, 0.05, 0.0005, 0.005, tyres.rolling_resistance_base),
     ];
     fields.extend(tyre_fields!(front));
     fields.extend(tyre_fields!(rear));
     fields.extend(wheel_fields!(front));
     fields.extend(wheel_fields!(rear));
     fields.extend([
-        choice!(
-            "powertrain.layout",
-            "driven axles",
-            Layout,
-            powertrain.layout
-        ),
-        real!(
-            "powertrain.front_torque_fraction",
-            "AWD front torque share",
-            "-",
-            0.0,
-            1.0,
-            0.01,
-            0.05,
-            powertrain.front_torque_fraction
-        ),
-        list!(
-            "powertrain.torque_rpm",
-            "torque curve speeds",
-            "rpm",
-            0.0,
-            30000.0,
-            2,
-            64,
-            powertrain.torque_rpm
-        ),
-        list!(
-            "powertrain.torque_nm",
-            "torque curve torques",
-            "N·m",
-            0.0,
-            5000.0,
-            2,
-            64,
-            powertrain.torque_nm
-        ),
-        list!(
-            "powertrain.gear_ratios",
-            "gear ratios",
-            "-",
-            0.1,
-            10.0,
-            1,
-            10,
-            powertrain.gear_ratios
-        ),
-        real!(
-            "powertrain.primary_ratio",
-            "primary ratio",
-            "-",
-            0.1,
-            10.0,
-            0.01,
-            0.1,
-            powertrain.primary_ratio
-        ),
-        real!(
-            "powertrain.final_drive_ratio",
-            "final drive ratio",
-            "-",
-            0.5,
-            30.0,
-            0.01,
-            0.1,
-            powertrain.final_drive_ratio
-        ),
-        real!(
-            "powertrain.efficiency",
-            "drivetrain efficiency",
-            "-",
-            0.3,
-            1.0,
-            0.005,
-            0.05,
-            powertrain.efficiency
-        ),
-        real!(
-            "powertrain.shift_time_s",
-            "shift time",
-            "s",
-            0.0,
-            2.0,
-            0.005,
-            0.05,
-            powertrain.shift_time_s
-        ),
-        real!(
-            "powertrain.rev_limit_rpm",
-            "rev limit",
-            "rpm",
-            500.0,
-            30000.0,
-            50.0,
-            500.0,
-            powertrain.rev_limit_rpm
-        ),
-        optional_real!(
-            "powertrain.power_cap_kw",
-            "power cap",
-            "kW",
-            1.0,
-            2000.0,
-            1.0,
-            10.0,
-            powertrain.power_cap_kw
-        ),
-        real!(
-            "powertrain.launch_rpm",
-            "launch speed",
-            "rpm",
-            0.0,
-            30000.0,
-            50.0,
-            500.0,
-            powertrain.launch_rpm
-        ),
-        real!(
-            "powertrain.driveline_inertia_kgm2",
-            "engine-side inertia",
-            "kg·m²",
-            0.0,
-            10.0,
-            0.001,
-            0.01,
-            powertrain.driveline_inertia_kgm2
-        ),
-        real!(
-            "driver.target_slip_ratio",
-            "target slip ratio",
-            "-",
-            0.0,
-            0.5,
-            0.005,
-            0.02,
-            driver.target_slip_ratio
-        ),
-        choice!(
-            "suspension.frequency_mass_basis",
-            "mass for k = (2πf)²m",
-            FrequencyMassBasis,
-            suspension.frequency_mass_basis
-        ),
+        choice!("powertrain.layout", "driven axles", Layout, powertrain.layout),
+        real!("powertrain.front_torque_fraction", "AWD front torque share", "-", 0.0, 1.0, 0.01, 0.05, powertrain.front_torque_fraction),
+        list!("powertrain.torque_rpm", "torque curve speeds", "rpm", 0.0, 30000.0, 2, 64, powertrain.torque_rpm),
+        list!("powertrain.torque_nm", "torque curve torques", "N·m", 0.0, 5000.0, 2, 64, powertrain.torque_nm),
+        list!("powertrain.gear_ratios", "gear ratios", "-", 0.1, 10.0, 1, 10, powertrain.gear_ratios),
+        real!("powertrain.primary_ratio", "primary ratio", "-", 0.1, 10.0, 0.01, 0.1, powertrain.primary_ratio),
+        real!("powertrain.final_drive_ratio", "final drive ratio", "-", 0.5, 30.0, 0.01, 0.1, powertrain.final_drive_ratio),
+        real!("powertrain.efficiency", "drivetrain efficiency", "-", 0.3, 1.0, 0.005, 0.05, powertrain.efficiency),
+        real!("powertrain.shift_time_s", "shift time", "s", 0.0, 2.0, 0.005, 0.05, powertrain.shift_time_s),
+        real!("powertrain.rev_limit_rpm", "rev limit", "rpm", 500.0, 30000.0, 50.0, 500.0, powertrain.rev_limit_rpm),
+        optional_real!("powertrain.power_cap_kw", "power cap", "kW", 1.0, 2000.0, 1.0, 10.0, powertrain.power_cap_kw),
+        real!("powertrain.launch_rpm", "launch speed", "rpm", 0.0, 30000.0, 50.0, 500.0, powertrain.launch_rpm),
+        real!("powertrain.driveline_inertia_kgm2", "engine-side inertia", "kg·m²", 0.0, 10.0, 0.001, 0.01, powertrain.driveline_inertia_kgm2),
+        real!("driver.target_slip_ratio", "target slip ratio", "-", 0.0, 0.5, 0.005, 0.02, driver.target_slip_ratio),
+        choice!("suspension.frequency_mass_basis", "mass for k = (2πf)²m", FrequencyMassBasis, suspension.frequency_mass_basis),
     ]);
     fields.extend(suspension_fields!(front));
     fields.extend(suspension_fields!(rear));
     fields.extend([
         choice!("ride.road", "road input", RoadKind, ride.road),
-        choice!(
-            "ride.road_class",
-            "ISO 8608 road class",
-            RoadClass,
-            ride.road_class
-        ),
-        path!(
-            "ride.road_profile",
-            "road profile (x_m,z_m)",
-            ride.road_profile
-        ),
-        real!(
-            "ride.bump_height_m",
-            "bump height",
-            "m",
-            0.0,
-            0.5,
-            0.001,
-            0.01,
-            ride.bump_height_m
-        ),
-        real!(
-            "ride.bump_length_m",
-            "bump length",
-            "m",
-            0.01,
-            20.0,
-            0.01,
-            0.1,
-            ride.bump_length_m
-        ),
-        real!(
-            "ride.speed_kmh",
-            "ride speed",
-            "km/h",
-            1.0,
-            400.0,
-            1.0,
-            10.0,
-            ride.speed_kmh
-        ),
-        real!(
-            "ride.band_min_cycles_per_m",
-            "road band, lowest",
-            "cycles/m",
-            0.001,
-            10.0,
-            0.001,
-            0.01,
-            ride.band_min_cycles_per_m
-        ),
-        real!(
-            "ride.band_max_cycles_per_m",
-            "road band, highest",
-            "cycles/m",
-            0.01,
-            100.0,
-            0.1,
-            1.0,
-            ride.band_max_cycles_per_m
-        ),
-        real!(
-            "ride.weight_rear_patch",
-            "weight: rear patch",
-            "-",
-            0.0,
-            1.0,
-            0.01,
-            0.05,
-            ride.weight_rear_patch
-        ),
-        real!(
-            "ride.weight_front_patch",
-            "weight: front patch",
-            "-",
-            0.0,
-            1.0,
-            0.01,
-            0.05,
-            ride.weight_front_patch
-        ),
-        real!(
-            "ride.weight_heave",
-            "weight: heave acc.",
-            "-",
-            0.0,
-            1.0,
-            0.01,
-            0.05,
-            ride.weight_heave
-        ),
-        real!(
-            "ride.weight_pitch",
-            "weight: pitch acc.",
-            "-",
-            0.0,
-            1.0,
-            0.01,
-            0.05,
-            ride.weight_pitch
-        ),
-        real!(
-            "ride.search_zeta_min",
-            "damper search, min zeta",
-            "-",
-            0.01,
-            5.0,
-            0.01,
-            0.05,
-            ride.search_zeta_min
-        ),
-        real!(
-            "ride.search_zeta_max",
-            "damper search, max zeta",
-            "-",
-            0.01,
-            5.0,
-            0.01,
-            0.05,
-            ride.search_zeta_max
-        ),
-        choice!(
-            "handling.cornering_stiffness",
-            "cornering stiffness from",
-            StiffnessSource,
-            handling.cornering_stiffness
-        ),
-        optional_real!(
-            "handling.front_cornering_stiffness_n_per_rad",
-            "front axle C_alpha",
-            "N/rad",
-            100.0,
-            1.0e6,
-            500.0,
-            5000.0,
-            handling.front_cornering_stiffness_n_per_rad
-        ),
-        optional_real!(
-            "handling.rear_cornering_stiffness_n_per_rad",
-            "rear axle C_alpha",
-            "N/rad",
-            100.0,
-            1.0e6,
-            500.0,
-            5000.0,
-            handling.rear_cornering_stiffness_n_per_rad
-        ),
-        real!(
-            "handling.step_steer_rad",
-            "step steer angle",
-            "rad",
-            0.0001,
-            0.5,
-            0.001,
-            0.01,
-            handling.step_steer_rad
-        ),
-        list!(
-            "handling.speeds_mps",
-            "analysis speeds",
-            "m/s",
-            0.5,
-            100.0,
-            1,
-            8,
-            handling.speeds_mps
-        ),
+        choice!("ride.road_class", "ISO 8608 road class", RoadClass, ride.road_class),
+        path!("ride.road_profile", "road profile (x_m,z_m)", ride.road_profile),
+        real!("ride.bump_height_m", "bump height", "m", 0.0, 0.5, 0.001, 0.01, ride.bump_height_m),
+        real!("ride.bump_length_m", "bump length", "m", 0.01, 20.0, 0.01, 0.1, ride.bump_length_m),
+        real!("ride.speed_kmh", "ride speed", "km/h", 1.0, 400.0, 1.0, 10.0, ride.speed_kmh),
+        real!("ride.band_min_cycles_per_m", "road band, lowest", "cycles/m", 0.001, 10.0, 0.001, 0.01, ride.band_min_cycles_per_m),
+        real!("ride.band_max_cycles_per_m", "road band, highest", "cycles/m", 0.01, 100.0, 0.1, 1.0, ride.band_max_cycles_per_m),
+        real!("ride.weight_rear_patch", "weight: rear patch", "-", 0.0, 1.0, 0.01, 0.05, ride.weight_rear_patch),
+        real!("ride.weight_front_patch", "weight: front patch", "-", 0.0, 1.0, 0.01, 0.05, ride.weight_front_patch),
+        real!("ride.weight_heave", "weight: heave acc.", "-", 0.0, 1.0, 0.01, 0.05, ride.weight_heave),
+        real!("ride.weight_pitch", "weight: pitch acc.", "-", 0.0, 1.0, 0.01, 0.05, ride.weight_pitch),
+        real!("ride.search_zeta_min", "damper search, min zeta", "-", 0.01, 5.0, 0.01, 0.05, ride.search_zeta_min),
+        real!("ride.search_zeta_max", "damper search, max zeta", "-", 0.01, 5.0, 0.01, 0.05, ride.search_zeta_max),
+        choice!("handling.cornering_stiffness", "cornering stiffness from", StiffnessSource, handling.cornering_stiffness),
+        optional_real!("handling.front_cornering_stiffness_n_per_rad", "front axle C_alpha", "N/rad", 100.0, 1.0e6, 500.0, 5000.0, handling.front_cornering_stiffness_n_per_rad),
+        optional_real!("handling.rear_cornering_stiffness_n_per_rad", "rear axle C_alpha", "N/rad", 100.0, 1.0e6, 500.0, 5000.0, handling.rear_cornering_stiffness_n_per_rad),
+        real!("handling.step_steer_rad", "step steer angle", "rad", 0.0001, 0.5, 0.001, 0.01, handling.step_steer_rad),
+        list!("handling.speeds_mps", "analysis speeds", "m/s", 0.5, 100.0, 1, 8, handling.speeds_mps),
     ]);
     fields
 });
