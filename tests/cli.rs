@@ -138,12 +138,19 @@ fn report_with_a_bad_set_exits_1_and_names_it() {
 fn export_writes_csv_with_units_in_the_header() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("csv");
-    let o = trackside(&[
+    let mut args = vec![
         "export",
         "setups/fs-ev.toml",
         "--out",
         out.to_str().unwrap(),
+    ];
+    args.extend([
+        "--set",
+        "environment.altitude_m=0",
+        "--set",
+        "environment.air_temperature_c=15",
     ]);
+    let o = trackside(&args);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let text = std::fs::read_to_string(out.join("setup_derived.csv")).unwrap();
     let mut reader = csv::Reader::from_reader(text.as_bytes());
@@ -157,7 +164,8 @@ fn export_writes_csv_with_units_in_the_header() {
         .find(|r| &r[0] == "air_density_kg_m3")
         .map(|r| r[2].parse::<f64>().unwrap())
         .unwrap();
-    assert!((density - trackside::derived::air_density_kg_m3(110.0, 20.0)).abs() < 1e-12);
+    // ISA sea level: 1.2250 kg/m³.
+    assert!((density - 1.2250).abs() < 1e-4, "{density}");
 }
 
 #[test]

@@ -95,21 +95,32 @@ fn sprung_basis_uses_axle_mass_less_unsprung() {
 
 #[test]
 fn equivalent_mass_adds_i_over_r_squared() {
-    let file = setup::builtin(&[]).unwrap();
-    let s = &file.setup;
-    let d = Derived::new(s);
-    let w = &s.wheels.front;
-    // Closed form for the default's identical wheels: 4·I/r², I from disc + thick ring.
-    let i = 0.5 * w.rim_mass_kg * w.rim_radius_m.powi(2)
-        + 0.5 * w.tyre_mass_kg * (w.tyre_radius_m.powi(2) + w.rim_radius_m.powi(2));
-    assert!((d.wheels_equivalent_mass_kg - 4.0 * i / w.loaded_radius_m.powi(2)).abs() < 1e-9);
-    let pt = &s.powertrain;
-    let ratio = pt.gear_ratios[0] * pt.primary_ratio * pt.final_drive_ratio;
-    let driveline = pt.driveline_inertia_kgm2 * ratio.powi(2) / w.loaded_radius_m.powi(2);
-    assert!(
-        (d.effective_mass_first_gear_kg
-            - (s.vehicle.mass_kg + d.wheels_equivalent_mass_kg + driveline))
-            .abs()
-            < 1e-9
-    );
+    // Hand-worked wheels: no rim mass, a 4 kg tyre from r = 0.1 m to R = 0.2 m (thick ring):
+    // I = ½·4·(0.2² + 0.1²) = 0.1 kg·m², rolling on 0.2 m: I/r² = 2.5 kg, four wheels 10 kg.
+    // Engine side 0.01 kg·m² through 11.5 : 1 on 0.2 m: 0.01·11.5²/0.2² = 33.0625 kg.
+    let mut sets: Vec<String> = [
+        "powertrain.driveline_inertia_kgm2=0.01",
+        "powertrain.final_drive_ratio=11.5",
+        "powertrain.primary_ratio=1",
+        "powertrain.gear_ratios=[1]",
+    ]
+    .map(String::from)
+    .to_vec();
+    for axle in ["front", "rear"] {
+        for kv in [
+            "rim_mass_kg=0",
+            "tyre_mass_kg=4",
+            "rim_radius_m=0.1",
+            "tyre_radius_m=0.2",
+            "loaded_radius_m=0.2",
+        ] {
+            sets.push(format!("wheels.{axle}.{kv}"));
+        }
+    }
+    let overrides: Vec<setup::Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
+    let d = Derived::new(&setup::builtin(&overrides).unwrap().setup);
+    assert!((d.front_wheel_inertia_kgm2 - 0.1).abs() < 1e-12);
+    assert!((d.wheels_equivalent_mass_kg - 10.0).abs() < 1e-9);
+    assert!((d.driveline_equivalent_mass_first_gear_kg - 33.0625).abs() < 1e-9);
+    assert!((d.effective_mass_first_gear_kg - (285.0 + 10.0 + 33.0625)).abs() < 1e-9);
 }

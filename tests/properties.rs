@@ -12,7 +12,9 @@ fn numeric_fields() -> Vec<(usize, f64, f64)> {
         .iter()
         .enumerate()
         .filter_map(|(i, f)| match f.kind {
-            Kind::Real { min, max, .. } => Some((i, min, max)),
+            Kind::Real { min, max, .. } | Kind::OptionalReal { min, max, .. } => {
+                Some((i, min, max))
+            }
             _ => None,
         })
         .collect()
@@ -45,8 +47,11 @@ proptest! {
                 for table in results.tables() {
                     for row in &table.rows {
                         for cell in row {
-                            if let Cell::Number(v) = cell {
-                                prop_assert!(v.is_finite(), "{row:?}");
+                            // A derived quantity of a valid setup is always a finite number.
+                            match cell {
+                                Cell::Number(v) => prop_assert!(v.is_finite(), "{row:?}"),
+                                Cell::Missing { .. } => prop_assert!(false, "missing value: {row:?}"),
+                                Cell::Text(_) => {}
                             }
                         }
                     }

@@ -25,7 +25,7 @@ fn starts_takes_keys_and_restores_the_terminal_on_quit() {
     // The screen is drawn in runs of changed cells, so look for single words.
     p.exp_string("trackside").expect("the tab line");
     p.exp_string("Derived").expect("derived quantities");
-    // Down to the mass, nudge it, then quit: the workbench must ask, since there is a change.
+    // Down to the CG height, nudge it, then quit: the workbench must ask, since there is a change.
     p.send("jjjl").unwrap();
     p.flush().unwrap();
     p.exp_string("[modified]")
@@ -38,6 +38,7 @@ fn starts_takes_keys_and_restores_the_terminal_on_quit() {
     // Leaving the alternate screen and showing the cursor is the terminal handed back.
     p.exp_string("\u{1b}[?1049l")
         .expect("alternate screen left");
+    p.exp_string("\u{1b}[?25h").expect("cursor shown again");
     p.exp_eof().expect("the program ends");
     let status = p.process.wait().expect("exit status");
     assert!(

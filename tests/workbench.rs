@@ -241,7 +241,8 @@ fn help_lists_every_binding_of_the_key_table() {
     key(&mut app, KeyCode::Char('?'));
     let text = screen(&app, 120, 40);
     for b in keys::BINDINGS {
-        assert!(text.contains(b.help), "help misses {:?}", b.help);
+        let line = format!("{:<11}{}", b.label, b.help);
+        assert!(text.contains(&line), "help misses {line:?}");
     }
     key(&mut app, KeyCode::Esc);
     assert_eq!(app.mode, Mode::Browse);

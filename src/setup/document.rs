@@ -29,6 +29,12 @@ impl Spanned<'_> {
         }
     }
 
+    /// The end of the file, where a missing table would be added.
+    fn end_of_file(&self) -> Location {
+        let (line, col) = line_col(self.doc.raw(), self.doc.raw().len());
+        Location::At { line, col }
+    }
+
     /// The place of a key's value, or of the nearest table that holds it.
     pub fn locate(&self, key: &str) -> Location {
         let mut table: &dyn TableLike = self.doc.as_table();
@@ -72,6 +78,9 @@ impl Spanned<'_> {
                 .and_then(|k| k.span())
                 .or_else(|| item.span());
             if let Some(f) = field(&key) {
+                if self.overridden.contains(&key) {
+                    continue;
+                }
                 if let Err(message) = read_value(f, item).and_then(|v| f.check(&v)) {
                     problems.push(self.problem(&key, item.span().or(span), message));
                 }
@@ -108,7 +117,7 @@ impl Spanned<'_> {
             }
             match lookup_table(self.doc.as_table(), section) {
                 None => problems.push(Problem {
-                    location: Location::File,
+                    location: self.end_of_file(),
                     key: section.to_string(),
                     message: format!(
                         "missing table [{section}] (keys: {})",
@@ -120,7 +129,10 @@ impl Spanned<'_> {
                     ),
                 }),
                 Some(table) => {
-                    for f in required.iter().filter(|f| !table.contains_key(f.name())) {
+                    let absent = |f: &&&Field| {
+                        !table.contains_key(f.name()) && !self.overridden.contains(f.key)
+                    };
+                    for f in required.iter().filter(absent) {
                         let span = table_span(self.doc.as_table(), section);
                         problems.push(self.problem(
                             f.key,

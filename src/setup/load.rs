@@ -148,42 +148,47 @@ pub fn parse(
             message: e.message().trim().to_string(),
         }])
     };
-    let mut doc = text.parse::<DocumentMut>().map_err(|e| syntax(e, text))?;
+    // Places are read from the file as written; overridden keys are checked by `--set` itself.
+    let spanned_doc = Document::parse(text.to_string()).map_err(|e| syntax(e, text))?;
+    let mut doc = spanned_doc.clone().into_mut();
     apply_overrides(&mut doc, overrides).map_err(invalid)?;
-    let text = doc.to_string();
-    let spanned_doc = Document::parse(text.clone()).map_err(|e| syntax(e, &text))?;
     let overridden: BTreeSet<String> = overrides.iter().map(|o| o.key.clone()).collect();
     let spanned = Spanned {
         doc: &spanned_doc,
         overridden: &overridden,
     };
 
-    let problems = spanned.check();
-    if !problems.is_empty() {
-        return Err(invalid(problems));
+    let mut problems = spanned.check();
+    // Rules between keys are checked too whenever the values can be read at all, so that
+    // every problem is reported in one go.
+    match toml::from_str::<Setup>(&doc.to_string()) {
+        Ok(setup) => {
+            let reported: BTreeSet<String> = problems.iter().map(|p| p.key.clone()).collect();
+            problems.extend(
+                rules::check(&setup, base_dir)
+                    .into_iter()
+                    .filter(|(key, _)| !reported.contains(key))
+                    .map(|(key, message)| Problem {
+                        location: spanned.locate(&key),
+                        key,
+                        message,
+                    }),
+            );
+            if problems.is_empty() {
+                return Ok((setup, doc));
+            }
+        }
+        Err(e) if problems.is_empty() => {
+            let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+            problems.push(Problem {
+                location: Location::At { line, col },
+                key: "toml".into(),
+                message: e.message().trim().to_string(),
+            });
+        }
+        Err(_) => {}
     }
-    let setup: Setup = toml::from_str(&text).map_err(|e| {
-        let (line, col) = e.span().map_or((1, 1), |s| line_col(&text, s.start));
-        invalid(vec![Problem {
-            location: Location::At { line, col },
-            key: "toml".into(),
-            message: e.message().trim().to_string(),
-        }])
-    })?;
-    let broken = rules::check(&setup, base_dir);
-    if !broken.is_empty() {
-        return Err(invalid(
-            broken
-                .into_iter()
-                .map(|(key, message)| Problem {
-                    location: spanned.locate(&key),
-                    key,
-                    message,
-                })
-                .collect(),
-        ));
-    }
-    Ok((setup, doc))
+    Err(invalid(problems))
 }
 
 fn apply_overrides(doc: &mut DocumentMut, overrides: &[Override]) -> Result<(), Vec<Problem>> {

@@ -70,11 +70,18 @@ pub fn temp_path(path: &Path) -> PathBuf {
 }
 
 /// Writes `bytes` to `path` so that readers see either the old or the new file, never half.
+/// A symbolic link is followed (the file it points to is replaced) and an existing file's
+/// permissions are kept.
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let resolved = fs::canonicalize(path).ok();
+    let path = resolved.as_deref().unwrap_or(path);
     let temp = temp_path(path);
     let result = (|| {
         let mut file = File::create(&temp)?;
         file.write_all(bytes)?;
+        if let Ok(meta) = fs::metadata(path) {
+            file.set_permissions(meta.permissions())?;
+        }
         file.sync_all()?;
         drop(file);
         fs::rename(&temp, path)?;

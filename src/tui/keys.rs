@@ -231,7 +231,14 @@ pub static BINDINGS: &[Binding] = &[
     )
     .in_bar("q", "quit"),
     bind(Typing, &[key(Enter)], "Enter", "accept", Action::Submit).in_bar("Enter", "accept"),
-    bind(Typing, &[key(Esc)], "Esc", "cancel", Action::Cancel).in_bar("Esc", "cancel"),
+    bind(
+        Typing,
+        &[key(Esc), ctrl('c')],
+        "Esc",
+        "cancel",
+        Action::Cancel,
+    )
+    .in_bar("Esc", "cancel"),
     bind(
         Typing,
         &[key(Backspace)],
@@ -244,7 +251,7 @@ pub static BINDINGS: &[Binding] = &[
     bind(Question, &[ch('n')], "n", "no", Action::No).in_bar("n", "no"),
     bind(
         Question,
-        &[key(Esc)],
+        &[key(Esc), ctrl('c')],
         "Esc",
         "back to the workbench",
         Action::Cancel,
@@ -252,7 +259,7 @@ pub static BINDINGS: &[Binding] = &[
     .in_bar("Esc", "back"),
     bind(
         Help,
-        &[ch('?'), key(Esc), ch('q')],
+        &[ch('?'), key(Esc), ch('q'), ctrl('c')],
         "?/Esc",
         "close help",
         Action::Cancel,

@@ -13,23 +13,6 @@ pub fn setup_path(name: &str) -> PathBuf {
     root().join("setups").join(name)
 }
 
-/// A file under `../shared`, or `None` (with the reason printed) when it is absent.
-/// With TRACKSIDE_REQUIRE_SHARED=1 (as in CI) a missing file fails the test instead.
-pub fn shared(relative: &str) -> Option<PathBuf> {
-    let path = root().join("../shared").join(relative);
-    if path.exists() {
-        return Some(path);
-    }
-    if std::env::var("TRACKSIDE_REQUIRE_SHARED").is_ok_and(|v| v == "1") {
-        panic!(
-            "{} is required (TRACKSIDE_REQUIRE_SHARED=1) but missing",
-            path.display()
-        );
-    }
-    eprintln!("skipped: {} is absent", path.display());
-    None
-}
-
 /// Copies a file into a fresh temporary folder and returns both.
 pub fn copy_to_temp(source: &Path) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().expect("temporary folder");
