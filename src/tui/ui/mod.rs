@@ -5,12 +5,15 @@ mod setup;
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::app::{App, Mode, Purpose, Screen};
 use super::keys::{self, Context};
 use super::theme::Theme;
+use crate::setup::Kind;
+use crate::setup::fields::format_number;
 
 /// The smallest terminal every screen is drawn for.
 pub const MIN_WIDTH: u16 = 80;
@@ -82,13 +85,11 @@ fn info_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
     }
     let f = app.field();
     let mut text = format!(" {}: {}", f.key, f.expected());
-    if let crate::setup::Kind::Real { step, coarse, .. }
-    | crate::setup::Kind::OptionalReal { step, coarse, .. } = f.kind
-    {
+    if let Kind::Real { step, coarse, .. } | Kind::OptionalReal { step, coarse, .. } = f.kind {
         text += &format!(
             "; step {} (Shift {})",
-            crate::setup::fields::format_number(step),
-            crate::setup::fields::format_number(coarse)
+            format_number(step),
+            format_number(coarse)
         );
     }
     match app.problem_for(f.key) {
@@ -124,8 +125,6 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
     }
     Line::from(spans)
 }
-
-use ratatui::style::Style;
 
 fn key_bar<'a>(app: &App, theme: &Theme) -> Line<'a> {
     let mut spans = vec![Span::raw(" ")];
