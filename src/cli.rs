@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupError, SetupFile, fields};
+use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupFile, fields};
 use crate::solve::solve;
 use crate::{export, report};
 
@@ -16,9 +16,7 @@ pub const USAGE: u8 = 2;
 pub fn open(path: Option<&Path>, overrides: &[Override]) -> Result<SetupFile, u8> {
     setup::load_or_builtin(path, overrides).map_err(|e| {
         eprintln!("{e}");
-        match e {
-            SetupError::Read { .. } | SetupError::Invalid(_) => INVALID,
-        }
+        INVALID
     })
 }
 

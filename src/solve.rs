@@ -80,3 +80,22 @@ impl Solver {
 pub fn solve(setup: &Setup) -> Results {
     Solver::default().solve(setup)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unchanged_setup_is_not_solved_again() {
+        let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+        let mut solver = Solver::default();
+        let first = solver.solve(&setup);
+        let second = solver.solve(&setup);
+        assert_eq!(solver.derived.runs, 1);
+        assert!(Arc::ptr_eq(&first.derived, &second.derived));
+        assert!(second.generation > first.generation);
+        setup.vehicle.mass_kg += 1.0;
+        solver.solve(&setup);
+        assert_eq!(solver.derived.runs, 2);
+    }
+}

@@ -157,10 +157,6 @@ impl App {
             .map(|(_, m)| m.as_str())
     }
 
-    pub fn can_undo(&self) -> bool {
-        !self.undo.is_empty()
-    }
-
     pub fn update(&mut self, action: Action) {
         match self.mode.clone() {
             Mode::Browse => self.browse(action),
