@@ -12,3 +12,4 @@ pub mod setup;
 pub mod solve;
 pub mod table;
 pub mod tui;
+pub mod tyre;

@@ -20,3 +20,18 @@ pub fn copy_to_temp(source: &Path) -> (tempfile::TempDir, PathBuf) {
     std::fs::copy(source, &target).expect("copy");
     (dir, target)
 }
+
+/// A file in the shared reference folder `../shared`, or `None` (with the reason printed) when
+/// it is absent. With `TRACKSIDE_REQUIRE_SHARED=1` (as in CI) a missing file fails the test.
+pub fn shared(relative: &str) -> Option<PathBuf> {
+    let path = root().join("../shared").join(relative);
+    if path.exists() {
+        return Some(path);
+    }
+    let reason = format!("skipped: {} is absent", path.display());
+    if std::env::var("TRACKSIDE_REQUIRE_SHARED").as_deref() == Ok("1") {
+        panic!("{reason}, and TRACKSIDE_REQUIRE_SHARED=1 requires it");
+    }
+    eprintln!("{reason}");
+    None
+}

@@ -1,0 +1,384 @@
+//! The Magic Formula equations, numbered as in Pacejka, Tire and Vehicle Dynamics 3rd ed.,
+//! appendix 3 ("4.E…"), and the 2010 MF 6.1 paper ("A…") where MFeval follows the paper.
+
+use std::f64::consts::PI;
+
+use super::{Equations, Evaluation, MagicFormula, RollingMomentForm, SlipAngleMeasure};
+use crate::tyre::Operating;
+
+/// Small number protecting the divisions (4.E6a).
+const EPSILON: f64 = 1e-6;
+
+/// `sgn(x)` with sgn(0) = +1, as the reference implementation takes it.
+fn sign(x: f64) -> f64 {
+    if x >= 0.0 { 1.0 } else { -1.0 }
+}
+
+/// The Magic Formula sine curve y = D·sin(C·atan(Bx − E·(Bx − atan(Bx)))) (4.E9).
+fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
+}
+
+/// The combined-slip weighting curve cos(C·atan(Bx − E·(Bx − atan(Bx)))) (4.E51).
+fn weighting(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    (c * (bx - e * (bx - bx.atan())).atan()).cos()
+}
+
+/// cos(atan(x)) without the trigonometry.
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// The operating point after the limit checks and the low-speed treatment.
+struct Conditioned {
+    /// Load clipped to [0, FZMAX], and the load the aligning moment uses (at least FZMIN).
+    fz: f64,
+    fz_moment: f64,
+    /// Load before clipping (never negative), and the slip ratio as given (for My).
+    fz_unclipped: f64,
+    kappa_given: f64,
+    kappa: f64,
+    alpha: f64,
+    gamma: f64,
+    pressure: f64,
+    vx: f64,
+    /// 0 at standstill rising to 1 at VXLOW (MFeval's smooth low-speed reduction).
+    low_speed: f64,
+}
+
+fn condition(mf: &MagicFormula, op: &Operating) -> Conditioned {
+    let c = &mf.coefficients;
+    let fz_unclipped = op.fz_n.max(0.0);
+    let vx = op.vx_mps;
+    let mut kappa = op.kappa;
+    let mut alpha = op.alpha_rad;
+    let mut low_speed = 1.0;
+    if vx.abs() <= c.vxlow {
+        let linear = (vx / c.vxlow).abs();
+        low_speed = 1.0 - 0.5 * (1.0 + (PI * vx / c.vxlow).cos());
+        kappa *= linear;
+    }
+    let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
+    if speed_sum < c.vxlow {
+        alpha *= speed_sum / c.vxlow;
+    }
+    let pressure = op.pressure_pa.unwrap_or(c.inflpres);
+    let fz = fz_unclipped.min(c.fzmax);
+    let fz_moment = if fz_unclipped <= 0.0 {
+        0.0
+    } else {
+        fz.max(c.fzmin)
+    };
+    Conditioned {
+        fz,
+        fz_moment,
+        fz_unclipped,
+        kappa_given: op.kappa,
+        kappa: kappa.clamp(c.kpumin, c.kpumax),
+        alpha: alpha.clamp(c.alpmin, c.alpmax),
+        gamma: op.gamma_rad.clamp(c.cammin, c.cammax),
+        pressure: pressure.clamp(c.presmin, c.presmax),
+        vx,
+        low_speed,
+    }
+}
+
+/// Normalised pressure increment dpi (4.E2b); 0 for a file without a nominal pressure.
+fn pressure_increment(nominal: f64, pressure: f64) -> f64 {
+    if nominal > 0.0 {
+        (pressure - nominal) / nominal
+    } else {
+        0.0
+    }
+}
+
+/// Pure lateral slip (4.E19)-(4.E30): the force and the factors the aligning moment reuses.
+struct Lateral {
+    fy0: f64,
+    muy: f64,
+    kya: f64,
+    by: f64,
+    cy: f64,
+    shy: f64,
+    svy: f64,
+}
+
+/// Pure lateral force at load `fz` (increment `dfz`), slip angle measure `alpha` and
+/// inclination measure `gamma`; `low_speed` scales the shifts.
+fn lateral(
+    mf: &MagicFormula,
+    fz: f64,
+    dfz: f64,
+    dpi: f64,
+    alpha: f64,
+    gamma: f64,
+    low_speed: f64,
+) -> Lateral {
+    let c = &mf.coefficients;
+    let fz0 = c.lfzo * c.fnomin;
+    let kya = c.pky1
+        * fz0
+        * (1.0 + c.ppy1 * dpi)
+        * (1.0 - c.pky3 * gamma.abs())
+        * (c.pky4
+            * ((fz / fz0) / ((c.pky2 + c.pky5 * gamma * gamma) * (1.0 + c.ppy2 * dpi))).atan())
+        .sin()
+        * c.lky; // (4.E25)
+    let svyg = fz * (c.pvy3 + c.pvy4 * dfz) * gamma * c.lkyc * c.lmuy; // (4.E28)
+    let shy = match mf.equations {
+        Equations::Mf52 => (c.phy1 + c.phy2 * dfz) * c.lhy + c.phy3 * gamma * c.lkyc,
+        Equations::Mf61 => {
+            let kyg0 = fz * (c.pky6 + c.pky7 * dfz) * (1.0 + c.ppy5 * dpi) * c.lkyc; // (4.E30)
+            (c.phy1 + c.phy2 * dfz) * c.lhy + (kyg0 * gamma - svyg) / (kya + EPSILON * sign(kya)) // (4.E27)
+        }
+    } * low_speed;
+    let svy = (fz * (c.pvy1 + c.pvy2 * dfz) * c.lvy * c.lmuy + svyg) * low_speed; // (4.E29)
+    let alpha_y = alpha + shy; // (4.E20)
+    let cy = c.pcy1 * c.lcy; // (4.E21)
+    let muy = if fz == 0.0 {
+        0.0
+    } else {
+        (c.pdy1 + c.pdy2 * dfz)
+            * (1.0 + c.ppy3 * dpi + c.ppy4 * dpi * dpi)
+            * (1.0 - c.pdy3 * gamma * gamma)
+            * c.lmuy // (4.E23)
+    };
+    let dy = muy * fz; // (4.E22)
+    let ey = ((c.pey1 + c.pey2 * dfz)
+        * (1.0 + c.pey5 * gamma * gamma - (c.pey3 + c.pey4 * gamma) * sign(alpha_y))
+        * c.ley)
+        .min(1.0); // (4.E24)
+    let by = kya / (cy * dy + EPSILON * sign(dy)); // (4.E26)
+    let fy0 = magic(by, cy, dy, ey, alpha_y) + svy; // (4.E19)
+    Lateral {
+        fy0,
+        muy,
+        kya,
+        by,
+        cy,
+        shy,
+        svy,
+    }
+}
+
+pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
+    let c = &mf.coefficients;
+    let x = condition(mf, op);
+    let (fz, kappa, vx) = (x.fz, x.kappa, x.vx);
+    let fz0 = c.lfzo * c.fnomin; // (4.E1)
+    let dfz = (fz - fz0) / fz0; // (4.E2a)
+    let dpi = pressure_increment(c.nompres, x.pressure);
+    let (alpha_s, gamma_s) = match mf.options.slip_angle {
+        SlipAngleMeasure::Angle => (x.alpha, x.gamma),
+        SlipAngleMeasure::Tangent => (x.alpha.tan() * sign(vx), x.gamma.sin()), // (4.E3), (4.E4)
+    };
+    // cos α' = Vcx / Vc' (4.E6), with Vcy = Vsy = tan α·|Vcx|.
+    let vc = (vx * vx + (x.alpha.tan() * vx).powi(2)).sqrt();
+    let cos_alpha_prime = (vx / (vc + EPSILON)).clamp(-1.0, 1.0);
+    let backwards = if vx < 0.0 { -1.0 } else { 1.0 };
+
+    // Pure longitudinal slip (4.E9)-(4.E18).
+    let cx = c.pcx1 * c.lcx;
+    let mux = if fz == 0.0 {
+        0.0
+    } else {
+        (c.pdx1 + c.pdx2 * dfz)
+            * (1.0 + c.ppx3 * dpi + c.ppx4 * dpi * dpi)
+            * (1.0 - c.pdx3 * x.gamma * x.gamma)
+            * c.lmux
+    };
+    let dx = mux * fz;
+    let kxk = fz
+        * (c.pkx1 + c.pkx2 * dfz)
+        * (c.pkx3 * dfz).exp()
+        * (1.0 + c.ppx1 * dpi + c.ppx2 * dpi * dpi)
+        * c.lkx;
+    let bx = kxk / (cx * dx + EPSILON * sign(dx));
+    let shx = (c.phx1 + c.phx2 * dfz) * c.lhx * x.low_speed;
+    let svx = fz * (c.pvx1 + c.pvx2 * dfz) * c.lvx * c.lmux * x.low_speed;
+    let kappa_x = kappa + shx;
+    let ex =
+        ((c.pex1 + c.pex2 * dfz + c.pex3 * dfz * dfz) * (1.0 - c.pex4 * sign(kappa_x)) * c.lex)
+            .min(1.0);
+    let fx0 = (magic(bx, cx, dx, ex, kappa_x) + svx) * backwards;
+
+    let lat = lateral(mf, fz, dfz, dpi, alpha_s, gamma_s, x.low_speed);
+    let fy0 = match mf.options.slip_angle {
+        SlipAngleMeasure::Tangent => lat.fy0 * backwards,
+        SlipAngleMeasure::Angle => lat.fy0,
+    };
+
+    // Combined slip, longitudinal (4.E50)-(4.E57).
+    let exa = (c.rex1 + c.rex2 * dfz).min(1.0);
+    let bxa = (c.rbx1 + c.rbx3 * gamma_s * gamma_s) * cos_atan(c.rbx2 * kappa) * c.lxal;
+    let gxa = weighting(bxa, c.rcx1, exa, alpha_s + c.rhx1) / weighting(bxa, c.rcx1, exa, c.rhx1);
+    let fx = gxa * fx0;
+
+    // Combined slip, lateral (4.E58)-(4.E67).
+    let dvyk =
+        lat.muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gamma_s) * cos_atan(c.rvy4 * alpha_s);
+    let svyk = dvyk * (c.rvy5 * (c.rvy6 * kappa).atan()).sin() * c.lvyka * x.low_speed;
+    let shyk = c.rhy1 + c.rhy2 * dfz;
+    let eyk = (c.rey1 + c.rey2 * dfz).min(1.0);
+    let byk =
+        (c.rby1 + c.rby4 * gamma_s * gamma_s) * cos_atan(c.rby2 * (alpha_s - c.rby3)) * c.lyka;
+    let gyk = weighting(byk, c.rcy1, eyk, kappa + shyk) / weighting(byk, c.rcy1, eyk, shyk);
+    let fy = gyk * fy0 + svyk;
+
+    // Aligning moment (4.E31)-(4.E49) and combined (4.E71)-(4.E78), paper (A54)-(A60).
+    let r0 = c.unloaded_radius;
+    let fz_m = x.fz_moment;
+    let kya_prime = lat.kya + EPSILON * sign(lat.kya); // (4.E39)
+    let alpha_r = alpha_s + lat.shy + lat.svy / kya_prime; // (4.E37), (4.E38)
+    let alpha_t = alpha_s + c.qhz1 + c.qhz2 * dfz + (c.qhz3 + c.qhz4 * dfz) * gamma_s; // (4.E34), (4.E35)
+    let g = x.gamma;
+    let bt = (c.qbz1 + c.qbz2 * dfz + c.qbz3 * dfz * dfz)
+        * (1.0 + c.qbz4 * g + c.qbz5 * g.abs())
+        * c.lky
+        / c.lmuy; // (A58)
+    let ct = c.qcz1; // (4.E41)
+    let dt = (c.qdz1 + c.qdz2 * dfz)
+        * (1.0 - c.ppz1 * dpi)
+        * (1.0 + c.qdz3 * g + c.qdz4 * g * g)
+        * fz_m
+        * (r0 / fz0)
+        * c.ltr; // (A60)
+    let et = ((c.qez1 + c.qez2 * dfz + c.qez3 * dfz * dfz)
+        * (1.0 + (c.qez4 + c.qez5 * gamma_s) * (2.0 / PI) * (bt * ct * alpha_t).atan()))
+    .min(1.0); // (4.E44)
+    let br = c.qbz9 * c.lky / c.lmuy + c.qbz10 * lat.by * lat.cy; // (4.E45)
+    let dr = fz_m
+        * r0
+        * ((c.qdz6 + c.qdz7 * dfz) * c.lres
+            + ((c.qdz8 + c.qdz9 * dfz) * (1.0 + c.ppz2 * dpi)
+                + (c.qdz10 + c.qdz11 * dfz) * gamma_s.abs())
+                * gamma_s
+                * c.lkzc)
+        * c.lmuy
+        * sign(vx)
+        * alpha_s.cos(); // (4.E47)
+    let slip_ratio_term = (kxk / kya_prime).powi(2) * kappa * kappa;
+    let alpha_r_eq = (alpha_r.tan().powi(2) + slip_ratio_term).sqrt().atan() * sign(alpha_r); // (A54)
+    let alpha_t_eq = (alpha_t.tan().powi(2) + slip_ratio_term).sqrt().atan() * sign(alpha_t); // (A55)
+    let s = r0 * (c.ssz1 + c.ssz2 * (fy / c.fnomin) + (c.ssz3 + c.ssz4 * dfz) * g) * c.ls; // (A56)
+    let mzr = dr * cos_atan(br * alpha_r_eq) * x.low_speed; // (4.E75), Cr = 1
+    let trail = dt * weighting(bt, ct, et, alpha_t_eq) * cos_alpha_prime * c.lfzo * x.low_speed; // (4.E73)
+    let mz = match mf.equations {
+        Equations::Mf52 => -trail * (fy - svyk) + mzr + s * fx,
+        Equations::Mf61 => {
+            // Fy' is the combined Fy at γ = 0 (4.E74).
+            let fy0_upright = lateral(mf, fz, dfz, dpi, alpha_s, 0.0, 1.0).fy0;
+            -trail * gyk * fy0_upright + mzr + s * fx // (4.E71), (4.E72)
+        }
+    };
+
+    Evaluation {
+        fx_n: fx,
+        fy_n: fy,
+        mz_nm: mz,
+        mx_nm: overturning_moment(mf, fz, g, dpi, fy),
+        my_nm: rolling_moment(mf, &x, fx),
+        kxk_n: kxk,
+        kya_n_per_rad: lat.kya,
+        mux,
+        muy: lat.muy,
+        trail_m: trail,
+        mzr_nm: mzr,
+    }
+}
+
+/// Overturning moment Mx, TNO equation manual form (2010 paper (49)).
+fn overturning_moment(mf: &MagicFormula, fz: f64, gamma: f64, dpi: f64, fy: f64) -> f64 {
+    let c = &mf.coefficients;
+    let fz = if fz < c.fzmin {
+        fz * (fz / c.fzmin).powi(2)
+    } else {
+        fz
+    };
+    let (fz_n, fy_n) = (fz / c.fnomin, fy / c.fnomin);
+    c.unloaded_radius
+        * fz
+        * c.lmx
+        * (c.qsx1 * c.lvmx - c.qsx2 * gamma * (1.0 + c.ppmx1 * dpi)
+            + c.qsx3 * fy_n
+            + c.qsx4
+                * (c.qsx5 * (c.qsx6 * fz_n).powi(2).atan()).cos()
+                * (c.qsx7 * gamma + c.qsx8 * (c.qsx9 * fy_n).atan()).sin()
+            + c.qsx10 * (c.qsx11 * fz_n).atan() * gamma)
+        + c.unloaded_radius
+            * c.lmx
+            * (fy * (c.qsx13 + c.qsx14 * gamma.abs()) - fz * c.qsx12 * gamma * gamma.abs())
+}
+
+/// Rolling-resistance moment My: 2010 paper (A48) or book (4.E70) for MF 6.x, the MF-Tyre
+/// manual form for MF 5.2; negative when rolling forward, faded out near standstill.
+fn rolling_moment(mf: &MagicFormula, x: &Conditioned, fx: f64) -> f64 {
+    let c = &mf.coefficients;
+    if x.vx == 0.0 {
+        return 0.0;
+    }
+    let fz = if x.fz_unclipped < c.fzmin {
+        x.fz_unclipped * (x.fz_unclipped / c.fzmin)
+    } else {
+        x.fz_unclipped
+    };
+    let speed = x.vx / c.longvl;
+    let base = c.qsy1 + c.qsy2 * (fx / c.fnomin) + c.qsy3 * speed.abs() + c.qsy4 * speed.powi(4);
+    let r0 = c.unloaded_radius;
+    let mut my = match mf.equations {
+        Equations::Mf52 => -r0 * fz * c.lmy * base,
+        Equations::Mf61 => {
+            let pressure_ratio = if c.nompres > 0.0 {
+                x.pressure / c.nompres
+            } else {
+                1.0
+            };
+            let bracket = base + (c.qsy5 + c.qsy6 * fz / c.fnomin) * x.gamma * x.gamma;
+            let load_pressure = (fz / c.fnomin).powf(c.qsy7) * pressure_ratio.powf(c.qsy8);
+            let lead = match mf.options.rolling_moment {
+                RollingMomentForm::Paper => c.fnomin,
+                RollingMomentForm::Book => fz,
+            };
+            -r0 * lead * c.lmy * bracket * load_pressure
+        }
+    };
+    if x.vx < 0.0 {
+        my = -my;
+    }
+    // Near standstill My fades with the slip ratio between a locked and a free-rolling wheel.
+    let high = c.vxlow / x.vx.abs() - 1.0;
+    let low = -1.0 - c.vxlow - high;
+    let kappa = x.kappa_given;
+    if (low..=high).contains(&kappa) {
+        my *= ((PI / 2.0) * (kappa + 1.0) / (high + 1.0)).sin();
+    } else if kappa < low {
+        my = -my;
+    }
+    my
+}
+
+pub(super) fn rolling_radius(mf: &MagicFormula, op: &Operating) -> (f64, f64) {
+    let c = &mf.coefficients;
+    let fz = op.fz_n.max(0.0);
+    let dpi = pressure_increment(c.nompres, op.pressure_pa.unwrap_or(c.inflpres));
+    let cz = c.vertical_stiffness * (1.0 + c.pfz1 * dpi);
+    let r0 = c.unloaded_radius;
+    let compression = if cz > 0.0 {
+        (c.fnomin / cz) * (c.dreff * (c.breff * fz / c.fnomin).atan() + c.freff * fz / c.fnomin)
+    } else {
+        0.0
+    };
+    let mut re = r0 * 0.965;
+    let mut omega = 0.0;
+    for _ in 0..20 {
+        let previous = re;
+        omega = op.vx_mps * (1.0 + op.kappa) / re;
+        re = r0 * (c.q_re0 + c.q_v1 * (omega * r0 / c.longvl).powi(2)) - compression;
+        if (re - previous).abs() < 1e-9 {
+            break;
+        }
+    }
+    (re, omega)
+}

@@ -1,0 +1,187 @@
+//! Magic Formula 6.1 steady state (Pacejka, Tire and Vehicle Dynamics, 3rd ed., §4.3.2 and
+//! appendix 3, equations (4.E1)-(4.E78); Besselink, Schmeitz and Pacejka 2010 for MF 6.1),
+//! portfolio §4.4. MF 6.2 evaluates the same force and moment equations (it differs only in the
+//! loaded-radius model); MF 5.2 and PAC2002 differ in the camber shift of Fy, the combined Mz
+//! and My, and are evaluated with their own forms.
+//!
+//! Formulation choices follow MFeval 4.3.1 (the peer the tests compare with), use mode 111:
+//! combined slip, no turn slip, limit checks on, and by default α* = α and γ* = γ
+//! ([`SlipAngleMeasure::Angle`]); `Tangent` gives the book's α* = tan α·sgn(Vx), γ* = sin γ.
+//! My uses the 2010 paper's R0·Fz0·(…)·(Fz/Fz0)^QSY7 form ([`RollingMomentForm::Paper`]);
+//! `Book` gives (4.E70) with R0·Fz in front and the sign corrected to ISO-W. Mx uses the TNO
+//! equation manual form (QSX1-QSX14), as MFeval does.
+//!
+//! Speed range: below VXLOW the shifts, Mz and the slip inputs fade out smoothly (MFeval's
+//! low-speed treatment), so forces go to zero at standstill instead of jumping; above it the
+//! equations are used as they stand. Inputs outside the file's FZMAX, KPUMIN/KPUMAX,
+//! ALPMIN/ALPMAX, CAMMIN/CAMMAX and PRESMIN/PRESMAX ranges are clipped to them.
+
+mod coefficients;
+mod equations;
+
+pub use coefficients::{Coefficients, Default, TABLE};
+
+use super::tir::{Format, PropertyFile};
+use super::{Forces, Operating};
+
+/// Which equations a property file's version calls for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Equations {
+    /// MF 5.2 and PAC2002.
+    Mf52,
+    /// MF 6.1 and MF 6.2.
+    Mf61,
+}
+
+/// How the slip and inclination angles enter the equations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SlipAngleMeasure {
+    /// α* = α, γ* = γ (MFeval's default; the reference data uses it).
+    #[default]
+    Angle,
+    /// α* = tan α·sgn(Vx), γ* = sin γ (Pacejka (4.E3), (4.E4)).
+    Tangent,
+}
+
+/// Which rolling-resistance moment equation MF 6.x uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RollingMomentForm {
+    /// −R0·Fz0·(…)·(Fz/Fz0)^QSY7·(p/p0)^QSY8 (2010 paper, MFeval, TNO).
+    #[default]
+    Paper,
+    /// −R0·Fz·(…)·(Fz/Fz0)^QSY7·(p/p0)^QSY8 (book (4.E70), sign made ISO-W).
+    Book,
+}
+
+/// Formulation options; the default is the peer's (MFeval) choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Options {
+    pub slip_angle: SlipAngleMeasure,
+    pub rolling_moment: RollingMomentForm,
+}
+
+/// A Magic Formula tyre read from a property file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MagicFormula {
+    pub coefficients: Coefficients,
+    pub format: Format,
+    pub equations: Equations,
+    pub options: Options,
+    /// Keys the file left out, which took the standard's default.
+    pub defaulted: Vec<&'static str>,
+}
+
+/// Everything one evaluation yields, ISO-W axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    pub fx_n: f64,
+    pub fy_n: f64,
+    pub mz_nm: f64,
+    pub mx_nm: f64,
+    pub my_nm: f64,
+    /// Longitudinal slip stiffness Kxκ at this load, N per unit slip (4.E15).
+    pub kxk_n: f64,
+    /// Cornering stiffness Kyα at this load, N/rad (4.E25), negative in ISO-W.
+    pub kya_n_per_rad: f64,
+    /// Peak friction coefficients μx, μy (4.E13), (4.E23).
+    pub mux: f64,
+    pub muy: f64,
+    /// Pneumatic trail t, m (4.E73).
+    pub trail_m: f64,
+    /// Residual aligning moment Mzr, N·m (4.E75).
+    pub mzr_nm: f64,
+}
+
+/// Why a property file cannot be used as a Magic Formula tyre.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MfError {
+    #[error("{file}: missing {keys} (the Magic Formula has no default for them)", keys = .keys.join(", "))]
+    Missing {
+        file: String,
+        keys: Vec<&'static str>,
+    },
+    #[error("{file}:{line}: {key}: {value} is out of range; it must be greater than 0")]
+    NotPositive {
+        file: String,
+        line: usize,
+        key: &'static str,
+        value: f64,
+    },
+}
+
+impl MagicFormula {
+    /// Reads the coefficients of `file`, with the peer's formulation options.
+    pub fn from_file(file: &PropertyFile) -> Result<Self, MfError> {
+        let (coefficients, defaulted) =
+            Coefficients::from_file(file).map_err(|keys| MfError::Missing {
+                file: file.origin().to_string(),
+                keys,
+            })?;
+        for (key, value) in [
+            ("FNOMIN", coefficients.fnomin),
+            ("UNLOADED_RADIUS", coefficients.unloaded_radius),
+        ] {
+            if value.is_nan() || value <= 0.0 {
+                return Err(MfError::NotPositive {
+                    file: file.origin().to_string(),
+                    line: file.line_of(key).unwrap_or(0),
+                    key,
+                    value,
+                });
+            }
+        }
+        let format = file.format();
+        let equations = match format {
+            Format::Mf52 | Format::Pac2002 => Equations::Mf52,
+            Format::Mf61 | Format::Mf62 => Equations::Mf61,
+        };
+        Ok(MagicFormula {
+            coefficients,
+            format,
+            equations,
+            options: Options::default(),
+            defaulted,
+        })
+    }
+
+    /// The same tyre evaluated with other formulation options.
+    pub fn with_options(&self, options: Options) -> Self {
+        MagicFormula {
+            options,
+            ..self.clone()
+        }
+    }
+
+    /// Forces, moments and the stiffnesses at one operating point (combined slip).
+    pub fn evaluate(&self, op: &Operating) -> Evaluation {
+        equations::evaluate(self, op)
+    }
+
+    /// Forces and moments at one operating point.
+    pub fn forces(&self, op: &Operating) -> Forces {
+        let e = self.evaluate(op);
+        Forces {
+            fx_n: e.fx_n,
+            fy_n: e.fy_n,
+            mz_nm: Some(e.mz_nm),
+            mx_nm: Some(e.mx_nm),
+            my_nm: Some(e.my_nm),
+        }
+    }
+
+    /// Effective rolling radius Re, m, and wheel spin ω, rad/s, at one operating point
+    /// (2010 paper eq. (1), (7); ω from Vx·(1 + κ)/Re, iterated).
+    pub fn rolling_radius(&self, op: &Operating) -> (f64, f64) {
+        equations::rolling_radius(self, op)
+    }
+
+    /// Nominal inflation pressure of the file (INFLPRES), Pa; 0 when the file has none.
+    pub fn inflation_pressure_pa(&self) -> f64 {
+        self.coefficients.inflpres
+    }
+
+    /// Nominal load FNOMIN, N.
+    pub fn nominal_load_n(&self) -> f64 {
+        self.coefficients.fnomin
+    }
+}

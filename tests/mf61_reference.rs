@@ -1,0 +1,211 @@
+//! trackside's MF 6.1 against MFeval 4.3.1 on the same property file
+//! (`../shared/reference/tyre/mf61_car_reference.csv`, use mode 111: combined slip, no turn
+//! slip, α* = α, limit checks on): every row, pure and combined slip, 3 loads, 2 cambers.
+
+mod common;
+
+use trackside::tyre::Operating;
+use trackside::tyre::mf::{MagicFormula, Options, RollingMomentForm, SlipAngleMeasure};
+use trackside::tyre::tir::PropertyFile;
+
+/// One row of the reference: the operating point and the peer's outputs by column name.
+struct Row {
+    case: String,
+    op: Operating,
+    values: std::collections::HashMap<String, f64>,
+}
+
+fn reference() -> Option<(MagicFormula, Vec<Row>)> {
+    let tir = common::shared("reference/tyre/MagicFormula61_Parameters.tir")?;
+    let csv = common::shared("reference/tyre/mf61_car_reference.csv")?;
+    let file = PropertyFile::read(&tir).expect("reference property file reads");
+    let tyre = MagicFormula::from_file(&file).expect("reference property file is a MF tyre");
+    let mut reader = csv::Reader::from_path(csv).expect("reference csv");
+    let headers = reader.headers().expect("header").clone();
+    let rows = reader
+        .records()
+        .map(|record| {
+            let record = record.expect("row");
+            let values: std::collections::HashMap<String, f64> = headers
+                .iter()
+                .zip(record.iter())
+                .skip(1)
+                .map(|(name, text)| (name.to_string(), text.parse::<f64>().expect("number")))
+                .collect();
+            let op = Operating {
+                fz_n: values["Fz"],
+                kappa: values["kappa"],
+                alpha_rad: values["alpha_rad"],
+                gamma_rad: values["gamma_rad"],
+                vx_mps: values["Vx"],
+                pressure_pa: Some(values["P"]),
+            };
+            Row {
+                case: record[0].to_string(),
+                op,
+                values,
+            }
+        })
+        .collect();
+    Some((tyre, rows))
+}
+
+/// The largest error of `ours` against column `column` over all rows, as a multiple of the
+/// allowed band `relative·|reference| + absolute` (≤ 1 passes), with the worst row.
+fn worst(
+    rows: &[Row],
+    column: &str,
+    relative: f64,
+    absolute: f64,
+    ours: impl Fn(&Row) -> f64,
+) -> (f64, String) {
+    rows.iter()
+        .map(|row| {
+            let reference = row.values[column];
+            let ratio = (ours(row) - reference).abs() / (relative * reference.abs() + absolute);
+            let place = format!(
+                "{} Fz {} κ {} α {} γ {}: ours {} peer {}",
+                row.case,
+                row.op.fz_n,
+                row.op.kappa,
+                row.op.alpha_rad,
+                row.op.gamma_rad,
+                ours(row),
+                reference
+            );
+            (ratio, place)
+        })
+        .fold((0.0, String::new()), |a, b| if b.0 > a.0 { b } else { a })
+}
+
+#[test]
+fn forces_and_moments_match_mfeval_on_every_row() {
+    let Some((tyre, rows)) = reference() else {
+        return;
+    };
+    assert_eq!(rows.len(), 6498, "the reference grid has 6498 rows");
+    let checks: [(&str, f64, f64, fn(&trackside::tyre::mf::Evaluation) -> f64); 5] = [
+        ("Fx", 1e-6, 1e-3, |e| e.fx_n),
+        ("Fy", 1e-6, 1e-3, |e| e.fy_n),
+        ("Mz", 1e-4, 1e-6, |e| e.mz_nm),
+        ("Mx", 1e-6, 1e-6, |e| e.mx_nm),
+        ("My", 1e-6, 1e-6, |e| e.my_nm),
+    ];
+    let mut failures = Vec::new();
+    for (column, relative, absolute, output) in checks {
+        let (ratio, place) = worst(&rows, column, relative, absolute, |row| {
+            output(&tyre.evaluate(&row.op))
+        });
+        eprintln!("{column}: worst {ratio:.2e} of the tolerance, at {place}");
+        if ratio > 1.0 {
+            failures.push(format!("{column}: {ratio:.3}× the tolerance at {place}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn stiffnesses_friction_trail_and_rolling_radius_match_mfeval() {
+    let Some((tyre, rows)) = reference() else {
+        return;
+    };
+    let checks: [(&str, fn(&MagicFormula, &Operating) -> f64); 7] = [
+        ("Kxk", |t, op| t.evaluate(op).kxk_n),
+        ("Kya", |t, op| t.evaluate(op).kya_n_per_rad),
+        ("mux", |t, op| t.evaluate(op).mux),
+        ("muy", |t, op| t.evaluate(op).muy),
+        ("t", |t, op| t.evaluate(op).trail_m),
+        ("Mzr", |t, op| t.evaluate(op).mzr_nm),
+        ("Re", |t, op| t.rolling_radius(op).0),
+    ];
+    let mut failures = Vec::new();
+    for (column, output) in checks {
+        let (ratio, place) = worst(&rows, column, 1e-6, 1e-9, |row| output(&tyre, &row.op));
+        eprintln!("{column}: worst {ratio:.2e} of the tolerance, at {place}");
+        if ratio > 1.0 {
+            failures.push(format!("{column}: {ratio:.3}× the tolerance at {place}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_published_sanity_figures_hold() {
+    let Some((tyre, _)) = reference() else { return };
+    // README of the reference: at Fz 6752 N, γ = 0, combined κ 0.1, α −5° → Fx 6424.6 N, Fy 4453.7 N;
+    // Kya −137 436 N/rad, Kxk 222 210 N.
+    let op = Operating {
+        fz_n: 6752.0,
+        kappa: 0.1,
+        alpha_rad: (-5.0f64).to_radians(),
+        gamma_rad: 0.0,
+        vx_mps: 16.7,
+        pressure_pa: None,
+    };
+    let e = tyre.evaluate(&op);
+    assert!((e.fx_n - 6424.6).abs() < 0.1, "Fx {}", e.fx_n);
+    assert!((e.fy_n - 4453.7).abs() < 0.1, "Fy {}", e.fy_n);
+    assert!(
+        (e.kya_n_per_rad + 137_436.0).abs() < 1.0,
+        "Kya {}",
+        e.kya_n_per_rad
+    );
+    assert!((e.kxk_n - 222_210.0).abs() < 1.0, "Kxk {}", e.kxk_n);
+}
+
+/// The largest relative difference of `column` between the peer's choice and an alternative.
+fn largest_difference(
+    tyre: &MagicFormula,
+    other: &MagicFormula,
+    rows: &[Row],
+    output: fn(&trackside::tyre::mf::Evaluation) -> f64,
+) -> f64 {
+    rows.iter()
+        .map(|row| {
+            let (a, b) = (
+                output(&tyre.evaluate(&row.op)),
+                output(&other.evaluate(&row.op)),
+            );
+            (a - b).abs() / a.abs().max(1.0)
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_other_formulation_choices_are_offered_and_differ_by_a_stated_amount() {
+    let Some((tyre, rows)) = reference() else {
+        return;
+    };
+    // α* = tan α instead of α: the slip angle enters as tan α, 2.3 % larger at 15°, so Fy
+    // differs by up to a few per cent past the linear range, and not at all at α = 0.
+    let tangent = tyre.with_options(Options {
+        slip_angle: SlipAngleMeasure::Tangent,
+        ..Options::default()
+    });
+    let fy = largest_difference(&tyre, &tangent, &rows, |e| e.fy_n);
+    eprintln!("α* = tan α: largest Fy difference {:.3} %", fy * 100.0);
+    assert!(fy > 1e-4 && fy < 0.05, "Fy difference {fy}");
+    // Book My: R0·Fz instead of R0·Fz0 in front, so My scales by Fz/Fz0: ×0.5 and ×1.5 at the
+    // outer loads, unchanged at FNOMIN.
+    let book = tyre.with_options(Options {
+        rolling_moment: RollingMomentForm::Book,
+        ..Options::default()
+    });
+    let at = |fz: f64, t: &MagicFormula| {
+        t.evaluate(&Operating {
+            fz_n: fz,
+            kappa: 0.0,
+            alpha_rad: 0.0,
+            gamma_rad: 0.0,
+            vx_mps: 16.7,
+            pressure_pa: None,
+        })
+        .my_nm
+    };
+    for (fz, ratio) in [(3376.0, 0.5), (6752.0, 1.0), (10128.0, 1.5)] {
+        assert!(
+            (at(fz, &book) / at(fz, &tyre) - ratio).abs() < 1e-12,
+            "book/paper My at {fz} N"
+        );
+    }
+}
