@@ -5,8 +5,12 @@
 mod common;
 
 use trackside::tyre::Operating;
-use trackside::tyre::mf::{MagicFormula, Options, RollingMomentForm, SlipAngleMeasure};
+use trackside::tyre::mf::{Evaluation, MagicFormula, Options, RollingMomentForm, SlipAngleMeasure};
 use trackside::tyre::tir::PropertyFile;
+
+/// How one output is read from an evaluation, and from the tyre at an operating point.
+type Output = fn(&Evaluation) -> f64;
+type TyreOutput = fn(&MagicFormula, &Operating) -> f64;
 
 /// One row of the reference: the operating point and the peer's outputs by column name.
 struct Row {
@@ -84,7 +88,7 @@ fn forces_and_moments_match_mfeval_on_every_row() {
         return;
     };
     assert_eq!(rows.len(), 6498, "the reference grid has 6498 rows");
-    let checks: [(&str, f64, f64, fn(&trackside::tyre::mf::Evaluation) -> f64); 5] = [
+    let checks: [(&str, f64, f64, Output); 5] = [
         ("Fx", 1e-6, 1e-3, |e| e.fx_n),
         ("Fy", 1e-6, 1e-3, |e| e.fy_n),
         ("Mz", 1e-4, 1e-6, |e| e.mz_nm),
@@ -109,7 +113,7 @@ fn stiffnesses_friction_trail_and_rolling_radius_match_mfeval() {
     let Some((tyre, rows)) = reference() else {
         return;
     };
-    let checks: [(&str, fn(&MagicFormula, &Operating) -> f64); 7] = [
+    let checks: [(&str, TyreOutput); 7] = [
         ("Kxk", |t, op| t.evaluate(op).kxk_n),
         ("Kya", |t, op| t.evaluate(op).kya_n_per_rad),
         ("mux", |t, op| t.evaluate(op).mux),
@@ -158,7 +162,7 @@ fn largest_difference(
     tyre: &MagicFormula,
     other: &MagicFormula,
     rows: &[Row],
-    output: fn(&trackside::tyre::mf::Evaluation) -> f64,
+    output: Output,
 ) -> f64 {
     rows.iter()
         .map(|row| {

@@ -68,7 +68,7 @@ fn assert_rel(got: f64, want: f64, tol: f64, what: &str) {
 fn all_finite(f: &Forces) -> bool {
     f.fx_n.is_finite()
         && f.fy_n.is_finite()
-        && f.mz_nm.is_finite()
+        && f.mz_nm.expect("Fiala and Brush have Mz").is_finite()
         && f.mx_nm.is_none_or(f64::is_finite)
         && f.my_nm.is_none_or(f64::is_finite)
 }
@@ -88,7 +88,11 @@ fn fiala_slopes_at_zero_equal_the_stiffnesses() {
     let fz = 1000.0;
     let dfx = slope(|k| t.forces(&op(fz, k, 0.0)).fx_n);
     let dfy = slope(|a| t.forces(&op(fz, 0.0, a)).fy_n);
-    let dmz = slope(|a| t.forces(&op(fz, 0.0, a)).mz_nm);
+    let dmz = slope(|a| {
+        t.forces(&op(fz, 0.0, a))
+            .mz_nm
+            .expect("Fiala and Brush have Mz")
+    });
     assert_rel(dfx, 30_000.0, 1e-4, "dFx/dκ = Cs");
     // ISO-W: α > 0 gives Fy < 0.
     assert_rel(dfy, -20_000.0, 1e-4, "dFy/dα = −Cα");
@@ -105,7 +109,11 @@ fn fiala_lateral_peak_is_mu_fz_reached_at_alpha_star() {
     let alpha_star = 0.225_f64.atan();
     let at = t.forces(&op(fz, 0.0, alpha_star));
     assert_rel(at.fy_n, -1500.0, 1e-12, "Fy(α*)");
-    assert!(at.mz_nm.abs() < 1e-9, "Mz(α*) = {}", at.mz_nm);
+    assert!(
+        at.mz_nm.expect("Fiala and Brush have Mz").abs() < 1e-9,
+        "Mz(α*) = {}",
+        at.mz_nm.expect("Fiala and Brush have Mz")
+    );
 
     // Below α* strictly less and increasing, above exactly μFz with Mz = 0.
     let mut last = 0.0;
@@ -118,7 +126,7 @@ fn fiala_lateral_peak_is_mu_fz_reached_at_alpha_star() {
     for a in [alpha_star * 1.001, 0.3, 0.6, 1.2] {
         let f = t.forces(&op(fz, 0.0, a));
         assert_eq!(f.fy_n, -1500.0, "α = {a}");
-        assert_eq!(f.mz_nm, 0.0, "α = {a}");
+        assert_eq!(f.mz_nm.expect("Fiala and Brush have Mz"), 0.0, "α = {a}");
     }
 }
 
@@ -133,7 +141,12 @@ fn fiala_lateral_hand_point() {
     let t = fiala(1.5, 1.5);
     let f = t.forces(&op(1000.0, 0.0, 0.05));
     assert_rel(f.fy_n, -794.743_182_7, 1e-8, "Fy");
-    assert_rel(f.mz_nm, 31.370_894_2, 1e-8, "Mz");
+    assert_rel(
+        f.mz_nm.expect("Fiala and Brush have Mz"),
+        31.370_894_2,
+        1e-8,
+        "Mz",
+    );
     assert_eq!(f.fx_n, 0.0);
 }
 
@@ -199,7 +212,12 @@ fn fiala_is_odd_in_slip() {
                 if a != 0.0 {
                     assert_rel(m.fy_n, -p.fy_n, 1e-12, "Fy(−α)");
                 }
-                assert!((m.mz_nm + p.mz_nm).abs() <= 1e-12 * p.mz_nm.abs().max(1.0));
+                assert!(
+                    (m.mz_nm.expect("Fiala and Brush have Mz")
+                        + p.mz_nm.expect("Fiala and Brush have Mz"))
+                    .abs()
+                        <= 1e-12 * p.mz_nm.expect("Fiala and Brush have Mz").abs().max(1.0)
+                );
             }
         }
     }
@@ -213,10 +231,14 @@ fn fiala_mz_sign_and_trail_at_small_alpha() {
     assert_rel(t.pneumatic_trail_at_zero_m(), 0.2 / 3.0, 1e-15, "2R2/3");
     for a in [1e-5, -1e-5] {
         let f = t.forces(&op(1000.0, 0.0, a));
-        assert_eq!(f.mz_nm.signum(), a.signum(), "Mz has the sign of α");
+        assert_eq!(
+            f.mz_nm.expect("Fiala and Brush have Mz").signum(),
+            a.signum(),
+            "Mz has the sign of α"
+        );
         assert_eq!(f.fy_n.signum(), -a.signum(), "Fy opposes α");
         assert_rel(
-            -f.mz_nm / f.fy_n,
+            -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n,
             t.pneumatic_trail_at_zero_m(),
             1e-3,
             "trail",
@@ -242,7 +264,15 @@ fn fiala_rolling_resistance_and_edge_cases() {
     assert_eq!(t.forces(&c), flat);
 
     for fz in [0.0, -500.0, f64::NAN] {
-        assert_eq!(t.forces(&op(fz, 0.1, 0.1)), Forces::default(), "Fz = {fz}");
+        assert_eq!(
+            t.forces(&op(fz, 0.1, 0.1)),
+            Forces {
+                mz_nm: Some(0.0),
+                my_nm: Some(0.0),
+                ..Forces::default()
+            },
+            "Fz = {fz}"
+        );
     }
     let half_pi = std::f64::consts::FRAC_PI_2;
     for (k, a) in [
@@ -285,7 +315,11 @@ fn brush_slopes_at_zero_equal_the_stiffnesses() {
     let fz = 1000.0;
     let dfx = slope(|k| t.forces(&op(fz, k, 0.0)).fx_n);
     let dfy = slope(|a| t.forces(&op(fz, 0.0, a)).fy_n);
-    let dmz = slope(|a| t.forces(&op(fz, 0.0, a)).mz_nm);
+    let dmz = slope(|a| {
+        t.forces(&op(fz, 0.0, a))
+            .mz_nm
+            .expect("Fiala and Brush have Mz")
+    });
     assert_rel(dfx, 40_000.0, 1e-4, "dFx/dκ = C_Fκ");
     assert_rel(dfy, -30_000.0, 1e-4, "dFy/dα = −C_Fα");
     // dMz/dα = C_Fα·a/3 = 30000·0.07/3 = 700 N·m/rad.
@@ -301,8 +335,13 @@ fn brush_pure_side_slip_hand_point() {
     let t = brush_iso();
     let f = t.forces(&op(1000.0, 0.0, 0.075_f64.atan()));
     assert_rel(f.fy_n, -1312.5, 1e-12, "Fy");
-    assert_rel(f.mz_nm, 7.5, 1e-12, "Mz");
-    assert_rel(-f.mz_nm / f.fy_n, 0.08 / 14.0, 1e-12, "trail a/14");
+    assert_rel(f.mz_nm.expect("Fiala and Brush have Mz"), 7.5, 1e-12, "Mz");
+    assert_rel(
+        -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n,
+        0.08 / 14.0,
+        1e-12,
+        "trail a/14",
+    );
     assert_eq!(f.fx_n, 0.0);
     assert_eq!((f.mx_nm, f.my_nm), (None, None));
 }
@@ -315,7 +354,7 @@ fn brush_pure_longitudinal_hand_point() {
     let f = t.forces(&op(1000.0, 0.0525 / 0.9475, 0.0));
     assert_rel(f.fx_n, 1225.0, 1e-12, "Fx");
     assert_eq!(f.fy_n.abs(), 0.0);
-    assert_eq!(f.mz_nm.abs(), 0.0);
+    assert_eq!(f.mz_nm.expect("Fiala and Brush have Mz").abs(), 0.0);
 }
 
 #[test]
@@ -326,7 +365,11 @@ fn brush_full_sliding_gives_mu_fz() {
     for tan_a in [0.15, 0.1500001, 0.2, 1.0] {
         let f = t.forces(&op(fz, 0.0, f64::atan(tan_a)));
         assert_rel(f.fy_n, -1500.0, 1e-12, "Fy");
-        assert!(f.mz_nm.abs() < 1e-9, "Mz = {}", f.mz_nm);
+        assert!(
+            f.mz_nm.expect("Fiala and Brush have Mz").abs() < 1e-9,
+            "Mz = {}",
+            f.mz_nm.expect("Fiala and Brush have Mz")
+        );
     }
     // Combined, isotropic: κ = 0.3, tanα = 0.3 → σ = 0.3·√2/1.3 = 0.326, θσ = 2.2 > 1:
     // resultant = μFz = 1500 N, direction of (σx, σy) = 45°.
@@ -347,10 +390,14 @@ fn brush_mz_sign_and_trail_at_small_alpha() {
     assert_rel(t.pneumatic_trail_at_zero_m(), 0.07 / 3.0, 1e-15, "a/3");
     for a in [1e-5, -1e-5] {
         let f = t.forces(&op(1000.0, 0.0, a));
-        assert_eq!(f.mz_nm.signum(), a.signum(), "Mz has the sign of α");
+        assert_eq!(
+            f.mz_nm.expect("Fiala and Brush have Mz").signum(),
+            a.signum(),
+            "Mz has the sign of α"
+        );
         assert_eq!(f.fy_n.signum(), -a.signum(), "Fy opposes α");
         assert_rel(
-            -f.mz_nm / f.fy_n,
+            -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n,
             t.pneumatic_trail_at_zero_m(),
             1e-3,
             "trail",
@@ -407,9 +454,9 @@ fn brush_matches_direct_integration_of_the_contact_line() {
             f.fy_n
         );
         assert!(
-            (f.mz_nm - mz).abs() < 1e-4 * 40.0,
+            (f.mz_nm.expect("Fiala and Brush have Mz") - mz).abs() < 1e-4 * 40.0,
             "κ {k} α {a}: Mz {} vs {mz}",
-            f.mz_nm
+            f.mz_nm.expect("Fiala and Brush have Mz")
         );
     }
 }
@@ -436,10 +483,12 @@ fn brush_and_fiala_agree_in_pure_side_slip() {
             b.fy_n
         );
         assert!(
-            (f.mz_nm - b.mz_nm).abs() < 1e-9,
+            (f.mz_nm.expect("Fiala and Brush have Mz") - b.mz_nm.expect("Fiala and Brush have Mz"))
+                .abs()
+                < 1e-9,
             "α {a}: {} vs {}",
-            f.mz_nm,
-            b.mz_nm
+            f.mz_nm.expect("Fiala and Brush have Mz"),
+            b.mz_nm.expect("Fiala and Brush have Mz")
         );
     }
 }
@@ -451,7 +500,13 @@ fn brush_locked_wheel_and_edge_cases() {
     // κ = −1, α = 0: full sliding backwards, Fx = −μx·Fz = −1400 N.
     let f = t.forces(&op(fz, -1.0, 0.0));
     assert_rel(f.fx_n, -1400.0, 1e-12, "locked Fx");
-    assert_eq!((f.fy_n.abs(), f.mz_nm.abs()), (0.0, 0.0));
+    assert_eq!(
+        (
+            f.fy_n.abs(),
+            f.mz_nm.expect("Fiala and Brush have Mz").abs()
+        ),
+        (0.0, 0.0)
+    );
     // κ = −1, α = 0.1: on the ellipse, direction of (C_Fκ·κ/μx, C_Fα·tanα/μy).
     for k in [-1.0, -1.0 + 1e-12, -2.5] {
         let f = t.forces(&op(fz, k, 0.1));
@@ -459,12 +514,25 @@ fn brush_locked_wheel_and_edge_cases() {
         assert_rel(ux.hypot(uy), 1.0, 1e-12, "ellipse");
         let want = (30_000.0 * 0.1_f64.tan() / 1.6) / (40_000.0 * k / 1.4);
         assert_rel(uy / ux, want, 1e-12, "direction");
-        assert_eq!(f.mz_nm.abs(), 0.0);
+        assert_eq!(f.mz_nm.expect("Fiala and Brush have Mz").abs(), 0.0);
     }
     // Zero slip and missing load.
-    assert_eq!(t.forces(&op(fz, 0.0, 0.0)), Forces::default());
+    assert_eq!(
+        t.forces(&op(fz, 0.0, 0.0)),
+        Forces {
+            mz_nm: Some(0.0),
+            ..Forces::default()
+        }
+    );
     for fz in [0.0, -1.0, f64::NAN] {
-        assert_eq!(t.forces(&op(fz, 0.1, 0.1)), Forces::default(), "Fz = {fz}");
+        assert_eq!(
+            t.forces(&op(fz, 0.1, 0.1)),
+            Forces {
+                mz_nm: Some(0.0),
+                ..Forces::default()
+            },
+            "Fz = {fz}"
+        );
     }
     let half_pi = std::f64::consts::FRAC_PI_2;
     for (k, a) in [
@@ -506,9 +574,9 @@ proptest! {
         let e = (f.fx_n / (mu_x * fz)).powi(2) + (f.fy_n / (mu_y * fz)).powi(2);
         prop_assert!(e <= 1.0 + 1e-12, "ellipse {}", e);
         // Mz has the sign of α (or is zero) and the trail is within [0, a/3].
-        prop_assert!(f.mz_nm * alpha >= 0.0);
+        prop_assert!(f.mz_nm.expect("Fiala and Brush have Mz") * alpha >= 0.0);
         if f.fy_n != 0.0 {
-            let trail = -f.mz_nm / f.fy_n;
+            let trail = -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n;
             prop_assert!((-1e-15..=0.02 + 1e-15).contains(&trail), "trail {}", trail);
         }
     }
@@ -543,6 +611,6 @@ proptest! {
         let m = t.forces(&op(fz, -kappa, -alpha));
         prop_assert!((p.fx_n + m.fx_n).abs() <= 1e-12 * p.fx_n.abs().max(1.0));
         prop_assert!((p.fy_n + m.fy_n).abs() <= 1e-12 * p.fy_n.abs().max(1.0));
-        prop_assert!((p.mz_nm + m.mz_nm).abs() <= 1e-12 * p.mz_nm.abs().max(1.0));
+        prop_assert!((p.mz_nm.expect("Fiala and Brush have Mz") + m.mz_nm.expect("Fiala and Brush have Mz")).abs() <= 1e-12 * p.mz_nm.expect("Fiala and Brush have Mz").abs().max(1.0));
     }
 }

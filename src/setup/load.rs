@@ -10,8 +10,8 @@ use super::document::Spanned;
 use super::fields::{field, fields};
 use super::model::Setup;
 use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, line_col};
-use super::rules;
 use super::write::write_value;
+use super::{rules, tyre_files};
 
 /// The built-in default setup, also written by `trackside new`.
 pub const DEFAULT_SETUP_TOML: &str = include_str!("../../setups/fs-ev.toml");
@@ -162,10 +162,12 @@ pub fn parse(
     // Rules between keys are checked too whenever the values can be read at all, so that
     // every problem is reported in one go.
     match toml::from_str::<Setup>(&doc.to_string()) {
-        Ok(setup) => {
+        Ok(mut setup) => {
             let reported: BTreeSet<String> = problems.iter().map(|p| p.key.clone()).collect();
+            let mut broken = rules::check(&setup, base_dir);
+            broken.extend(tyre_files::attach(&mut setup, base_dir));
             problems.extend(
-                rules::check(&setup, base_dir)
+                broken
                     .into_iter()
                     .filter(|(key, _)| !reported.contains(key))
                     .map(|(key, message)| Problem {

@@ -8,6 +8,7 @@ pub mod model;
 pub mod problem;
 pub mod rules;
 mod save;
+pub mod tyre_files;
 mod write;
 
 pub use fields::{Field, Kind, Value, field, fields};

@@ -94,6 +94,10 @@ pub struct AxleTyre {
     /// `.tir` property file, relative to the setup file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tir: Option<String>,
+    /// The property file `tir` names, read and checked when the setup is loaded or edited
+    /// ([`crate::setup::tyre_files::attach`]); never written to the setup file.
+    #[serde(skip)]
+    pub property: Option<std::sync::Arc<crate::tyre::mf::MagicFormula>>,
     pub simple_b: f64,
     pub simple_c: f64,
     /// Peak friction coefficient at `simple_fz_nominal_n`.

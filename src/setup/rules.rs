@@ -172,23 +172,17 @@ pub fn check(setup: &Setup, base_dir: &Path) -> Vec<Broken> {
         }
     }
 
-    let paths = [
-        ("tyres.front.tir", setup.tyres.front.tir.as_deref()),
-        ("tyres.rear.tir", setup.tyres.rear.tir.as_deref()),
-        ("ride.road_profile", ride.road_profile.as_deref()),
-    ];
-    for (key, path) in paths {
-        if let Some(p) = path
-            && !base_dir.join(p).is_file()
-        {
-            fail(
-                key,
-                format!(
-                    "file \"{p}\" not found (looked in {})",
-                    base_dir.join(p).display()
-                ),
-            );
-        }
+    // Tyre property files are read (and checked) by `tyre_files::attach`.
+    if let Some(p) = ride.road_profile.as_deref()
+        && !base_dir.join(p).is_file()
+    {
+        fail(
+            "ride.road_profile",
+            format!(
+                "file \"{p}\" not found (looked in {})",
+                base_dir.join(p).display()
+            ),
+        );
     }
     broken
 }

@@ -5,6 +5,7 @@ use std::time::{Duration, Instant};
 
 use crate::export;
 use crate::setup::rules::{self, Broken};
+use crate::setup::tyre_files;
 use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
 
@@ -369,7 +370,10 @@ impl App {
 
     /// Checks the rules between keys and, when they hold, solves.
     fn resolve(&mut self) {
-        self.problems = rules::check(&self.setup, &self.file.base_dir());
+        let base_dir = self.file.base_dir();
+        self.problems = rules::check(&self.setup, &base_dir);
+        self.problems
+            .extend(tyre_files::attach(&mut self.setup, &base_dir));
         if self.problems.is_empty() {
             let start = Instant::now();
             self.results = Some(self.solver.solve(&self.setup));

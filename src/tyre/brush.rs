@@ -48,6 +48,15 @@ impl Brush {
     /// Number of parameters the model takes.
     pub const INPUTS: usize = 5;
 
+    /// The output without load or slip: zero, with the outputs this model has.
+    const NO_FORCE: Forces = Forces {
+        fx_n: 0.0,
+        fy_n: 0.0,
+        mz_nm: Some(0.0),
+        mx_nm: None,
+        my_nm: None,
+    };
+
     /// Forces and moments at one operating point, ISO-W axes (see the module documentation for
     /// the equations). Camber, speed and pressure are not used. Fz ≤ 0, μ ≤ 0 or zero slip give
     /// all zeros; `mx_nm` and `my_nm` are always `None`.
@@ -56,7 +65,7 @@ impl Brush {
         let (mu_x, mu_y) = (self.mu_x, self.mu_y);
         let usable = |v: f64| v > 0.0; // false for NaN too
         if !(usable(fz) && usable(mu_x) && usable(mu_y)) {
-            return Forces::default();
+            return Self::NO_FORCE;
         }
 
         // (φx, φy)·3Fz·(1 + κ), computed without Fz or 1 + κ in a denominator so that the
@@ -65,7 +74,7 @@ impl Brush {
         let ny = self.cornering_stiffness_n_per_rad * op.alpha_rad.tan() / mu_y;
         let n = nx.hypot(ny);
         if n.is_nan() || n == 0.0 {
-            return Forces::default();
+            return Self::NO_FORCE;
         }
         let (ux, uy) = (nx / n, ny / n);
 

@@ -51,6 +51,15 @@ impl Fiala {
     /// Number of parameters the model takes (portfolio §4.2, Table 1).
     pub const INPUTS: usize = 10;
 
+    /// The output without load or slip: zero, with the outputs this model has.
+    const NO_FORCE: Forces = Forces {
+        fx_n: 0.0,
+        fy_n: 0.0,
+        mz_nm: Some(0.0),
+        mx_nm: None,
+        my_nm: Some(0.0),
+    };
+
     /// Forces and moments at one operating point, ISO-W axes.
     ///
     /// With S_Lα = min(sqrt(κ² + tan²α), 1) and μ = μ0 − S_Lα·(μ0 − μ1):
@@ -69,7 +78,7 @@ impl Fiala {
     pub fn forces(&self, op: &Operating) -> Forces {
         let fz = op.fz_n;
         if fz.is_nan() || fz <= 0.0 {
-            return Forces::default();
+            return Self::NO_FORCE;
         }
 
         let tan_alpha = op.alpha_rad.tan();
@@ -77,7 +86,7 @@ impl Fiala {
         let mu = self.mu0 - slip * (self.mu0 - self.mu1);
         let mu_fz = mu * fz;
         if mu_fz.is_nan() || mu_fz <= 0.0 {
-            return Forces::default();
+            return Self::NO_FORCE;
         }
 
         let fx_n = self.longitudinal(op.kappa, mu_fz);

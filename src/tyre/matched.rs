@@ -62,16 +62,15 @@ pub struct Matched {
     pub steps: Vec<Step>,
 }
 
-/// Measures `tyre` at load `fz_n` (zero camber, speed `vx_mps`, its own pressure).
-pub fn reference(tyre: &Tyre, fz_n: f64, vx_mps: f64) -> Reference {
-    let at = |kappa: f64, alpha: f64, gamma: f64| {
+/// Measures `tyre` about the free-rolling point `at_rest` (its load, speed and pressure).
+pub fn reference(tyre: &Tyre, at_rest: &Operating) -> Reference {
+    let fz_n = at_rest.fz_n;
+    let at = |kappa: f64, alpha_rad: f64, gamma_rad: f64| {
         tyre.forces(&Operating {
-            fz_n,
             kappa,
-            alpha_rad: alpha,
-            gamma_rad: gamma,
-            vx_mps,
-            pressure_pa: None,
+            alpha_rad,
+            gamma_rad,
+            ..*at_rest
         })
     };
     let h = 1e-5;

@@ -2,6 +2,8 @@
 //! axes and SI units: κ > 0 when driving, α > 0 gives Fy < 0 for a normal tyre, My < 0 when
 //! rolling forward. Conversion to vehicle axes happens at the boundary, never in here.
 
+pub mod analysis;
+pub mod axle;
 pub mod brush;
 pub mod fiala;
 pub mod matched;

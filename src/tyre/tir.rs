@@ -58,7 +58,8 @@
 //! coefficient touches it: loads appear as Fz/Fz0 or dfz = (Fz − Fz0)/Fz0, pressures as
 //! dpi = (p − p0)/p0, speeds as Vx/LONGVL, and forces and moments are rebuilt by multiplying
 //! by Fz, Fz0 or R0 (for example Mx = R0·Fz·(QSX1 − QSX2·γ + QSX3·Fy/Fz0 …),
-//! My = R0·Fz0·(QSY1 + QSY2·Fx/Fz0 + QSY3·|Vx/LONGVL| + …)·(Fz/Fz0)^QSY7, the trail
+//! My = R0·Fz·(QSY1 + QSY2·Fx/Fz0 + QSY3·|Vx/LONGVL| + …) (R0·Fz0·(…)·(Fz/Fz0)^QSY7 in some
+//! MF 6.1 sources), the trail
 //! Dt = Fz·(R0/Fz0)·(QDZ1 …), s = R0·(SSZ1 …), relaxation lengths σκ = Fz·(PTX1 …)·R0/Fz0,
 //! turn slip through R0·φ). So every key in `[SCALING_COEFFICIENTS]`,
 //! `[LONGITUDINAL_COEFFICIENTS]`, `[OVERTURNING_COEFFICIENTS]`, `[LATERAL_COEFFICIENTS]`,
@@ -151,7 +152,8 @@ impl Problem {
     }
 }
 
-/// Why a property file could not be read.
+/// Why a property file could not be read. Displays as one line per problem,
+/// `file:line: KEY: problem` (without `:line` or `KEY: ` when there is none).
 #[derive(Debug, thiserror::Error)]
 pub enum TirError {
     /// The file could not be read at all.
@@ -276,7 +278,7 @@ impl PropertyFile {
         self.entry(key).map(|entry| &entry.value)
     }
 
-    /// The 1-based line where `key` is given.
+    /// The 1-based line where `key` is given (outside `[UNITS]`, like all lookups).
     pub fn line_of(&self, key: &str) -> Option<usize> {
         self.entry(key).map(|entry| entry.line)
     }
@@ -686,52 +688,37 @@ const fn dim(length: i32, force: i32, mass: i32, time: i32) -> Dim {
     }
 }
 
-/// Accepted spellings of each unit (compared ignoring case) and its factor to SI as a power of
-/// ten (`mm` is 10⁻³ m). Powers of ten keep conversions exact: 262 mm is 262 / 10³ = 0.262 m.
-const LENGTH_UNITS: &[(&str, i32)] = &[
-    ("meter", 0),
-    ("meters", 0),
-    ("metre", 0),
-    ("metres", 0),
-    ("m", 0),
-    ("millimeter", -3),
-    ("millimeters", -3),
-    ("millimetre", -3),
-    ("millimetres", -3),
-    ("mm", -3),
-    ("centimeter", -2),
-    ("centimeters", -2),
-    ("centimetre", -2),
-    ("centimetres", -2),
-    ("cm", -2),
+/// Accepted spellings of each unit (space-separated, compared ignoring case) and its factor to
+/// SI as a power of ten (`mm` is 10⁻³ m), which keeps conversions exact (see [`shift_decimal`]).
+type Units = &'static [(&'static str, i32)];
+const LENGTH_UNITS: Units = &[
+    ("meter meters metre metres m", 0),
+    ("millimeter millimeters millimetre millimetres mm", -3),
+    ("centimeter centimeters centimetre centimetres cm", -2),
 ];
-const FORCE_UNITS: &[(&str, i32)] = &[
-    ("newton", 0),
-    ("newtons", 0),
-    ("N", 0),
-    ("kilonewton", 3),
-    ("kilonewtons", 3),
-    ("knewton", 3),
-    ("kN", 3),
+const FORCE_UNITS: Units = &[
+    ("newton newtons N", 0),
+    ("kilonewton kilonewtons knewton kN", 3),
 ];
-const MASS_UNITS: &[(&str, i32)] = &[
-    ("kilogram", 0),
-    ("kilograms", 0),
-    ("kg", 0),
-    ("gram", -3),
-    ("grams", -3),
-    ("g", -3),
+const MASS_UNITS: Units = &[("kilogram kilograms kg", 0), ("gram grams g", -3)];
+const TIME_UNITS: Units = &[
+    ("second seconds sec s", 0),
+    ("millisecond milliseconds ms", -3),
 ];
-const TIME_UNITS: &[(&str, i32)] = &[
-    ("second", 0),
-    ("seconds", 0),
-    ("sec", 0),
-    ("s", 0),
-    ("millisecond", -3),
-    ("milliseconds", -3),
-    ("ms", -3),
-];
-const ANGLE_UNITS: &[(&str, i32)] = &[("radian", 0), ("radians", 0), ("rad", 0)];
+const ANGLE_UNITS: Units = &[("radian radians rad", 0)];
+
+/// The power of ten of the unit spelled `name`, if `units` has it.
+fn power_of(units: Units, name: &str) -> Option<i32> {
+    let name = name.trim();
+    units
+        .iter()
+        .find(|(spellings, _)| {
+            spellings
+                .split_whitespace()
+                .any(|s| s.eq_ignore_ascii_case(name))
+        })
+        .map(|(_, power)| *power)
+}
 
 /// The factors declared by `[UNITS]`, or `None` if a declaration is wrong (reported).
 fn read_units(units: &[Entry], problems: &mut Vec<Problem>) -> Option<Scales> {
@@ -761,13 +748,10 @@ fn read_units(units: &[Entry], problems: &mut Vec<Problem>) -> Option<Scales> {
             ok = false;
             continue;
         };
-        match table
-            .iter()
-            .find(|(spelling, _)| spelling.eq_ignore_ascii_case(name.trim()))
-        {
-            Some((_, power)) => {
+        match power_of(table, name) {
+            Some(power) => {
                 if let Some(slot) = slot {
-                    *slot = *power;
+                    *slot = power;
                 }
             }
             None => {
@@ -779,10 +763,11 @@ fn read_units(units: &[Entry], problems: &mut Vec<Problem>) -> Option<Scales> {
     ok.then_some(scales)
 }
 
-fn unit_refusal(quantity: &str, name: &str, table: &[(&str, i32)]) -> String {
-    let accepted: Vec<String> = table
+fn unit_refusal(quantity: &str, name: &str, units: Units) -> String {
+    let accepted: Vec<String> = units
         .iter()
-        .map(|(spelling, _)| format!("'{spelling}'"))
+        .flat_map(|(spellings, _)| spellings.split_whitespace())
+        .map(|spelling| format!("'{spelling}'"))
         .collect();
     let accepted = accepted.join(", ");
     if quantity == "ANGLE" {
@@ -824,46 +809,26 @@ const INERTIA: Dim = dim(2, 0, 1, 0);
 const SPEED: Dim = dim(1, 0, 0, -1);
 const FREQUENCY: Dim = dim(0, 0, 0, -1);
 
-/// The keys that are converted, with their dimensions (see the module notes).
-const DIMENSIONAL: &[(&str, Dim)] = &[
-    ("UNLOADED_RADIUS", L),
-    ("WIDTH", L),
-    ("RIM_RADIUS", L),
-    ("RIM_WIDTH", L),
-    ("BOTTOM_OFFST", L),
-    ("ROAD_INCREMENT", L),
-    ("ELLIPS_MAX_STEP", L),
-    ("FNOMIN", F),
-    ("FZMIN", F),
-    ("FZMAX", F),
-    ("VERTICAL_STIFFNESS", STIFFNESS),
-    ("LONGITUDINAL_STIFFNESS", STIFFNESS),
-    ("LATERAL_STIFFNESS", STIFFNESS),
-    ("BOTTOM_STIFF", STIFFNESS),
-    ("YAW_STIFFNESS", dim(1, 1, 0, 0)),
-    ("VERTICAL_DAMPING", dim(-1, 1, 0, 1)),
-    ("INFLPRES", PRESSURE),
-    ("NOMPRES", PRESSURE),
-    ("PRESMIN", PRESSURE),
-    ("PRESMAX", PRESSURE),
-    ("MASS", M),
-    ("BELT_MASS", M),
-    ("MBELT", M),
-    ("IXX", INERTIA),
-    ("IYY", INERTIA),
-    ("BELT_IXX", INERTIA),
-    ("BELT_IYY", INERTIA),
-    ("LONGVL", SPEED),
-    ("VXLOW", SPEED),
-    ("GRAVITY", dim(1, 0, 0, -2)),
-    ("FREQ_LONG", FREQUENCY),
-    ("FREQ_LAT", FREQUENCY),
-    ("FREQ_YAW", FREQUENCY),
-    ("FREQ_WINDUP", FREQUENCY),
-    ("HMAX_LOCAL", T),
-    ("TIME_SWITCH_INTEG", T),
-    ("DAMP_RESIDUAL", T),
-    ("DAMP_VLOW", T),
+/// The keys that are converted, by dimensions (see the module notes).
+const DIMENSIONAL: &[(Dim, &str)] = &[
+    (
+        L,
+        "UNLOADED_RADIUS WIDTH RIM_RADIUS RIM_WIDTH BOTTOM_OFFST ROAD_INCREMENT ELLIPS_MAX_STEP",
+    ),
+    (F, "FNOMIN FZMIN FZMAX"),
+    (
+        STIFFNESS,
+        "VERTICAL_STIFFNESS LONGITUDINAL_STIFFNESS LATERAL_STIFFNESS BOTTOM_STIFF",
+    ),
+    (dim(1, 1, 0, 0), "YAW_STIFFNESS"),
+    (dim(-1, 1, 0, 1), "VERTICAL_DAMPING"),
+    (PRESSURE, "INFLPRES NOMPRES PRESMIN PRESMAX"),
+    (M, "MASS BELT_MASS MBELT"),
+    (INERTIA, "IXX IYY BELT_IXX BELT_IYY"),
+    (SPEED, "LONGVL VXLOW"),
+    (dim(1, 0, 0, -2), "GRAVITY"),
+    (FREQUENCY, "FREQ_LONG FREQ_LAT FREQ_YAW FREQ_WINDUP"),
+    (T, "HMAX_LOCAL TIME_SWITCH_INTEG DAMP_RESIDUAL DAMP_VLOW"),
 ];
 
 /// Sections of Magic Formula coefficients: all dimensionless, except the keys in
@@ -879,74 +844,27 @@ const COEFFICIENT_SECTIONS: &[&str] = &[
 ];
 
 /// Keys in coefficient sections whose dimensions are not known (PAC2002 gyroscopic constant).
-const UNKNOWN: &[&str] = &["QTZ1"];
+const UNKNOWN: &str = "QTZ1";
 
 /// Dimensionless keys outside the coefficient sections (angles are radians, never converted).
-const DIMENSIONLESS: &[&str] = &[
-    "FILE_VERSION",
-    "FITTYP",
-    "USE_MODE",
-    "USER_SUB_ID",
-    "N_TIRE_STATES",
-    "ROAD_DIRECTION",
-    "ASPECT_RATIO",
-    "BREFF",
-    "DREFF",
-    "FREFF",
-    "Q_RE0",
-    "Q_V1",
-    "Q_V2",
-    "Q_FZ1",
-    "Q_FZ2",
-    "Q_FZ3",
-    "Q_FCX",
-    "Q_FCY",
-    "Q_FCY2",
-    "Q_CAM",
-    "Q_CAM1",
-    "Q_CAM2",
-    "Q_CAM3",
-    "Q_FYS1",
-    "Q_FYS2",
-    "Q_FYS3",
-    "PFZ1",
-    "PCFX1",
-    "PCFX2",
-    "PCFX3",
-    "PCFY1",
-    "PCFY2",
-    "PCFY3",
-    "PCMZ1",
-    "DAMP_LONG",
-    "DAMP_LAT",
-    "DAMP_YAW",
-    "DAMP_WINDUP",
-    "Q_RA1",
-    "Q_RA2",
-    "Q_RB1",
-    "Q_RB2",
-    "ELLIPS_SHIFT",
-    "ELLIPS_LENGTH",
-    "ELLIPS_HEIGHT",
-    "ELLIPS_ORDER",
-    "ELLIPS_NWIDTH",
-    "ELLIPS_NLENGTH",
-    "ENV_C1",
-    "ENV_C2",
-    "KPUMIN",
-    "KPUMAX",
-    "ALPMIN",
-    "ALPMAX",
-    "CAMMIN",
-    "CAMMAX",
-];
+const DIMENSIONLESS: &str = "FILE_VERSION FITTYP USE_MODE USER_SUB_ID N_TIRE_STATES ROAD_DIRECTION \
+    ASPECT_RATIO BREFF DREFF FREFF Q_RE0 Q_V1 Q_V2 Q_FZ1 Q_FZ2 Q_FZ3 Q_FCX Q_FCY Q_FCY2 \
+    Q_CAM Q_CAM1 Q_CAM2 Q_CAM3 Q_FYS1 Q_FYS2 Q_FYS3 PFZ1 \
+    PCFX1 PCFX2 PCFX3 PCFY1 PCFY2 PCFY3 PCMZ1 DAMP_LONG DAMP_LAT DAMP_YAW DAMP_WINDUP \
+    Q_RA1 Q_RA2 Q_RB1 Q_RB2 ELLIPS_SHIFT ELLIPS_LENGTH ELLIPS_HEIGHT ELLIPS_ORDER \
+    ELLIPS_NWIDTH ELLIPS_NLENGTH ENV_C1 ENV_C2 KPUMIN KPUMAX ALPMIN ALPMAX CAMMIN CAMMAX";
+
+/// Whether `key` is one of the space-separated `names`.
+fn listed(names: &str, key: &str) -> bool {
+    names.split_whitespace().any(|name| name == key)
+}
 
 fn kind_of(section: &str, key: &str) -> Kind {
-    if let Some((_, dim)) = DIMENSIONAL.iter().find(|(name, _)| *name == key) {
+    if let Some((dim, _)) = DIMENSIONAL.iter().find(|(_, names)| listed(names, key)) {
         Kind::Dimensional(*dim)
-    } else if UNKNOWN.contains(&key) {
+    } else if listed(UNKNOWN, key) {
         Kind::Unknown
-    } else if COEFFICIENT_SECTIONS.contains(&section) || DIMENSIONLESS.contains(&key) {
+    } else if COEFFICIENT_SECTIONS.contains(&section) || listed(DIMENSIONLESS, key) {
         Kind::Dimensionless
     } else {
         Kind::Unknown
@@ -1001,18 +919,14 @@ fn convert(file: &mut PropertyFile, scales: Scales, problems: &mut Vec<Problem>)
 
 /// "LENGTH 'mm', FORCE 'kN'": the declarations that are not SI.
 fn describe_units(units: &[Entry]) -> String {
-    let is_si = |name: &str| {
-        [
-            LENGTH_UNITS,
-            FORCE_UNITS,
-            MASS_UNITS,
-            TIME_UNITS,
-            ANGLE_UNITS,
-        ]
-        .iter()
-        .flat_map(|table| table.iter())
-        .any(|(spelling, power)| *power == 0 && spelling.eq_ignore_ascii_case(name.trim()))
-    };
+    let all = [
+        LENGTH_UNITS,
+        FORCE_UNITS,
+        MASS_UNITS,
+        TIME_UNITS,
+        ANGLE_UNITS,
+    ];
+    let is_si = |name: &str| all.iter().any(|units| power_of(units, name) == Some(0));
     let parts: Vec<String> = units
         .iter()
         .filter_map(|entry| match &entry.value {
@@ -1195,12 +1109,16 @@ mod tests {
         assert_eq!(kind_of("VERTICAL", "Q_RE0"), Kind::Dimensionless);
         assert_eq!(kind_of("VERTICAL", "MC_CONTOUR_A"), Kind::Unknown);
         // Keys that are converted are never also listed as dimensionless or unknown.
-        for (key, _) in DIMENSIONAL {
+        for key in DIMENSIONAL
+            .iter()
+            .flat_map(|(_, names)| names.split_whitespace())
+        {
             assert!(
-                !DIMENSIONLESS.contains(key) && !UNKNOWN.contains(key),
+                !listed(DIMENSIONLESS, key) && !listed(UNKNOWN, key),
                 "{key}"
             );
         }
+        assert!(listed(DIMENSIONLESS, "CAMMAX") && listed(DIMENSIONLESS, "FILE_VERSION"));
     }
 
     #[test]

@@ -64,6 +64,7 @@ coefficients! {
     NOMPRES nompres = Value(0.0);
     FNOMIN fnomin = Required;
     VERTICAL_STIFFNESS vertical_stiffness = Value(0.0);
+    VERTICAL_DAMPING vertical_damping = Value(0.0);
     BREFF breff = Value(0.0);
     DREFF dreff = Value(0.0);
     FREFF freff = Value(0.0);

@@ -1,0 +1,51 @@
+//! Reads the tyre property files a setup names and attaches them to it.
+//!
+//! A path is read relative to the setup's folder. When that file does not exist and the path
+//! points into `assets/tyres/` at a file trackside ships, the built-in copy is used, so the
+//! built-in setup and setups made by `trackside new` work wherever they are.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use super::Setup;
+use crate::tyre::mf::MagicFormula;
+use crate::tyre::tir::PropertyFile;
+
+/// Reads `tyres.front.tir` and `tyres.rear.tir` into the setup; returns (key, problem) for
+/// each file that is missing or broken (and leaves that axle without a property file).
+pub fn attach(setup: &mut Setup, base_dir: &Path) -> Vec<(String, String)> {
+    let mut problems = Vec::new();
+    for (axle, tyre) in [
+        ("front", &mut setup.tyres.front),
+        ("rear", &mut setup.tyres.rear),
+    ] {
+        tyre.property = match tyre.tir.as_deref().map(|p| read(p, base_dir)) {
+            None => None,
+            Some(Ok(mf)) => Some(mf),
+            Some(Err(problem)) => {
+                problems.push((format!("tyres.{axle}.tir"), problem));
+                None
+            }
+        };
+    }
+    problems
+}
+
+/// One property file as a Magic Formula tyre.
+pub fn read(path: &str, base_dir: &Path) -> Result<Arc<MagicFormula>, String> {
+    let full = base_dir.join(path);
+    let file = if full.is_file() {
+        PropertyFile::read(&full)
+    } else if let Some(text) = crate::assets::tyre_file(path) {
+        PropertyFile::parse(text, &format!("(built-in) {path}"))
+    } else {
+        return Err(format!(
+            "file \"{path}\" not found (looked in {})",
+            full.display()
+        ));
+    };
+    let file = file.map_err(|e| e.to_string())?;
+    MagicFormula::from_file(&file)
+        .map(Arc::new)
+        .map_err(|e| e.to_string())
+}

@@ -1,0 +1,229 @@
+//! The Tyres analysis (portfolio §4.6 with numbers): every model of each axle evaluated at
+//! 0.5, 1 and 1.5 × the static wheel load, their curves, peaks and stiffnesses, and what one
+//! evaluation costs.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS};
+use super::matched::{ALPHA_RANGE_RAD, KAPPA_RANGE};
+use super::peak::peak;
+use super::{Operating, Tyre};
+use crate::setup::Setup;
+
+/// The loads the curves are drawn at, as multiples of the static wheel load.
+pub const LOAD_FACTORS: [f64; 3] = [0.5, 1.0, 1.5];
+/// Slip angles of the friction-circle view, degrees.
+pub const CIRCLE_ALPHAS_DEG: [f64; 3] = [2.0, 5.0, 10.0];
+/// Sweep ranges of the curves: ±15° slip angle, ±0.3 slip ratio (±0.5 for the circle).
+pub const ALPHA_SWEEP_DEG: f64 = 15.0;
+pub const KAPPA_SWEEP: f64 = 0.3;
+pub const CIRCLE_KAPPA_SWEEP: f64 = 0.5;
+const SWEEP_POINTS: usize = 61;
+
+/// What the comparison table says about one model at one load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub model: &'static str,
+    pub peak_fx_n: f64,
+    pub kappa_at_peak_fx: f64,
+    pub peak_fy_n: f64,
+    pub alpha_at_peak_fy_rad: f64,
+    pub cornering_stiffness_n_per_rad: f64,
+    pub slip_stiffness_n: f64,
+    /// Largest |Mz| over the slip-angle sweep; `None` for a model without Mz.
+    pub peak_mz_nm: Option<f64>,
+    /// Measured cost of one combined-slip evaluation, ns.
+    pub cost_ns: f64,
+}
+
+/// One model's curve: (slip, value) or, for the friction circle, (Fy, Fx) points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub model: &'static str,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// Every model of one axle at one load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadCase {
+    pub axle: Axle,
+    pub load_factor: f64,
+    pub fz_n: f64,
+    pub summaries: Vec<Summary>,
+    /// Fy(α), α in degrees.
+    pub fy_alpha: Vec<Curve>,
+    /// Fx(κ).
+    pub fx_kappa: Vec<Curve>,
+    /// Mz(α), α in degrees, for the models that have Mz.
+    pub mz_alpha: Vec<Curve>,
+    /// Fx against Fy while κ sweeps, one curve per model and circle slip angle.
+    pub circle: Vec<(f64, Curve)>,
+}
+
+/// The whole analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TyreAnalysis {
+    pub axles: Vec<AxleTyres>,
+    pub cases: Vec<LoadCase>,
+}
+
+impl TyreAnalysis {
+    pub fn new(setup: &Setup) -> TyreAnalysis {
+        let axles: Vec<AxleTyres> = Axle::BOTH
+            .iter()
+            .map(|&a| AxleTyres::new(setup, a))
+            .collect();
+        let cases = axles
+            .iter()
+            .flat_map(|axle| LOAD_FACTORS.iter().map(move |&f| load_case(axle, f)))
+            .collect();
+        TyreAnalysis { axles, cases }
+    }
+
+    /// The case of `axle` at `load_factor`.
+    pub fn case(&self, axle: Axle, load_factor: f64) -> Option<&LoadCase> {
+        self.cases
+            .iter()
+            .find(|c| c.axle == axle && c.load_factor == load_factor)
+    }
+
+    pub fn axle(&self, axle: Axle) -> &AxleTyres {
+        self.axles
+            .iter()
+            .find(|a| a.axle == axle)
+            .unwrap_or(&self.axles[0])
+    }
+}
+
+/// Evenly spaced points from −`half` to `half`.
+fn sweep(half: f64, points: usize) -> impl Iterator<Item = f64> {
+    (0..points).map(move |i| -half + 2.0 * half * i as f64 / (points - 1) as f64)
+}
+
+fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
+    let fz_n = axle.static_load_n * load_factor;
+    let at = |kappa: f64, alpha_rad: f64| Operating {
+        fz_n,
+        kappa,
+        alpha_rad,
+        gamma_rad: 0.0,
+        vx_mps: CURVE_SPEED_MPS,
+        pressure_pa: Some(axle.pressure_pa),
+    };
+    let models = axle.models();
+    let curve = |tyre: &Tyre, points: Vec<(f64, f64)>| Curve {
+        model: tyre.name(),
+        points,
+    };
+    let fy_alpha = models
+        .iter()
+        .map(|t| {
+            curve(
+                t,
+                sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS)
+                    .map(|a| (a, t.forces(&at(0.0, a.to_radians())).fy_n))
+                    .collect(),
+            )
+        })
+        .collect();
+    let fx_kappa = models
+        .iter()
+        .map(|t| {
+            curve(
+                t,
+                sweep(KAPPA_SWEEP, SWEEP_POINTS)
+                    .map(|k| (k, t.forces(&at(k, 0.0)).fx_n))
+                    .collect(),
+            )
+        })
+        .collect();
+    let mz_alpha = models
+        .iter()
+        .filter(|t| t.forces(&at(0.0, 0.01)).mz_nm.is_some())
+        .map(|t| {
+            curve(
+                t,
+                sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS)
+                    .map(|a| (a, t.forces(&at(0.0, a.to_radians())).mz_nm.unwrap_or(0.0)))
+                    .collect(),
+            )
+        })
+        .collect();
+    let circle = CIRCLE_ALPHAS_DEG
+        .iter()
+        .flat_map(|&alpha| {
+            models.iter().map(move |t| {
+                let points = sweep(CIRCLE_KAPPA_SWEEP, 51)
+                    .map(|k| {
+                        let f = t.forces(&at(k, alpha.to_radians()));
+                        (f.fy_n, f.fx_n)
+                    })
+                    .collect();
+                (alpha, curve(t, points))
+            })
+        })
+        .collect();
+    let summaries = models.iter().map(|t| summary(t, &at(0.0, 0.0))).collect();
+    LoadCase {
+        axle: axle.axle,
+        load_factor,
+        fz_n,
+        summaries,
+        fy_alpha,
+        fx_kappa,
+        mz_alpha,
+        circle,
+    }
+}
+
+/// Peaks, stiffnesses and cost of one model about the free-rolling point `at_rest`.
+fn summary(tyre: &Tyre, at_rest: &Operating) -> Summary {
+    let at = |kappa: f64, alpha_rad: f64| {
+        tyre.forces(&Operating {
+            kappa,
+            alpha_rad,
+            ..*at_rest
+        })
+    };
+    let h = 1e-5;
+    let (kappa_at_peak_fx, peak_fx_n) = peak(|k| at(k, 0.0).fx_n, 0.0, KAPPA_RANGE);
+    let (alpha_at_peak_fy_rad, peak_fy_n) = peak(|a| at(0.0, a).fy_n.abs(), 0.0, ALPHA_RANGE_RAD);
+    let peak_mz_nm = at(0.0, 0.01).mz_nm.map(|_| {
+        peak(
+            |a| at(0.0, a).mz_nm.unwrap_or(0.0).abs(),
+            0.0,
+            ALPHA_RANGE_RAD,
+        )
+        .1
+    });
+    Summary {
+        model: tyre.name(),
+        peak_fx_n,
+        kappa_at_peak_fx,
+        peak_fy_n,
+        alpha_at_peak_fy_rad,
+        cornering_stiffness_n_per_rad: ((at(0.0, h).fy_n - at(0.0, -h).fy_n) / (2.0 * h)).abs(),
+        slip_stiffness_n: (at(h, 0.0).fx_n - at(-h, 0.0).fx_n) / (2.0 * h),
+        peak_mz_nm,
+        cost_ns: cost_ns(tyre, at_rest),
+    }
+}
+
+/// Measured time of one combined-slip evaluation: the mean over a 20 × 25 grid.
+fn cost_ns(tyre: &Tyre, at_rest: &Operating) -> f64 {
+    let grid: Vec<Operating> = sweep(0.2, 20)
+        .flat_map(|k| {
+            sweep(0.2, 25).map(move |a| Operating {
+                kappa: k,
+                alpha_rad: a,
+                ..*at_rest
+            })
+        })
+        .collect();
+    let start = Instant::now();
+    for op in &grid {
+        black_box(tyre.forces(black_box(op)));
+    }
+    start.elapsed().as_nanos() as f64 / grid.len() as f64
+}

@@ -1,0 +1,148 @@
+//! The tyre models of one axle of a setup: the property file (when the setup names one), the
+//! simple Magic Formula, and Fiala and Brush matched to the axle's reference tyre at its static
+//! wheel load (see [`super::matched`]).
+
+use std::sync::Arc;
+
+use super::matched::{self, Carcass, Matched, Reference};
+use super::mf::MagicFormula;
+use super::simple::SimpleMf;
+use super::{Operating, Tyre};
+use crate::setup::Setup;
+use crate::setup::choice::TyreModel;
+
+/// Speed the tyre curves are drawn at, m/s (a typical Formula Student cornering speed).
+pub const CURVE_SPEED_MPS: f64 = 15.0;
+
+/// Which axle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axle {
+    Front,
+    Rear,
+}
+
+impl Axle {
+    pub const BOTH: [Axle; 2] = [Axle::Front, Axle::Rear];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Axle::Front => "front",
+            Axle::Rear => "rear",
+        }
+    }
+}
+
+/// Every model of one axle's tyre.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleTyres {
+    pub axle: Axle,
+    /// Static load on one wheel, N.
+    pub static_load_n: f64,
+    /// Inflation pressure from the setup, Pa.
+    pub pressure_pa: f64,
+    pub mf: Option<Arc<MagicFormula>>,
+    pub simple: SimpleMf,
+    /// The tyre Fiala and Brush were matched to, and what was measured on it.
+    pub reference: Reference,
+    pub matched: Matched,
+    /// The setup's own tyre model (`tyres.model`).
+    pub model: TyreModel,
+}
+
+impl AxleTyres {
+    pub fn new(setup: &Setup, axle: Axle) -> AxleTyres {
+        let (tyre, fraction, wheel, suspension) = match axle {
+            Axle::Front => (
+                &setup.tyres.front,
+                setup.vehicle.front_weight_fraction,
+                &setup.wheels.front,
+                &setup.suspension.front,
+            ),
+            Axle::Rear => (
+                &setup.tyres.rear,
+                1.0 - setup.vehicle.front_weight_fraction,
+                &setup.wheels.rear,
+                &setup.suspension.rear,
+            ),
+        };
+        let static_load_n = setup.vehicle.mass_kg * crate::derived::G * fraction / 2.0;
+        let simple = SimpleMf {
+            b: tyre.simple_b,
+            c: tyre.simple_c,
+            mu_peak: tyre.simple_mu_peak,
+            mu_load_sensitivity: tyre.simple_mu_load_sensitivity,
+            fz_nominal_n: tyre.simple_fz_nominal_n,
+            e: tyre.simple_e,
+            sh: tyre.simple_sh,
+            sv_n: tyre.simple_sv_n,
+        };
+        let pressure_pa = setup.tyres.pressure_bar * 1e5;
+        let (reference_tyre, carcass, source) = match &tyre.property {
+            Some(mf) => {
+                let c = &mf.coefficients;
+                let carcass = Carcass {
+                    unloaded_radius_m: c.unloaded_radius,
+                    vertical_stiffness_n_per_m: if c.vertical_stiffness > 0.0 {
+                        c.vertical_stiffness
+                    } else {
+                        suspension.tyre_stiffness_n_per_m / 2.0
+                    },
+                    vertical_damping_ns_per_m: c.vertical_damping,
+                };
+                (Tyre::Mf(Arc::clone(mf)), carcass, "the MF file")
+            }
+            None => {
+                let carcass = Carcass {
+                    unloaded_radius_m: wheel.tyre_radius_m,
+                    vertical_stiffness_n_per_m: suspension.tyre_stiffness_n_per_m / 2.0,
+                    vertical_damping_ns_per_m: 0.0,
+                };
+                (Tyre::Simple(simple), carcass, "the simple MF")
+            }
+        };
+        let reference = matched::reference(
+            &reference_tyre,
+            &Operating {
+                fz_n: static_load_n,
+                kappa: 0.0,
+                alpha_rad: 0.0,
+                gamma_rad: 0.0,
+                vx_mps: CURVE_SPEED_MPS,
+                pressure_pa: Some(pressure_pa),
+            },
+        );
+        let matched = matched::derive(&reference, &carcass, source);
+        AxleTyres {
+            axle,
+            static_load_n,
+            pressure_pa,
+            mf: tyre.property.clone(),
+            simple,
+            reference,
+            matched,
+            model: setup.tyres.model,
+        }
+    }
+
+    /// Every model this axle has, the property file first.
+    pub fn models(&self) -> Vec<Tyre> {
+        let mut models = Vec::with_capacity(4);
+        if let Some(mf) = &self.mf {
+            models.push(Tyre::Mf(Arc::clone(mf)));
+        }
+        models.push(Tyre::Simple(self.simple));
+        models.push(Tyre::Fiala(self.matched.fiala));
+        models.push(Tyre::Brush(self.matched.brush));
+        models
+    }
+
+    /// The setup's chosen model (`tyres.model`) for this axle.
+    pub fn chosen(&self) -> Tyre {
+        match (self.model, &self.mf) {
+            (TyreModel::Mf, Some(mf)) => Tyre::Mf(Arc::clone(mf)),
+            (TyreModel::Fiala, _) => Tyre::Fiala(self.matched.fiala),
+            (TyreModel::Brush, _) => Tyre::Brush(self.matched.brush),
+            _ => Tyre::Simple(self.simple),
+        }
+    }
+}
