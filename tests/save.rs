@@ -3,6 +3,7 @@
 
 mod common;
 
+use trackside::setup::choice::TyreModel;
 use trackside::setup::{self, SaveError, temp_path};
 
 #[test]
@@ -111,7 +112,9 @@ fn clearing_an_optional_key_removes_it_and_setting_it_adds_it() {
     let mut file = setup::load(&path, &[]).unwrap();
     let mut edited = file.setup.clone();
     edited.powertrain.power_cap_kw = None;
+    edited.tyres.model = TyreModel::Simple;
     edited.tyres.front.tir = None;
+    edited.tyres.front.property = None;
     edited.suspension.front.ride_frequency_hz = None;
     edited.suspension.front.wheel_rate_n_per_m = Some(42000.0);
     file.save(&edited, false).unwrap();
