@@ -86,10 +86,10 @@ pub fn new(path: &Path, force: bool) -> u8 {
     }
 }
 
-/// `trackside tyre eval`: the tyre models arrive with their own issue.
-pub fn tyre_eval() -> u8 {
-    eprintln!("trackside tyre eval: no tyre model yet");
-    USAGE
+/// `trackside tyre eval --grid IN.csv [--tir FILE | --setup SETUP [--axle A]] [--model M]
+/// [--out OUT.csv]`: one tyre model on a grid of operating points (see [`crate::tyre_eval`]).
+pub fn tyre_eval(request: &crate::tyre_eval::Request) -> u8 {
+    crate::tyre_eval::run(request)
 }
 
 /// `trackside keys`: every setup key as a Markdown table (the README's setup reference).

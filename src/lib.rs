@@ -14,3 +14,4 @@ pub mod solve;
 pub mod table;
 pub mod tui;
 pub mod tyre;
+pub mod tyre_eval;

@@ -6,7 +6,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use trackside::cli;
 use trackside::setup::Override;
+use trackside::setup::choice::TyreModel;
 use trackside::tui::{self, theme::Theme};
+use trackside::tyre_eval;
 
 /// A terminal workbench for Formula Student vehicle dynamics.
 #[derive(Parser)]
@@ -63,19 +65,29 @@ enum Command {
 
 #[derive(Subcommand)]
 enum TyreCommand {
-    /// Evaluate a tyre model on a grid of operating points.
+    /// Evaluate a tyre model on a grid of operating points (CSV in, CSV out, ISO-W, SI).
+    ///
+    /// The grid has the columns Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps and optionally P_Pa;
+    /// the output repeats them and adds Fx_N,Fy_N,Mz_Nm,Mx_Nm,My_Nm (empty where the model has
+    /// no such output).
     Eval {
-        #[arg(long)]
+        /// Grid of operating points (CSV with a header row).
+        #[arg(long, value_name = "IN.csv")]
         grid: PathBuf,
-        #[arg(long, conflicts_with = "setup")]
+        /// Tyre property file (.tir) to evaluate.
+        #[arg(long, value_name = "FILE", conflicts_with_all = ["setup", "axle"])]
         tir: Option<PathBuf>,
-        #[arg(long)]
+        /// Setup whose tyre to evaluate (default: the built-in FS EV setup).
+        #[arg(long, value_name = "SETUP")]
         setup: Option<PathBuf>,
-        #[arg(long, value_enum, default_value = "front", requires = "setup")]
+        /// Which axle's tyre of the setup.
+        #[arg(long, value_enum, default_value = "front")]
         axle: Axle,
+        /// Tyre model (default: mf with --tir, the setup's tyres.model otherwise).
         #[arg(long, value_enum)]
         model: Option<Model>,
-        #[arg(long)]
+        /// Write the CSV here (atomically) instead of to stdout.
+        #[arg(long, value_name = "OUT.csv")]
         out: Option<PathBuf>,
     },
 }
@@ -94,6 +106,42 @@ enum Model {
     Brush,
 }
 
+impl TyreCommand {
+    fn run(self) -> u8 {
+        match self {
+            TyreCommand::Eval {
+                grid,
+                tir,
+                setup,
+                axle,
+                model,
+                out,
+            } => {
+                let axle = match axle {
+                    Axle::Front => trackside::tyre::axle::Axle::Front,
+                    Axle::Rear => trackside::tyre::axle::Axle::Rear,
+                };
+                let source = match tir {
+                    Some(tir) => tyre_eval::Source::Tir(tir),
+                    None => tyre_eval::Source::Setup(setup, axle),
+                };
+                let model = model.map(|m| match m {
+                    Model::Mf => TyreModel::Mf,
+                    Model::Simple => TyreModel::Simple,
+                    Model::Fiala => TyreModel::Fiala,
+                    Model::Brush => TyreModel::Brush,
+                });
+                cli::tyre_eval(&tyre_eval::Request {
+                    grid,
+                    source,
+                    model,
+                    out,
+                })
+            }
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let args = Args::parse();
     let code = match args.command {
@@ -110,9 +158,7 @@ fn main() -> ExitCode {
         Some(Command::Check { setups }) => cli::check(&setups),
         Some(Command::Report { setup, json, set }) => cli::report(setup.as_deref(), json, &set),
         Some(Command::Export { setup, out, set }) => cli::export(setup.as_deref(), &out, &set),
-        Some(Command::Tyre {
-            command: TyreCommand::Eval { .. },
-        }) => cli::tyre_eval(),
+        Some(Command::Tyre { command }) => command.run(),
         Some(Command::New { path, force }) => cli::new(&path, force),
         Some(Command::Keys) => cli::keys(),
     };

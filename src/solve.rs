@@ -9,6 +9,8 @@ use std::sync::Arc;
 use crate::derived::Derived;
 use crate::setup::Setup;
 use crate::table::Table;
+use crate::tyre::analysis::TyreAnalysis;
+use crate::tyre::axle::TyreInputs;
 
 /// One solve's output. `generation` counts solves, so a screen can tell a current result
 /// from a stale one.
@@ -16,12 +18,15 @@ use crate::table::Table;
 pub struct Results {
     pub generation: u64,
     pub derived: Arc<Derived>,
+    pub tyres: Arc<TyreAnalysis>,
 }
 
 impl Results {
     /// Every table, in report and export order.
     pub fn tables(&self) -> Vec<&Table> {
-        vec![&self.derived.table]
+        let mut tables = vec![&self.derived.table];
+        tables.extend(self.tyres.tables.iter());
+        tables
     }
 }
 
@@ -62,6 +67,7 @@ impl<I: PartialEq, O> Cached<I, O> {
 pub struct Solver {
     generation: u64,
     pub derived: Cached<Setup, Derived>,
+    pub tyres: Cached<TyreInputs, TyreAnalysis>,
 }
 
 impl Solver {
@@ -69,9 +75,11 @@ impl Solver {
         self.generation += 1;
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
         let derived = self.derived.get(setup.clone(), Derived::new);
+        let tyres = self.tyres.get(TyreInputs::of(setup), TyreAnalysis::new);
         Results {
             generation: self.generation,
             derived,
+            tyres,
         }
     }
 }

@@ -182,13 +182,6 @@ fn new_writes_the_commented_default_and_refuses_to_overwrite() {
 }
 
 #[test]
-fn tyre_eval_says_there_is_no_model_yet() {
-    let o = trackside(&["tyre", "eval", "--grid", "grid.csv"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("no tyre model yet"));
-}
-
-#[test]
 fn keys_lists_every_setup_key_and_the_readme_documents_them() {
     let o = trackside(&["keys"]);
     assert_eq!(o.status.code(), Some(0));

@@ -8,6 +8,8 @@ use crate::setup::rules::{self, Broken};
 use crate::setup::tyre_files;
 use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
+use crate::tyre::analysis::LOAD_FACTORS;
+use crate::tyre::axle::Axle;
 
 /// What a key asks for. The key table in `keys.rs` maps keys to these.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +36,11 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
+    /// Tyres screen: the other axle, the next load, the next chart, table or derivation.
+    TyreAxle,
+    TyreLoad,
+    TyreChart,
+    TyreDetails,
     Help,
     Quit,
     Yes,
@@ -73,14 +80,47 @@ pub enum Purpose {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Screen {
     Setup,
+    Tyres,
 }
 
 impl Screen {
-    pub const ALL: &'static [Screen] = &[Screen::Setup];
+    pub const ALL: &'static [Screen] = &[Screen::Setup, Screen::Tyres];
 
     pub fn title(self) -> &'static str {
         match self {
             Screen::Setup => "Setup",
+            Screen::Tyres => "Tyres",
+        }
+    }
+}
+
+/// What the Tyres screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TyreView {
+    pub axle: Axle,
+    /// Index into [`LOAD_FACTORS`].
+    pub load: usize,
+    /// Which chart the narrow layout shows: index into [`TyreView::CHARTS`].
+    pub chart: usize,
+    /// The derivation of Fiala and Brush instead of the comparison table.
+    pub details: bool,
+}
+
+impl TyreView {
+    pub const CHARTS: [&'static str; 4] = ["Fy(α)", "Fx(κ)", "Mz(α)", "friction circle"];
+
+    pub fn load_factor(&self) -> f64 {
+        LOAD_FACTORS[self.load]
+    }
+}
+
+impl Default for TyreView {
+    fn default() -> Self {
+        TyreView {
+            axle: Axle::Front,
+            load: 1,
+            chart: 0,
+            details: false,
         }
     }
 }
@@ -104,6 +144,7 @@ pub struct App {
     /// Index into [`fields`] of the selected field.
     pub selected: usize,
     pub screen: Screen,
+    pub tyre_view: TyreView,
     pub mode: Mode,
     pub status: Option<Status>,
     solver: Solver,
@@ -125,6 +166,7 @@ impl App {
             redo: Vec::new(),
             selected: 0,
             screen: Screen::Setup,
+            tyre_view: TyreView::default(),
             mode: Mode::Browse,
             status: None,
             solver: Solver::default(),
@@ -223,10 +265,32 @@ impl App {
                 Some(s) => self.screen = *s,
                 None => self.error(format!("there is no screen {}", i + 1)),
             },
+            Action::TyreAxle | Action::TyreLoad | Action::TyreChart | Action::TyreDetails => {
+                self.tyre_action(action)
+            }
             Action::Help => self.mode = Mode::Help,
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
             Action::Quit => self.quit = true,
             _ => {}
+        }
+    }
+
+    fn tyre_action(&mut self, action: Action) {
+        if self.screen != Screen::Tyres {
+            self.info("that key works on the Tyres screen");
+            return;
+        }
+        let view = &mut self.tyre_view;
+        match action {
+            Action::TyreAxle => {
+                view.axle = match view.axle {
+                    Axle::Front => Axle::Rear,
+                    Axle::Rear => Axle::Front,
+                }
+            }
+            Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
+            Action::TyreChart => view.chart = (view.chart + 1) % TyreView::CHARTS.len(),
+            _ => view.details = !view.details,
         }
     }
 

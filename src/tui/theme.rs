@@ -62,6 +62,12 @@ impl Theme {
         self.fg(Color::Magenta)
     }
 
+    /// The style of the `i`-th curve of a chart.
+    pub fn series(&self, i: usize) -> Style {
+        const COLORS: [Color; 4] = [Color::Cyan, Color::Yellow, Color::Magenta, Color::Green];
+        self.fg(COLORS[i % COLORS.len()])
+    }
+
     /// The selected row: reversed, so it shows without colour too.
     pub fn selected(&self) -> Style {
         Style::new().add_modifier(Modifier::REVERSED)

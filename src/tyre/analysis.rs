@@ -5,11 +5,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS};
+use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
 use super::matched::{ALPHA_RANGE_RAD, KAPPA_RANGE};
 use super::peak::peak;
-use super::{Operating, Tyre};
-use crate::setup::Setup;
+use super::{Operating, Tyre, tables};
+use crate::table::Table;
 
 /// The loads the curves are drawn at, as multiples of the static wheel load.
 pub const LOAD_FACTORS: [f64; 3] = [0.5, 1.0, 1.5];
@@ -33,7 +33,7 @@ pub struct Summary {
     pub slip_stiffness_n: f64,
     /// Largest |Mz| over the slip-angle sweep; `None` for a model without Mz.
     pub peak_mz_nm: Option<f64>,
-    /// Measured cost of one combined-slip evaluation, ns.
+    /// Measured cost of one combined-slip evaluation, ns (measured at the static load).
     pub cost_ns: f64,
 }
 
@@ -66,19 +66,33 @@ pub struct LoadCase {
 pub struct TyreAnalysis {
     pub axles: Vec<AxleTyres>,
     pub cases: Vec<LoadCase>,
+    /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`.
+    pub tables: Vec<Table>,
 }
 
 impl TyreAnalysis {
-    pub fn new(setup: &Setup) -> TyreAnalysis {
+    pub fn new(inputs: &TyreInputs) -> TyreAnalysis {
         let axles: Vec<AxleTyres> = Axle::BOTH
             .iter()
-            .map(|&a| AxleTyres::new(setup, a))
+            .map(|&a| AxleTyres::from_inputs(inputs, a))
             .collect();
-        let cases = axles
+        let mut cases: Vec<LoadCase> = axles
             .iter()
             .flat_map(|axle| LOAD_FACTORS.iter().map(move |&f| load_case(axle, f)))
             .collect();
-        TyreAnalysis { axles, cases }
+        share_costs(&mut cases);
+        let mut analysis = TyreAnalysis {
+            axles,
+            cases,
+            tables: Vec::new(),
+        };
+        analysis.tables = vec![
+            tables::comparison(&analysis),
+            tables::curves(&analysis),
+            tables::derivation(&analysis),
+            tables::property_files(&analysis),
+        ];
+        analysis
     }
 
     /// The case of `axle` at `load_factor`.
@@ -93,6 +107,29 @@ impl TyreAnalysis {
             .iter()
             .find(|a| a.axle == axle)
             .unwrap_or(&self.axles[0])
+    }
+}
+
+/// Gives every load case the cost measured at its axle's static load.
+fn share_costs(cases: &mut [LoadCase]) {
+    let measured: Vec<(Axle, &'static str, f64)> = cases
+        .iter()
+        .filter(|c| c.load_factor == 1.0)
+        .flat_map(|c| {
+            c.summaries
+                .iter()
+                .map(move |s| (c.axle, s.model, s.cost_ns))
+        })
+        .collect();
+    for case in cases.iter_mut() {
+        for s in &mut case.summaries {
+            if let Some((_, _, cost)) = measured
+                .iter()
+                .find(|(a, m, _)| *a == case.axle && *m == s.model)
+            {
+                s.cost_ns = *cost;
+            }
+        }
     }
 }
 
@@ -164,7 +201,10 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
             })
         })
         .collect();
-    let summaries = models.iter().map(|t| summary(t, &at(0.0, 0.0))).collect();
+    let summaries = models
+        .iter()
+        .map(|t| summary(t, &at(0.0, 0.0), load_factor == 1.0))
+        .collect();
     LoadCase {
         axle: axle.axle,
         load_factor,
@@ -177,8 +217,9 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
     }
 }
 
-/// Peaks, stiffnesses and cost of one model about the free-rolling point `at_rest`.
-fn summary(tyre: &Tyre, at_rest: &Operating) -> Summary {
+/// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point
+/// `at_rest`. The cost does not depend on the load, so it is measured at the static load only.
+fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
     let at = |kappa: f64, alpha_rad: f64| {
         tyre.forces(&Operating {
             kappa,
@@ -206,7 +247,11 @@ fn summary(tyre: &Tyre, at_rest: &Operating) -> Summary {
         cornering_stiffness_n_per_rad: ((at(0.0, h).fy_n - at(0.0, -h).fy_n) / (2.0 * h)).abs(),
         slip_stiffness_n: (at(h, 0.0).fx_n - at(-h, 0.0).fx_n) / (2.0 * h),
         peak_mz_nm,
-        cost_ns: cost_ns(tyre, at_rest),
+        cost_ns: if timed {
+            cost_ns(tyre, at_rest)
+        } else {
+            f64::NAN
+        },
     }
 }
 

@@ -10,6 +10,7 @@ use super::simple::SimpleMf;
 use super::{Operating, Tyre};
 use crate::setup::Setup;
 use crate::setup::choice::TyreModel;
+use crate::setup::model::{PerAxle, Tyres, Wheel};
 
 /// Speed the tyre curves are drawn at, m/s (a typical Formula Student cornering speed).
 pub const CURVE_SPEED_MPS: f64 = 15.0;
@@ -49,23 +50,54 @@ pub struct AxleTyres {
     pub model: TyreModel,
 }
 
+/// What the tyre analysis reads from a setup: the tyres, the wheel loads, and the sizes and
+/// stiffnesses a model without a property file takes from the setup. The solve cache keys on it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TyreInputs {
+    pub tyres: Tyres,
+    pub mass_kg: f64,
+    pub front_weight_fraction: f64,
+    pub wheels: PerAxle<Wheel>,
+    /// Both tyres of the front and of the rear axle, N/m.
+    pub axle_tyre_stiffness_n_per_m: [f64; 2],
+}
+
+impl TyreInputs {
+    pub fn of(setup: &Setup) -> TyreInputs {
+        TyreInputs {
+            tyres: setup.tyres.clone(),
+            mass_kg: setup.vehicle.mass_kg,
+            front_weight_fraction: setup.vehicle.front_weight_fraction,
+            wheels: setup.wheels.clone(),
+            axle_tyre_stiffness_n_per_m: [
+                setup.suspension.front.tyre_stiffness_n_per_m,
+                setup.suspension.rear.tyre_stiffness_n_per_m,
+            ],
+        }
+    }
+}
+
 impl AxleTyres {
     pub fn new(setup: &Setup, axle: Axle) -> AxleTyres {
-        let (tyre, fraction, wheel, suspension) = match axle {
+        AxleTyres::from_inputs(&TyreInputs::of(setup), axle)
+    }
+
+    pub fn from_inputs(inputs: &TyreInputs, axle: Axle) -> AxleTyres {
+        let (tyre, fraction, wheel, axle_tyre_stiffness) = match axle {
             Axle::Front => (
-                &setup.tyres.front,
-                setup.vehicle.front_weight_fraction,
-                &setup.wheels.front,
-                &setup.suspension.front,
+                &inputs.tyres.front,
+                inputs.front_weight_fraction,
+                &inputs.wheels.front,
+                inputs.axle_tyre_stiffness_n_per_m[0],
             ),
             Axle::Rear => (
-                &setup.tyres.rear,
-                1.0 - setup.vehicle.front_weight_fraction,
-                &setup.wheels.rear,
-                &setup.suspension.rear,
+                &inputs.tyres.rear,
+                1.0 - inputs.front_weight_fraction,
+                &inputs.wheels.rear,
+                inputs.axle_tyre_stiffness_n_per_m[1],
             ),
         };
-        let static_load_n = setup.vehicle.mass_kg * crate::derived::G * fraction / 2.0;
+        let static_load_n = inputs.mass_kg * crate::derived::G * fraction / 2.0;
         let simple = SimpleMf {
             b: tyre.simple_b,
             c: tyre.simple_c,
@@ -76,7 +108,7 @@ impl AxleTyres {
             sh: tyre.simple_sh,
             sv_n: tyre.simple_sv_n,
         };
-        let pressure_pa = setup.tyres.pressure_bar * 1e5;
+        let pressure_pa = inputs.tyres.pressure_bar * 1e5;
         let (reference_tyre, carcass, source) = match &tyre.property {
             Some(mf) => {
                 let c = &mf.coefficients;
@@ -85,7 +117,7 @@ impl AxleTyres {
                     vertical_stiffness_n_per_m: if c.vertical_stiffness > 0.0 {
                         c.vertical_stiffness
                     } else {
-                        suspension.tyre_stiffness_n_per_m / 2.0
+                        axle_tyre_stiffness / 2.0
                     },
                     vertical_damping_ns_per_m: c.vertical_damping,
                 };
@@ -94,7 +126,7 @@ impl AxleTyres {
             None => {
                 let carcass = Carcass {
                     unloaded_radius_m: wheel.tyre_radius_m,
-                    vertical_stiffness_n_per_m: suspension.tyre_stiffness_n_per_m / 2.0,
+                    vertical_stiffness_n_per_m: axle_tyre_stiffness / 2.0,
                     vertical_damping_ns_per_m: 0.0,
                 };
                 (Tyre::Simple(simple), carcass, "the simple MF")
@@ -120,7 +152,7 @@ impl AxleTyres {
             simple,
             reference,
             matched,
-            model: setup.tyres.model,
+            model: inputs.tyres.model,
         }
     }
 

@@ -10,6 +10,7 @@ pub mod matched;
 pub mod mf;
 mod peak;
 pub mod simple;
+pub mod tables;
 pub mod tir;
 
 /// One operating point of a tyre, ISO-W axes, SI units.

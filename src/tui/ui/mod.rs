@@ -1,7 +1,9 @@
 //! Drawing: the frame (tabs, status, key bar, overlays) and one file per screen.
 
 mod help;
+mod plot;
 mod setup;
+mod tyres;
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -40,6 +42,7 @@ pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
     frame.render_widget(tab_line(app, theme), tabs);
     match app.screen {
         Screen::Setup => frame.render_widget(setup::SetupScreen { app, theme }, body),
+        Screen::Tyres => frame.render_widget(tyres::TyresScreen { app, theme }, body),
     }
     frame.render_widget(info_line(app, theme), info);
     frame.render_widget(status_line(app, theme), status);

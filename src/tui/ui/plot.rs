@@ -1,0 +1,207 @@
+//! A small line chart: Braille dots (2 × 4 a cell) or, with `--ascii`, one character a cell,
+//! each series with its own glyph so curves stay apart without colour.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Widget};
+
+use crate::table::format_significant;
+use crate::tui::theme::Theme;
+
+/// One curve.
+pub struct Series<'a> {
+    pub name: &'a str,
+    pub points: &'a [(f64, f64)],
+    pub style: Style,
+    /// The character drawn for this series in ASCII mode and in its legend.
+    pub glyph: char,
+}
+
+pub struct Plot<'a> {
+    pub title: String,
+    pub x_label: &'a str,
+    pub series: Vec<Series<'a>>,
+    pub theme: &'a Theme,
+}
+
+/// Width of the y tick labels.
+const Y_LABELS: u16 = 7;
+
+impl Plot<'_> {
+    fn bounds(&self) -> Option<([f64; 2], [f64; 2])> {
+        let points = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|(x, y)| x.is_finite() && y.is_finite());
+        let (mut x, mut y) = (
+            [f64::INFINITY, f64::NEG_INFINITY],
+            [f64::INFINITY, f64::NEG_INFINITY],
+        );
+        for &(px, py) in points {
+            x = [x[0].min(px), x[1].max(px)];
+            y = [y[0].min(py), y[1].max(py)];
+        }
+        if x[0] >= x[1] {
+            return None;
+        }
+        if y[0] >= y[1] {
+            y = [y[0] - 1.0, y[0] + 1.0];
+        }
+        let pad = 0.05 * (y[1] - y[0]);
+        Some((x, [y[0] - pad, y[1] + pad]))
+    }
+}
+
+impl Widget for Plot<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let block = Block::bordered()
+            .border_set(self.theme.border())
+            .title(format!(" {} ", self.title));
+        let inner = block.inner(area);
+        block.render(area, buf);
+        if inner.width <= Y_LABELS + 4 || inner.height < 4 {
+            return;
+        }
+        let legend: Vec<Span> = self
+            .series
+            .iter()
+            .filter(|s| !s.name.is_empty())
+            .map(|s| Span::styled(format!("{} {}  ", s.glyph, s.name), s.style))
+            .collect();
+        Line::from(legend).render(Rect { height: 1, ..inner }, buf);
+        let Some((xb, yb)) = self.bounds() else {
+            Line::from("no finite points to draw").render(
+                Rect {
+                    y: inner.y + 1,
+                    height: 1,
+                    ..inner
+                },
+                buf,
+            );
+            return;
+        };
+        let plot = Rect {
+            x: inner.x + Y_LABELS,
+            y: inner.y + 1,
+            width: inner.width - Y_LABELS,
+            height: inner.height - 2,
+        };
+        let dim = self.theme.dim();
+        for (row, value) in [(plot.y, yb[1]), (plot.y + plot.height - 1, yb[0])] {
+            let text = format!("{:>6} ", format_significant(value, 3));
+            buf.set_stringn(inner.x, row, text, Y_LABELS as usize, dim);
+        }
+        let x_axis = format!(
+            "{}{:^w$}{}",
+            format_significant(xb[0], 3),
+            self.x_label,
+            format_significant(xb[1], 3),
+            w = (plot.width as usize).saturating_sub(12)
+        );
+        buf.set_stringn(
+            plot.x,
+            plot.y + plot.height,
+            x_axis,
+            plot.width as usize,
+            dim,
+        );
+        let canvas = Canvas::new(plot, xb, yb, self.theme.ascii);
+        canvas.draw(buf, &self.series, dim);
+    }
+}
+
+/// Maps data to dots and writes them into cells.
+struct Canvas {
+    area: Rect,
+    x: [f64; 2],
+    y: [f64; 2],
+    ascii: bool,
+    /// Dots a cell: (2, 4) for Braille, (1, 1) for ASCII.
+    dots: (u16, u16),
+}
+
+impl Canvas {
+    fn new(area: Rect, x: [f64; 2], y: [f64; 2], ascii: bool) -> Canvas {
+        Canvas {
+            area,
+            x,
+            y,
+            ascii,
+            dots: if ascii { (1, 1) } else { (2, 4) },
+        }
+    }
+
+    fn dot(&self, (px, py): (f64, f64)) -> (f64, f64) {
+        let w = (self.area.width * self.dots.0) as f64 - 1.0;
+        let h = (self.area.height * self.dots.1) as f64 - 1.0;
+        (
+            (px - self.x[0]) / (self.x[1] - self.x[0]) * w,
+            (self.y[1] - py) / (self.y[1] - self.y[0]) * h,
+        )
+    }
+
+    fn draw(&self, buf: &mut Buffer, series: &[Series], axis_style: Style) {
+        let (w, h) = (self.area.width as usize, self.area.height as usize);
+        // Braille bit masks (or the ASCII glyph) and the series that drew last, per cell.
+        let mut cells: Vec<(u8, Option<usize>)> = vec![(0, None); w * h];
+        let zero = self.dot((0.0, 0.0));
+        let mut axes = Vec::new();
+        if (self.y[0]..=self.y[1]).contains(&0.0) {
+            axes.extend((0..w).map(|c| (c, (zero.1 as usize) / self.dots.1 as usize, '-')));
+        }
+        if (self.x[0]..=self.x[1]).contains(&0.0) {
+            axes.extend((0..h).map(|r| ((zero.0 as usize) / self.dots.0 as usize, r, '|')));
+        }
+        for (c, r, glyph) in axes {
+            if c < w && r < h {
+                buf[(self.area.x + c as u16, self.area.y + r as u16)]
+                    .set_char(if self.ascii { glyph } else { '·' })
+                    .set_style(axis_style);
+            }
+        }
+        for (index, s) in series.iter().enumerate() {
+            let finite: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            for pair in finite.windows(2) {
+                let (a, b) = (self.dot(pair[0]), self.dot(pair[1]));
+                let steps = (b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil().max(1.0) as usize;
+                for i in 0..=steps {
+                    let t = i as f64 / steps as f64;
+                    let (dx, dy) = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+                    let (dx, dy) = (dx.round() as usize, dy.round() as usize);
+                    let (c, r) = (dx / self.dots.0 as usize, dy / self.dots.1 as usize);
+                    if c < w && r < h {
+                        let cell = &mut cells[r * w + c];
+                        cell.0 |= braille_bit(dx % 2, dy % 4);
+                        cell.1 = Some(index);
+                    }
+                }
+            }
+        }
+        for (i, (bits, owner)) in cells.iter().enumerate() {
+            let Some(owner) = owner else { continue };
+            let glyph = if self.ascii {
+                series[*owner].glyph
+            } else {
+                char::from_u32(0x2800 + *bits as u32).unwrap_or('*')
+            };
+            let (c, r) = ((i % w) as u16, (i / w) as u16);
+            buf[(self.area.x + c, self.area.y + r)]
+                .set_char(glyph)
+                .set_style(series[*owner].style);
+        }
+    }
+}
+
+/// The Braille dot at column `x` (0-1) and row `y` (0-3) of a cell.
+fn braille_bit(x: usize, y: usize) -> u8 {
+    const BITS: [[u8; 2]; 4] = [[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]];
+    BITS[y][x]
+}

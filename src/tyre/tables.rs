@@ -1,0 +1,302 @@
+//! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation` and
+//! `tyre_property_files` (one CSV each).
+
+use super::analysis::{LoadCase, Summary, TyreAnalysis};
+use super::axle::AxleTyres;
+use super::mf::TABLE as COEFFICIENTS;
+use crate::table::{Cell, Column, Table};
+
+/// What the portfolio's comparison (§4.6) says of each model, in a few words, and the model's
+/// capabilities as implemented here.
+pub struct Traits {
+    pub outputs: &'static str,
+    pub combined: &'static str,
+    pub camber: &'static str,
+    pub pressure: &'static str,
+    pub advantages: &'static str,
+    pub disadvantages: &'static str,
+}
+
+pub fn traits(model: &str) -> Traits {
+    match model {
+        "Simple MF" => Traits {
+            outputs: "Fx Fy",
+            combined: "isotropic (resultant slip)",
+            camber: "no",
+            pressure: "no",
+            advantages: "few inputs; the Magic Formula shape",
+            disadvantages: "no moments or camber; one curve for both directions",
+        },
+        "Fiala" => Traits {
+            outputs: "Fx Fy Mz My",
+            combined: "no (shared μ only)",
+            camber: "no (Cγ ignored)",
+            pressure: "no",
+            advantages: "10 physical inputs; fast and simple",
+            disadvantages: "no combined slip, camber, conicity or ply steer; Cα fixed with load",
+        },
+        "Brush" => Traits {
+            outputs: "Fx Fy Mz",
+            combined: "yes",
+            camber: "no",
+            pressure: "no",
+            advantages: "physical insight; combined slip; few inputs",
+            disadvantages: "rigid carcass, constant μ: rough past the peak",
+        },
+        _ => Traits {
+            outputs: "Fx Fy Mz Mx My",
+            combined: "yes",
+            camber: "yes",
+            pressure: "yes (MF 6.x)",
+            advantages: "fits measured data closely; combined slip, camber, pressure",
+            disadvantages: "many coefficients from tests; steady state; no temperature",
+        },
+    }
+}
+
+fn inputs(axle: &AxleTyres, model: &str) -> usize {
+    match (model, &axle.mf) {
+        ("Simple MF", _) => super::simple::SimpleMf::INPUTS,
+        ("Fiala", _) => super::fiala::Fiala::INPUTS,
+        ("Brush", _) => super::brush::Brush::INPUTS,
+        (_, Some(mf)) => COEFFICIENTS.len() - mf.defaulted.len(),
+        (_, None) => 0,
+    }
+}
+
+/// One row per model, axle and load.
+pub fn comparison(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("load_factor", "load × static", "-"),
+        Column::new("fz_n", "Fz", "N"),
+        Column::new("model", "model", ""),
+        Column::new("inputs", "inputs", "-"),
+        Column::new("outputs", "outputs", ""),
+        Column::new("combined_slip", "combined slip", ""),
+        Column::new("camber", "camber", ""),
+        Column::new("pressure", "pressure", ""),
+        Column::new("transient", "transient", ""),
+        Column::new("peak_fx_n", "peak Fx", "N"),
+        Column::new("kappa_at_peak_fx", "κ at peak Fx", "-"),
+        Column::new("mu_x", "μx = peak Fx/Fz", "-"),
+        Column::new("peak_fy_n", "peak |Fy|", "N"),
+        Column::new("alpha_at_peak_fy_deg", "α at peak Fy", "deg"),
+        Column::new("mu_y", "μy = peak |Fy|/Fz", "-"),
+        Column::new(
+            "cornering_stiffness_n_per_rad",
+            "cornering stiffness",
+            "N/rad",
+        ),
+        Column::new("slip_stiffness_n", "slip stiffness", "N"),
+        Column::new("peak_mz_nm", "peak |Mz|", "N·m"),
+        Column::new("cost_ns_per_call", "cost per call (measured)", "ns"),
+        Column::new("advantages", "advantages", ""),
+        Column::new("disadvantages", "disadvantages", ""),
+    ];
+    let rows = analysis
+        .cases
+        .iter()
+        .flat_map(|case| {
+            let axle = analysis.axle(case.axle);
+            case.summaries
+                .iter()
+                .map(move |s| comparison_row(axle, case, s))
+        })
+        .collect();
+    Table {
+        id: "tyre_comparison".into(),
+        title: "Tyre models compared".into(),
+        columns,
+        rows,
+    }
+}
+
+fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
+    let t = traits(s.model);
+    let fz = case.fz_n;
+    vec![
+        Cell::from(case.axle.name()),
+        Cell::Number(case.load_factor),
+        Cell::number(fz, "no load"),
+        Cell::from(s.model),
+        Cell::Number(inputs(axle, s.model) as f64),
+        Cell::from(t.outputs),
+        Cell::from(t.combined),
+        Cell::from(t.camber),
+        Cell::from(t.pressure),
+        Cell::from("no"),
+        Cell::number(s.peak_fx_n, "no peak"),
+        Cell::number(s.kappa_at_peak_fx, "no peak"),
+        Cell::number(s.peak_fx_n / fz, "no load"),
+        Cell::number(s.peak_fy_n, "no peak"),
+        Cell::number(s.alpha_at_peak_fy_rad.to_degrees(), "no peak"),
+        Cell::number(s.peak_fy_n / fz, "no load"),
+        Cell::number(s.cornering_stiffness_n_per_rad, "no slope"),
+        Cell::number(s.slip_stiffness_n, "no slope"),
+        match s.peak_mz_nm {
+            Some(mz) => Cell::number(mz, "no peak"),
+            None => Cell::Missing {
+                missing: "model has no Mz".into(),
+            },
+        },
+        Cell::number(s.cost_ns.round(), "not measured"),
+        Cell::from(t.advantages),
+        Cell::from(t.disadvantages),
+    ]
+}
+
+/// Every curve point: Fy(α), Fx(κ), Mz(α) and the friction-circle sweeps.
+pub fn curves(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("load_factor", "load × static", "-"),
+        Column::new("fz_n", "Fz", "N"),
+        Column::new("model", "model", ""),
+        Column::new("sweep", "sweep", ""),
+        Column::new("kappa", "κ", "-"),
+        Column::new("alpha_deg", "α", "deg"),
+        Column::new("value_n_or_nm", "Fy, Fx or Mz", "N or N·m"),
+        Column::new("fx_n", "Fx (circle)", "N"),
+        Column::new("fy_n", "Fy (circle)", "N"),
+    ];
+    let none = || Cell::Missing {
+        missing: "not in this sweep".into(),
+    };
+    let mut rows = Vec::new();
+    for case in &analysis.cases {
+        let head = |model: &str, sweep: &str| {
+            vec![
+                Cell::from(case.axle.name()),
+                Cell::Number(case.load_factor),
+                Cell::Number(case.fz_n),
+                Cell::from(model),
+                Cell::from(sweep),
+            ]
+        };
+        for (sweep, curves, slip_is_kappa) in [
+            ("fy_alpha", &case.fy_alpha, false),
+            ("fx_kappa", &case.fx_kappa, true),
+            ("mz_alpha", &case.mz_alpha, false),
+        ] {
+            for curve in curves {
+                for &(slip, value) in &curve.points {
+                    let mut row = head(curve.model, sweep);
+                    let (kappa, alpha) = if slip_is_kappa {
+                        (slip, 0.0)
+                    } else {
+                        (0.0, slip)
+                    };
+                    row.extend([
+                        Cell::Number(kappa),
+                        Cell::Number(alpha),
+                        Cell::number(value, "no output"),
+                        none(),
+                        none(),
+                    ]);
+                    rows.push(row);
+                }
+            }
+        }
+        for (alpha, curve) in &case.circle {
+            for (i, &(fy, fx)) in curve.points.iter().enumerate() {
+                let kappa = -super::analysis::CIRCLE_KAPPA_SWEEP
+                    + 2.0 * super::analysis::CIRCLE_KAPPA_SWEEP * i as f64
+                        / (curve.points.len() - 1) as f64;
+                let mut row = head(curve.model, "friction_circle");
+                row.extend([
+                    Cell::Number(kappa),
+                    Cell::Number(*alpha),
+                    none(),
+                    Cell::number(fx, "no output"),
+                    Cell::number(fy, "no output"),
+                ]);
+                rows.push(row);
+            }
+        }
+    }
+    Table {
+        id: "tyre_curves".into(),
+        title: "Tyre curves".into(),
+        columns,
+        rows,
+    }
+}
+
+/// How Fiala and Brush were matched to each axle's reference tyre.
+pub fn derivation(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("model", "model", ""),
+        Column::new("parameter", "parameter", ""),
+        Column::new("value", "value", ""),
+        Column::new("unit", "unit", ""),
+        Column::new("from", "derived from", ""),
+    ];
+    let rows = analysis
+        .axles
+        .iter()
+        .flat_map(|axle| {
+            axle.matched.steps.iter().map(move |s| {
+                vec![
+                    Cell::from(axle.axle.name()),
+                    Cell::from(s.model),
+                    Cell::from(s.parameter),
+                    Cell::number(s.value, "could not be derived"),
+                    Cell::from(s.unit),
+                    Cell::Text(s.from.clone()),
+                ]
+            })
+        })
+        .collect();
+    Table {
+        id: "tyre_derivation".into(),
+        title: "Fiala and Brush matched to the reference tyre".into(),
+        columns,
+        rows,
+    }
+}
+
+/// Each axle's property file: format, coefficients read and those that took the default.
+pub fn property_files(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("format", "format", ""),
+        Column::new("coefficients_read", "read", "-"),
+        Column::new("defaulted", "defaulted (standard's value)", ""),
+    ];
+    let rows = analysis
+        .axles
+        .iter()
+        .map(|axle| match &axle.mf {
+            Some(mf) => vec![
+                Cell::from(axle.axle.name()),
+                Cell::from(mf.format.label()),
+                Cell::Number((COEFFICIENTS.len() - mf.defaulted.len()) as f64),
+                Cell::Text(if mf.defaulted.is_empty() {
+                    "none".into()
+                } else {
+                    mf.defaulted.join(" ")
+                }),
+            ],
+            None => vec![
+                Cell::from(axle.axle.name()),
+                Cell::Missing {
+                    missing: "no property file".into(),
+                },
+                Cell::Missing {
+                    missing: "no property file".into(),
+                },
+                Cell::Missing {
+                    missing: "no property file".into(),
+                },
+            ],
+        })
+        .collect();
+    Table {
+        id: "tyre_property_files".into(),
+        title: "Tyre property files".into(),
+        columns,
+        rows,
+    }
+}
