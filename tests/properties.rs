@@ -7,6 +7,9 @@ use trackside::solve::solve;
 use trackside::table::Cell;
 
 /// Indices of the numeric fields and their ranges.
+/// Why a cell may be empty in a valid setup: the model or sweep has no such output.
+const STRUCTURAL: &[&str] = &["model has no Mz", "not in this sweep", "no property file"];
+
 fn numeric_fields() -> Vec<(usize, f64, f64)> {
     fields()
         .iter()
@@ -47,10 +50,14 @@ proptest! {
                 for table in results.tables() {
                     for row in &table.rows {
                         for cell in row {
-                            // A derived quantity of a valid setup is always a finite number.
+                            // A quantity of a valid setup is always a finite number; a cell
+                            // is missing only where the model or sweep has no such output.
                             match cell {
                                 Cell::Number(v) => prop_assert!(v.is_finite(), "{row:?}"),
-                                Cell::Missing { .. } => prop_assert!(false, "missing value: {row:?}"),
+                                Cell::Missing { missing } => prop_assert!(
+                                    STRUCTURAL.contains(&missing.as_str()),
+                                    "missing value: {row:?}"
+                                ),
                                 Cell::Text(_) => {}
                             }
                         }

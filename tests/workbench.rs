@@ -63,7 +63,12 @@ fn screen(app: &App, width: u16, height: u16) -> String {
 fn snapshot(name: &str, app: &App) {
     for (w, h) in [(80, 24), (120, 40)] {
         let text = screen(app, w, h);
-        insta::with_settings!({filters => vec![(r"solved in \d+\.\d\d ms", "solved in [t] ms")]}, {
+        // Times are measured, so they change from run to run.
+        let filters = vec![
+            (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
+            (r"\b\d+(\.\d+)?ns\b", "[t]ns"),
+        ];
+        insta::with_settings!({filters => filters}, {
             insta::assert_snapshot!(format!("{name}_{w}x{h}"), text);
         });
     }
@@ -302,4 +307,49 @@ fn snapshot_broken_rule() {
     go_to(&mut app, "ride.weight_pitch");
     press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
     snapshot("setup_broken_rule", &app);
+}
+
+#[test]
+fn snapshot_tyres() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('2'));
+    snapshot("tyres_start", &app);
+}
+
+#[test]
+fn snapshot_tyres_rear_heavy_load_derivation() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('2'));
+    for c in ['a', 'f', 'c', 'd'] {
+        key(&mut app, KeyCode::Char(c));
+    }
+    snapshot("tyres_rear_derivation", &app);
+}
+
+#[test]
+fn a_tyre_edit_re_solves_the_tyres_screen() {
+    let mut app = builtin_app();
+    go_to(&mut app, "tyres.pressure_bar");
+    key(&mut app, KeyCode::Char('2'));
+    let before = screen(&app, 120, 40);
+    key(&mut app, KeyCode::Right);
+    let after = screen(&app, 120, 40);
+    assert!(
+        before.contains("0.830 bar") && after.contains("0.840 bar"),
+        "{after}"
+    );
+    let peak = |text: &str| {
+        text.lines()
+            .find(|l| {
+                l.contains("Magic Formula 6.1 ")
+                    && l.contains("isotropic") == false
+                    && l.contains("yes")
+            })
+            .map(str::to_string)
+    };
+    assert_ne!(
+        peak(&before),
+        peak(&after),
+        "the MF row follows the pressure"
+    );
 }

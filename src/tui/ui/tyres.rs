@@ -169,7 +169,7 @@ impl TyresScreen<'_> {
                 n(s.cornering_stiffness_n_per_rad),
                 n(s.slip_stiffness_n),
                 mz,
-                format_significant(s.cost_ns.round(), 3),
+                format!("{}ns", format_significant(s.cost_ns.round(), 3)),
             );
             if wide {
                 let t = crate::tyre::tables::traits(s.model);
@@ -185,7 +185,7 @@ impl TyresScreen<'_> {
         Paragraph::new(lines).block(
             Block::bordered()
                 .border_set(self.theme.border())
-                .title(" Comparison at this load (ns: measured cost per call) "),
+                .title(" Comparison at this load (cost: measured per call) "),
         )
     }
 
