@@ -253,19 +253,36 @@ proptest! {
         assert_within_pure_peaks(&TEAM, fz, kappa, alpha, gamma)?;
     }
 
+    /// The car file with only the combined-slip Fy shift RHY1, RHY2 set to zero (every other
+    /// shift, including RHX1 and the κ-induced side force RVY1-RVY6, as in the file): then
+    /// Gyκ ≤ 1 and the friction limit holds. With RHY1, RHY2 as in the file the bound does not
+    /// hold, by the Magic Formula's own form: SHyκ = RHY1 + RHY2·dfz enters
+    /// Gyκ = cos(Cyκ·atan(Byκ·(κ + SHyκ) − …)) / Gyκ,0 (4.E58-4.E63), so Gyκ = 1/Gyκ,0 > 1 at
+    /// κ = −SHyκ and |Fy| exceeds the pure peak there: measured 0.63 % at Fz 200 N, 0.31 % at
+    /// FNOMIN (γ = 0), 0.88 % at 200 N and γ = 2° (e.g. Fz 200, κ 0.01478, α −0.14520: |Fy|
+    /// 231.57 N against a pure peak of 230.38 N). RHX1 does the same to Fx, by at most 0.054 %.
     #[test]
-    fn car_combined_forces_stay_within_pure_peaks(
+    fn car_without_rhy_combined_forces_stay_within_pure_peaks(
         fz in 200.0..2000.0f64,
         kappa in -0.5..0.5f64,
         alpha in -0.3..0.3f64,
         cambered in any::<bool>(),
     ) {
-        if let Some(car) = CAR.as_ref() {
+        if let Some(car) = CAR_WITHOUT_RHY.as_ref() {
             let gamma = if cambered { TWO_DEG } else { 0.0 };
             assert_within_pure_peaks(car, fz, kappa, alpha, gamma)?;
         }
     }
 }
+
+/// The car tyre with RHY1 = RHY2 = 0 (see `car_without_rhy_combined_forces_stay_within_pure_peaks`).
+static CAR_WITHOUT_RHY: LazyLock<Option<MagicFormula>> = LazyLock::new(|| {
+    CAR.clone().map(|mut mf| {
+        mf.coefficients.rhy1 = 0.0;
+        mf.coefficients.rhy2 = 0.0;
+        mf
+    })
+});
 
 // ---------------------------------------------------------------------------------------------
 // 3. Stiffnesses. By construction (matched::derive) Brush C_Fκ, C_Fα and Fiala Cs, Cα are the

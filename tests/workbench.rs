@@ -340,11 +340,7 @@ fn a_tyre_edit_re_solves_the_tyres_screen() {
     );
     let peak = |text: &str| {
         text.lines()
-            .find(|l| {
-                l.contains("Magic Formula 6.1 ")
-                    && l.contains("isotropic") == false
-                    && l.contains("yes")
-            })
+            .find(|l| l.contains("Magic Formula 6.1 ") && l.contains("yes"))
             .map(str::to_string)
     };
     assert_ne!(

@@ -20,10 +20,42 @@ fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
 }
 
-/// The combined-slip weighting curve cos(C·atan(Bx − E·(Bx − atan(Bx)))) (4.E51).
+/// The combined-slip weighting curve cos(C·atan(Bx − E·(Bx − atan(Bx)))) (4.E51); with
+/// E = 0 and C = 1 (a common fit) it is cos(atan(Bx)), taken without trigonometry.
 fn weighting(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    (c * (bx - e * (bx - bx.atan())).atan()).cos()
+    match (e == 0.0, c == 1.0) {
+        (true, true) => cos_atan(bx),
+        (true, false) => (c * bx.atan()).cos(),
+        _ => (c * (bx - e * (bx - bx.atan())).atan()).cos(),
+    }
+}
+
+/// The weighting curve at its own horizontal shift (4.E52), (4.E60): 1 without a shift.
+fn weighting_at_shift(b: f64, c: f64, e: f64, shift: f64) -> f64 {
+    if shift == 0.0 {
+        1.0
+    } else {
+        weighting(b, c, e, shift)
+    }
+}
+
+/// (2/π)·atan(x)·k, without the arctangent when k is zero.
+fn curvature_slope(k: f64, x: f64) -> f64 {
+    if k == 0.0 {
+        0.0
+    } else {
+        k * (2.0 / PI) * x.atan()
+    }
+}
+
+/// sin(k·atan(x)); for the usual k = 2 that is 2x/(1 + x²), without trigonometry.
+fn sin_of_multiple_atan(k: f64, x: f64) -> f64 {
+    if k == 2.0 {
+        2.0 * x / (1.0 + x * x)
+    } else {
+        (k * x.atan()).sin()
+    }
 }
 
 /// cos(atan(x)) without the trigonometry.
@@ -60,9 +92,12 @@ fn condition(mf: &MagicFormula, op: &Operating) -> Conditioned {
         low_speed = 1.0 - 0.5 * (1.0 + (PI * vx / c.vxlow).cos());
         kappa *= linear;
     }
-    let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
-    if speed_sum < c.vxlow {
-        alpha *= speed_sum / c.vxlow;
+    // |Vx| + |Vsy| < VXLOW needs |Vx| < VXLOW first; tan α is only taken then.
+    if vx.abs() < c.vxlow {
+        let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
+        if speed_sum < c.vxlow {
+            alpha *= speed_sum / c.vxlow;
+        }
     }
     let pressure = op.pressure_pa.unwrap_or(c.inflpres);
     let fz = fz_unclipped.min(c.fzmax);
@@ -122,9 +157,10 @@ fn lateral(
         * fz0
         * (1.0 + c.ppy1 * dpi)
         * (1.0 - c.pky3 * gamma.abs())
-        * (c.pky4
-            * ((fz / fz0) / ((c.pky2 + c.pky5 * gamma * gamma) * (1.0 + c.ppy2 * dpi))).atan())
-        .sin()
+        * sin_of_multiple_atan(
+            c.pky4,
+            (fz / fz0) / ((c.pky2 + c.pky5 * gamma * gamma) * (1.0 + c.ppy2 * dpi)),
+        )
         * c.lky; // (4.E25)
     let svyg = fz * (c.pvy3 + c.pvy4 * dfz) * gamma * c.lkyc * c.lmuy; // (4.E28)
     let shy = match mf.equations {
@@ -170,12 +206,28 @@ pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
     let fz0 = c.lfzo * c.fnomin; // (4.E1)
     let dfz = (fz - fz0) / fz0; // (4.E2a)
     let dpi = pressure_increment(c.nompres, x.pressure);
-    let (alpha_s, gamma_s) = match mf.options.slip_angle {
-        SlipAngleMeasure::Angle => (x.alpha, x.gamma),
-        SlipAngleMeasure::Tangent => (x.alpha.tan() * sign(vx), x.gamma.sin()), // (4.E3), (4.E4)
+    let tan_alpha = x.alpha.tan();
+    let angle = mf.options.slip_angle == SlipAngleMeasure::Angle;
+    let (alpha_s, gamma_s) = if angle {
+        (x.alpha, x.gamma)
+    } else {
+        (tan_alpha * sign(vx), x.gamma.sin()) // (4.E3), (4.E4)
+    };
+    // cos α* and tan of α* + a shift, reusing tan α where that is exact.
+    let cos_alpha_s = if angle {
+        cos_atan(tan_alpha)
+    } else {
+        alpha_s.cos()
+    };
+    let tan_shifted = |shift: f64| {
+        if angle && shift == 0.0 {
+            tan_alpha
+        } else {
+            (alpha_s + shift).tan()
+        }
     };
     // cos α' = Vcx / Vc' (4.E6), with Vcy = Vsy = tan α·|Vcx|.
-    let vc = (vx * vx + (x.alpha.tan() * vx).powi(2)).sqrt();
+    let vc = (vx * vx + (tan_alpha * vx).powi(2)).sqrt();
     let cos_alpha_prime = (vx / (vc + EPSILON)).clamp(-1.0, 1.0);
     let backwards = if vx < 0.0 { -1.0 } else { 1.0 };
 
@@ -213,26 +265,33 @@ pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
     // Combined slip, longitudinal (4.E50)-(4.E57).
     let exa = (c.rex1 + c.rex2 * dfz).min(1.0);
     let bxa = (c.rbx1 + c.rbx3 * gamma_s * gamma_s) * cos_atan(c.rbx2 * kappa) * c.lxal;
-    let gxa = weighting(bxa, c.rcx1, exa, alpha_s + c.rhx1) / weighting(bxa, c.rcx1, exa, c.rhx1);
+    let gxa = weighting(bxa, c.rcx1, exa, alpha_s + c.rhx1)
+        / weighting_at_shift(bxa, c.rcx1, exa, c.rhx1);
     let fx = gxa * fx0;
 
     // Combined slip, lateral (4.E58)-(4.E67).
     let dvyk =
         lat.muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gamma_s) * cos_atan(c.rvy4 * alpha_s);
-    let svyk = dvyk * (c.rvy5 * (c.rvy6 * kappa).atan()).sin() * c.lvyka * x.low_speed;
+    let svyk = if dvyk == 0.0 {
+        0.0
+    } else {
+        dvyk * (c.rvy5 * (c.rvy6 * kappa).atan()).sin() * c.lvyka * x.low_speed
+    };
     let shyk = c.rhy1 + c.rhy2 * dfz;
     let eyk = (c.rey1 + c.rey2 * dfz).min(1.0);
     let byk =
         (c.rby1 + c.rby4 * gamma_s * gamma_s) * cos_atan(c.rby2 * (alpha_s - c.rby3)) * c.lyka;
-    let gyk = weighting(byk, c.rcy1, eyk, kappa + shyk) / weighting(byk, c.rcy1, eyk, shyk);
+    let gyk =
+        weighting(byk, c.rcy1, eyk, kappa + shyk) / weighting_at_shift(byk, c.rcy1, eyk, shyk);
     let fy = gyk * fy0 + svyk;
 
     // Aligning moment (4.E31)-(4.E49) and combined (4.E71)-(4.E78), paper (A54)-(A60).
     let r0 = c.unloaded_radius;
     let fz_m = x.fz_moment;
     let kya_prime = lat.kya + EPSILON * sign(lat.kya); // (4.E39)
-    let alpha_r = alpha_s + lat.shy + lat.svy / kya_prime; // (4.E37), (4.E38)
-    let alpha_t = alpha_s + c.qhz1 + c.qhz2 * dfz + (c.qhz3 + c.qhz4 * dfz) * gamma_s; // (4.E34), (4.E35)
+    let shf = lat.shy + lat.svy / kya_prime; // (4.E38)
+    let sht = c.qhz1 + c.qhz2 * dfz + (c.qhz3 + c.qhz4 * dfz) * gamma_s; // (4.E35)
+    let (alpha_r, alpha_t) = (alpha_s + shf, alpha_s + sht); // (4.E37), (4.E34)
     let g = x.gamma;
     let bt = (c.qbz1 + c.qbz2 * dfz + c.qbz3 * dfz * dfz)
         * (1.0 + c.qbz4 * g + c.qbz5 * g.abs())
@@ -246,7 +305,7 @@ pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
         * (r0 / fz0)
         * c.ltr; // (A60)
     let et = ((c.qez1 + c.qez2 * dfz + c.qez3 * dfz * dfz)
-        * (1.0 + (c.qez4 + c.qez5 * gamma_s) * (2.0 / PI) * (bt * ct * alpha_t).atan()))
+        * (1.0 + curvature_slope(c.qez4 + c.qez5 * gamma_s, bt * ct * alpha_t)))
     .min(1.0); // (4.E44)
     let br = c.qbz9 * c.lky / c.lmuy + c.qbz10 * lat.by * lat.cy; // (4.E45)
     let dr = fz_m
@@ -258,10 +317,16 @@ pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
                 * c.lkzc)
         * c.lmuy
         * sign(vx)
-        * alpha_s.cos(); // (4.E47)
+        * cos_alpha_s; // (4.E47)
     let slip_ratio_term = (kxk / kya_prime).powi(2) * kappa * kappa;
-    let alpha_r_eq = (alpha_r.tan().powi(2) + slip_ratio_term).sqrt().atan() * sign(alpha_r); // (A54)
-    let alpha_t_eq = (alpha_t.tan().powi(2) + slip_ratio_term).sqrt().atan() * sign(alpha_t); // (A55)
+    let equivalent =
+        |tan: f64, angle: f64| (tan * tan + slip_ratio_term).sqrt().atan() * sign(angle);
+    let alpha_r_eq = equivalent(tan_shifted(shf), alpha_r); // (A54)
+    let alpha_t_eq = if sht == shf {
+        alpha_r_eq
+    } else {
+        equivalent(tan_shifted(sht), alpha_t)
+    }; // (A55)
     let s = r0 * (c.ssz1 + c.ssz2 * (fy / c.fnomin) + (c.ssz3 + c.ssz4 * dfz) * g) * c.ls; // (A56)
     let mzr = dr * cos_atan(br * alpha_r_eq) * x.low_speed; // (4.E75), Cr = 1
     let trail = dt * weighting(bt, ct, et, alpha_t_eq) * cos_alpha_prime * c.lfzo * x.low_speed; // (4.E73)
@@ -269,7 +334,11 @@ pub(super) fn evaluate(mf: &MagicFormula, op: &Operating) -> Evaluation {
         Equations::Mf52 => -trail * (fy - svyk) + mzr + s * fx,
         Equations::Mf61 => {
             // Fy' is the combined Fy at γ = 0 (4.E74).
-            let fy0_upright = lateral(mf, fz, dfz, dpi, alpha_s, 0.0, 1.0).fy0;
+            let fy0_upright = if gamma_s == 0.0 && x.low_speed == 1.0 {
+                lat.fy0
+            } else {
+                lateral(mf, fz, dfz, dpi, alpha_s, 0.0, 1.0).fy0
+            };
             -trail * gyk * fy0_upright + mzr + s * fx // (4.E71), (4.E72)
         }
     };
@@ -298,18 +367,40 @@ fn overturning_moment(mf: &MagicFormula, fz: f64, gamma: f64, dpi: f64, fy: f64)
         fz
     };
     let (fz_n, fy_n) = (fz / c.fnomin, fy / c.fnomin);
+    // The trigonometric terms are skipped when their coefficient is zero (they add nothing).
+    let sine_term = if c.qsx4 == 0.0 {
+        0.0
+    } else {
+        c.qsx4
+            * (c.qsx5 * (c.qsx6 * fz_n).powi(2).atan()).cos()
+            * (c.qsx7 * gamma + c.qsx8 * (c.qsx9 * fy_n).atan()).sin()
+    };
+    let camber_term = if c.qsx10 == 0.0 {
+        0.0
+    } else {
+        c.qsx10 * (c.qsx11 * fz_n).atan() * gamma
+    };
     c.unloaded_radius
         * fz
         * c.lmx
         * (c.qsx1 * c.lvmx - c.qsx2 * gamma * (1.0 + c.ppmx1 * dpi)
             + c.qsx3 * fy_n
-            + c.qsx4
-                * (c.qsx5 * (c.qsx6 * fz_n).powi(2).atan()).cos()
-                * (c.qsx7 * gamma + c.qsx8 * (c.qsx9 * fy_n).atan()).sin()
-            + c.qsx10 * (c.qsx11 * fz_n).atan() * gamma)
+            + sine_term
+            + camber_term)
         + c.unloaded_radius
             * c.lmx
             * (fy * (c.qsx13 + c.qsx14 * gamma.abs()) - fz * c.qsx12 * gamma * gamma.abs())
+}
+
+/// x^p, without `powf` for the common exponents 0 and 1 and the base 1.
+fn power(x: f64, p: f64) -> f64 {
+    if p == 1.0 {
+        x
+    } else if p == 0.0 || x == 1.0 {
+        1.0
+    } else {
+        x.powf(p)
+    }
 }
 
 /// Rolling-resistance moment My: 2010 paper (A48) or book (4.E70) for MF 6.x, the MF-Tyre
@@ -336,7 +427,7 @@ fn rolling_moment(mf: &MagicFormula, x: &Conditioned, fx: f64) -> f64 {
                 1.0
             };
             let bracket = base + (c.qsy5 + c.qsy6 * fz / c.fnomin) * x.gamma * x.gamma;
-            let load_pressure = (fz / c.fnomin).powf(c.qsy7) * pressure_ratio.powf(c.qsy8);
+            let load_pressure = power(fz / c.fnomin, c.qsy7) * power(pressure_ratio, c.qsy8);
             let lead = match mf.options.rolling_moment {
                 RollingMomentForm::Paper => c.fnomin,
                 RollingMomentForm::Book => fz,

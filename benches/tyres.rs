@@ -1,0 +1,71 @@
+//! `cargo bench --bench tyres`: one MF 6.1 combined-slip evaluation, and all four models over a
+//! 10 000-point grid (issue 3 budgets: ≤ 200 ns per call, ≤ 5 ms for the grid).
+
+use std::hint::black_box;
+use std::sync::Arc;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use trackside::setup;
+use trackside::tyre::axle::{Axle, AxleTyres};
+use trackside::tyre::{Operating, Tyre};
+
+fn grid(fz_n: f64) -> Vec<Operating> {
+    (0..100)
+        .flat_map(|i| {
+            (0..100).map(move |j| Operating {
+                fz_n,
+                kappa: -0.3 + 0.006 * i as f64,
+                alpha_rad: (-15.0 + 0.3 * j as f64).to_radians(),
+                gamma_rad: 0.0,
+                vx_mps: 15.0,
+                pressure_pa: None,
+            })
+        })
+        .collect()
+}
+
+fn bench_tyres(c: &mut Criterion) {
+    let file = setup::builtin(&[]).unwrap();
+    let axle = AxleTyres::new(&file.setup, Axle::Front);
+    let mf = axle
+        .mf
+        .clone()
+        .expect("the built-in setup has a property file");
+    let op = Operating {
+        fz_n: 700.0,
+        kappa: 0.05,
+        alpha_rad: 0.08,
+        gamma_rad: 0.0,
+        vx_mps: 15.0,
+        pressure_pa: None,
+    };
+    c.bench_function("MF 6.1 combined slip, one call (forces and moments)", |b| {
+        b.iter(|| mf.evaluate(black_box(&op)))
+    });
+    let points = grid(700.0);
+    let models = [
+        Tyre::Mf(Arc::clone(&mf)),
+        Tyre::Simple(axle.simple),
+        Tyre::Fiala(axle.matched.fiala),
+        Tyre::Brush(axle.matched.brush),
+    ];
+    c.bench_function("all four models over a 10 000-point grid", |b| {
+        b.iter(|| {
+            for model in &models {
+                for p in &points {
+                    black_box(model.forces(black_box(p)));
+                }
+            }
+        })
+    });
+    c.bench_function(
+        "tyre analysis of the default setup (Tyres screen re-solve)",
+        |b| {
+            let inputs = trackside::tyre::axle::TyreInputs::of(&file.setup);
+            b.iter(|| trackside::tyre::analysis::TyreAnalysis::new(black_box(&inputs)))
+        },
+    );
+}
+
+criterion_group!(benches, bench_tyres);
+criterion_main!(benches);
