@@ -443,6 +443,20 @@ macro_rules! tyre_fields {
             real!(concat!("tyres.", stringify!($axle), ".simple_e"), "simple MF E", "-", -10.0, 1.0, 0.01, 0.1, tyres.$axle.simple_e),
             real!(concat!("tyres.", stringify!($axle), ".simple_sh"), "simple MF SH", "-", -0.1, 0.1, 0.001, 0.01, tyres.$axle.simple_sh),
             real!(concat!("tyres.", stringify!($axle), ".simple_sv_n"), "simple MF SV", "N", -2000.0, 2000.0, 1.0, 10.0, tyres.$axle.simple_sv_n),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_carcass_radius_m"), "Fiala R2 carcass radius", "m", 0.001, 1.0, 0.001, 0.01, tyres.$axle.fiala.fiala_carcass_radius_m),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_vertical_stiffness_n_per_m"), "Fiala kz", "N/m", 1.0e3, 1.0e7, 1000.0, 10000.0, tyres.$axle.fiala.fiala_vertical_stiffness_n_per_m),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_damping_ratio"), "Fiala zeta", "-", 0.0, 1.0, 0.01, 0.1, tyres.$axle.fiala.fiala_damping_ratio),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_slip_stiffness_n"), "Fiala Cs", "N", 100.0, 1.0e7, 100.0, 1000.0, tyres.$axle.fiala.fiala_slip_stiffness_n),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_cornering_stiffness_n_per_rad"), "Fiala C alpha", "N/rad", 100.0, 1.0e7, 100.0, 1000.0, tyres.$axle.fiala.fiala_cornering_stiffness_n_per_rad),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_camber_stiffness_n_per_rad"), "Fiala C gamma (unused)", "N/rad", 0.0, 1.0e6, 10.0, 100.0, tyres.$axle.fiala.fiala_camber_stiffness_n_per_rad),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_rolling_resistance_m"), "Fiala Cr", "m", 0.0, 0.1, 0.0001, 0.001, tyres.$axle.fiala.fiala_rolling_resistance_m),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_mu0"), "Fiala mu0 static", "-", 0.05, 4.0, 0.01, 0.1, tyres.$axle.fiala.fiala_mu0),
+            optional_real!(concat!("tyres.", stringify!($axle), ".fiala_mu1"), "Fiala mu1 sliding", "-", 0.05, 4.0, 0.01, 0.1, tyres.$axle.fiala.fiala_mu1),
+            optional_real!(concat!("tyres.", stringify!($axle), ".brush_half_length_m"), "Brush a half length", "m", 0.001, 0.5, 0.001, 0.01, tyres.$axle.brush.brush_half_length_m),
+            optional_real!(concat!("tyres.", stringify!($axle), ".brush_slip_stiffness_n"), "Brush C F kappa", "N", 100.0, 1.0e7, 100.0, 1000.0, tyres.$axle.brush.brush_slip_stiffness_n),
+            optional_real!(concat!("tyres.", stringify!($axle), ".brush_cornering_stiffness_n_per_rad"), "Brush C F alpha", "N/rad", 100.0, 1.0e7, 100.0, 1000.0, tyres.$axle.brush.brush_cornering_stiffness_n_per_rad),
+            optional_real!(concat!("tyres.", stringify!($axle), ".brush_mu_x"), "Brush mu x", "-", 0.05, 4.0, 0.01, 0.1, tyres.$axle.brush.brush_mu_x),
+            optional_real!(concat!("tyres.", stringify!($axle), ".brush_mu_y"), "Brush mu y", "-", 0.05, 4.0, 0.01, 0.1, tyres.$axle.brush.brush_mu_y),
         ]
     };
 }

@@ -108,6 +108,98 @@ pub struct AxleTyre {
     pub simple_e: f64,
     pub simple_sh: f64,
     pub simple_sv_n: f64,
+    /// Fiala parameters given explicitly (all or none); without them Fiala is matched to the
+    /// axle's reference tyre. R1 is `wheels.<axle>.tyre_radius_m`.
+    #[serde(flatten)]
+    pub fiala: FialaGiven,
+    /// Brush parameters given explicitly (all or none); without them Brush is matched.
+    #[serde(flatten)]
+    pub brush: BrushGiven,
+}
+
+/// An axle's explicit Fiala parameters (portfolio §4.2 Table 1), each optional in the file.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FialaGiven {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_carcass_radius_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_vertical_stiffness_n_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_damping_ratio: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_slip_stiffness_n: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_cornering_stiffness_n_per_rad: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_camber_stiffness_n_per_rad: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_rolling_resistance_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_mu0: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fiala_mu1: Option<f64>,
+}
+
+/// An axle's explicit brush parameters (portfolio §4.3), each optional in the file.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BrushGiven {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brush_half_length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brush_slip_stiffness_n: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brush_cornering_stiffness_n_per_rad: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brush_mu_x: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brush_mu_y: Option<f64>,
+}
+
+impl FialaGiven {
+    /// (key suffix, value) of every parameter.
+    pub fn entries(&self) -> [(&'static str, Option<f64>); 9] {
+        [
+            ("fiala_carcass_radius_m", self.fiala_carcass_radius_m),
+            (
+                "fiala_vertical_stiffness_n_per_m",
+                self.fiala_vertical_stiffness_n_per_m,
+            ),
+            ("fiala_damping_ratio", self.fiala_damping_ratio),
+            ("fiala_slip_stiffness_n", self.fiala_slip_stiffness_n),
+            (
+                "fiala_cornering_stiffness_n_per_rad",
+                self.fiala_cornering_stiffness_n_per_rad,
+            ),
+            (
+                "fiala_camber_stiffness_n_per_rad",
+                self.fiala_camber_stiffness_n_per_rad,
+            ),
+            (
+                "fiala_rolling_resistance_m",
+                self.fiala_rolling_resistance_m,
+            ),
+            ("fiala_mu0", self.fiala_mu0),
+            ("fiala_mu1", self.fiala_mu1),
+        ]
+    }
+}
+
+impl BrushGiven {
+    /// (key suffix, value) of every parameter.
+    pub fn entries(&self) -> [(&'static str, Option<f64>); 5] {
+        [
+            ("brush_half_length_m", self.brush_half_length_m),
+            ("brush_slip_stiffness_n", self.brush_slip_stiffness_n),
+            (
+                "brush_cornering_stiffness_n_per_rad",
+                self.brush_cornering_stiffness_n_per_rad,
+            ),
+            ("brush_mu_x", self.brush_mu_x),
+            ("brush_mu_y", self.brush_mu_y),
+        ]
+    }
 }
 
 /// One wheel of the axle (both wheels of an axle are alike).

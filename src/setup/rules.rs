@@ -16,6 +16,10 @@ pub fn check(setup: &Setup, base_dir: &Path) -> Vec<Broken> {
     for (axle, wheel) in [("front", &setup.wheels.front), ("rear", &setup.wheels.rear)] {
         check_wheel(axle, wheel, &mut fail);
     }
+    for (axle, t) in [("front", &setup.tyres.front), ("rear", &setup.tyres.rear)] {
+        all_or_none(axle, "Fiala", &t.fiala.entries(), &mut fail);
+        all_or_none(axle, "Brush", &t.brush.entries(), &mut fail);
+    }
     for (axle, s) in [
         ("front", &setup.suspension.front),
         ("rear", &setup.suspension.rear),
@@ -185,6 +189,33 @@ pub fn check(setup: &Setup, base_dir: &Path) -> Vec<Broken> {
         );
     }
     broken
+}
+
+/// Explicit model parameters are a set: all given, or none (then the model is matched).
+fn all_or_none(
+    axle: &str,
+    model: &str,
+    entries: &[(&str, Option<f64>)],
+    fail: &mut impl FnMut(&str, String),
+) {
+    let missing: Vec<&str> = entries
+        .iter()
+        .filter(|(_, v)| v.is_none())
+        .map(|(k, _)| *k)
+        .collect();
+    if !missing.is_empty() && missing.len() < entries.len() {
+        let given = entries
+            .iter()
+            .find(|(_, v)| v.is_some())
+            .map_or("", |(k, _)| *k);
+        fail(
+            &format!("tyres.{axle}.{given}"),
+            format!(
+                "explicit {model} parameters come as a set: also give {} (or remove them all to match {model} to the reference tyre)",
+                missing.join(", ")
+            ),
+        );
+    }
 }
 
 fn check_wheel(axle: &str, w: &Wheel, fail: &mut impl FnMut(&str, String)) {

@@ -227,7 +227,7 @@ fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
             ..*at_rest
         })
     };
-    let h = 1e-5;
+    let h = 1e-6;
     let (kappa_at_peak_fx, peak_fx_n) = peak(|k| at(k, 0.0).fx_n, 0.0, KAPPA_RANGE);
     let (alpha_at_peak_fy_rad, peak_fy_n) = peak(|a| at(0.0, a).fy_n.abs(), 0.0, ALPHA_RANGE_RAD);
     let peak_mz_nm = at(0.0, 0.01).mz_nm.map(|_| {

@@ -1,16 +1,19 @@
 //! The tyre models of one axle of a setup: the property file (when the setup names one), the
 //! simple Magic Formula, and Fiala and Brush matched to the axle's reference tyre at its static
-//! wheel load (see [`super::matched`]).
+//! wheel load (see [`super::matched`]), or as the setup gives them (`tyres.<axle>.fiala_*`,
+//! `brush_*`: then those are used for the comparison and as the setup's model).
 
 use std::sync::Arc;
 
-use super::matched::{self, Carcass, Matched, Reference};
+use super::brush::Brush;
+use super::fiala::Fiala;
+use super::matched::{self, Carcass, Matched, Reference, Step};
 use super::mf::MagicFormula;
 use super::simple::SimpleMf;
 use super::{Operating, Tyre};
 use crate::setup::Setup;
 use crate::setup::choice::TyreModel;
-use crate::setup::model::{PerAxle, Tyres, Wheel};
+use crate::setup::model::{BrushGiven, FialaGiven, PerAxle, Tyres, Wheel};
 
 /// Speed the tyre curves are drawn at, m/s (a typical Formula Student cornering speed).
 pub const CURVE_SPEED_MPS: f64 = 15.0;
@@ -143,7 +146,26 @@ impl AxleTyres {
                 pressure_pa: Some(pressure_pa),
             },
         );
-        let matched = matched::derive(&reference, &carcass, source);
+        let mut matched = matched::derive(&reference, &carcass, source);
+        let key = |suffix: &str| format!("tyres.{}.{suffix}", axle.name());
+        if let Some(fiala) = given_fiala(&tyre.fiala, wheel.tyre_radius_m) {
+            matched.fiala = fiala;
+            matched.steps.retain(|s| s.model != "Fiala");
+            for (suffix, value) in tyre.fiala.entries() {
+                matched
+                    .steps
+                    .push(given_step("Fiala", suffix, value, key(suffix)));
+            }
+        }
+        if let Some(brush) = given_brush(&tyre.brush) {
+            matched.brush = brush;
+            matched.steps.retain(|s| s.model != "Brush");
+            for (suffix, value) in tyre.brush.entries() {
+                matched
+                    .steps
+                    .push(given_step("Brush", suffix, value, key(suffix)));
+            }
+        }
         AxleTyres {
             axle,
             static_load_n,
@@ -176,5 +198,48 @@ impl AxleTyres {
             (TyreModel::Brush, _) => Tyre::Brush(self.matched.brush),
             _ => Tyre::Simple(self.simple),
         }
+    }
+}
+
+/// The Fiala tyre a setup gives explicitly (all nine parameters; R1 from the wheel).
+fn given_fiala(g: &FialaGiven, unloaded_radius_m: f64) -> Option<Fiala> {
+    Some(Fiala {
+        unloaded_radius_m,
+        carcass_radius_m: g.fiala_carcass_radius_m?,
+        vertical_stiffness_n_per_m: g.fiala_vertical_stiffness_n_per_m?,
+        vertical_damping_ratio: g.fiala_damping_ratio?,
+        slip_stiffness_n: g.fiala_slip_stiffness_n?,
+        cornering_stiffness_n_per_rad: g.fiala_cornering_stiffness_n_per_rad?,
+        camber_stiffness_n_per_rad: g.fiala_camber_stiffness_n_per_rad?,
+        rolling_resistance_m: g.fiala_rolling_resistance_m?,
+        mu0: g.fiala_mu0?,
+        mu1: g.fiala_mu1?,
+    })
+}
+
+/// The brush tyre a setup gives explicitly (all five parameters).
+fn given_brush(g: &BrushGiven) -> Option<Brush> {
+    Some(Brush {
+        half_length_m: g.brush_half_length_m?,
+        slip_stiffness_n: g.brush_slip_stiffness_n?,
+        cornering_stiffness_n_per_rad: g.brush_cornering_stiffness_n_per_rad?,
+        mu_x: g.brush_mu_x?,
+        mu_y: g.brush_mu_y?,
+    })
+}
+
+/// A derivation row for a parameter the setup gives under `key`.
+fn given_step(
+    model: &'static str,
+    parameter: &'static str,
+    value: Option<f64>,
+    key: String,
+) -> Step {
+    Step {
+        model,
+        parameter,
+        value: value.unwrap_or(f64::NAN),
+        unit: crate::setup::field(&key).map_or("", |f| f.unit),
+        from: format!("given: {key}"),
     }
 }

@@ -73,7 +73,7 @@ pub fn reference(tyre: &Tyre, at_rest: &Operating) -> Reference {
             ..*at_rest
         })
     };
-    let h = 1e-5;
+    let h = 1e-6;
     let slope = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
     let mz_slope = slope(&|a| at(0.0, a, 0.0).mz_nm.unwrap_or(0.0));
     let cornering = slope(&|a| at(0.0, a, 0.0).fy_n).abs();
