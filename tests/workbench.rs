@@ -66,7 +66,7 @@ fn snapshot(name: &str, app: &App) {
         // Times are measured, so they change from run to run.
         let filters = vec![
             (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
-            (r"\b\d+(\.\d+)?ns\b", "[t]ns"),
+            (r"\s+\d+ns\b", "  [t]ns"),
         ];
         insta::with_settings!({filters => filters}, {
             insta::assert_snapshot!(format!("{name}_{w}x{h}"), text);

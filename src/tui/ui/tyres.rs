@@ -148,7 +148,7 @@ impl TyresScreen<'_> {
     fn comparison(&self, case: &LoadCase, wide: bool) -> Paragraph<'static> {
         let n = |v: f64| format_significant(v, 4);
         let mut head = format!(
-            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>6}",
+            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>8}",
             "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "ns"
         );
         if wide {
@@ -160,7 +160,7 @@ impl TyresScreen<'_> {
                 .peak_mz_nm
                 .map_or_else(|| "none".to_string(), |v| format_significant(v, 3));
             let mut row = format!(
-                "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>6}",
+                "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>8}",
                 s.model,
                 n(s.peak_fx_n),
                 format_significant(s.kappa_at_peak_fx, 2),
@@ -169,7 +169,7 @@ impl TyresScreen<'_> {
                 n(s.cornering_stiffness_n_per_rad),
                 n(s.slip_stiffness_n),
                 mz,
-                format!("{}ns", format_significant(s.cost_ns.round(), 3)),
+                format!("{:.0}ns", s.cost_ns),
             );
             if wide {
                 let t = crate::tyre::tables::traits(s.model);
