@@ -136,24 +136,14 @@ impl Failure {
     }
 }
 
-/// One grid row.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Point {
-    pub fz_n: f64,
-    pub kappa: f64,
-    pub alpha_rad: f64,
-    pub gamma_rad: f64,
-    pub vx_mps: f64,
-    /// `None` when the cell is empty or the grid has no `P_Pa` column.
-    pub pressure_pa: Option<f64>,
-}
-
 /// A checked grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
     /// Whether the grid has a `P_Pa` column (the output repeats it only then).
     pub has_pressure: bool,
-    pub points: Vec<Point>,
+    /// One operating point per row; `pressure_pa` is `None` where the cell is empty or the
+    /// grid has no `P_Pa` column.
+    pub points: Vec<Operating>,
 }
 
 /// The model to evaluate and the pressure used where a row gives none.
@@ -395,7 +385,7 @@ pub fn parse_grid(text: &str, name: &str) -> Result<Grid, Vec<String>> {
             Some(vx_mps),
         ] = values[..]
         {
-            points.push(Point {
+            points.push(Operating {
                 fz_n,
                 kappa,
                 alpha_rad,
@@ -502,14 +492,10 @@ pub fn render(grid: &Grid, evaluator: &Evaluator) -> String {
 
 impl Evaluator {
     /// Forces and moments at one grid point.
-    pub fn forces(&self, p: &Point) -> Forces {
+    pub fn forces(&self, p: &Operating) -> Forces {
         self.tyre.forces(&Operating {
-            fz_n: p.fz_n,
-            kappa: p.kappa,
-            alpha_rad: p.alpha_rad,
-            gamma_rad: p.gamma_rad,
-            vx_mps: p.vx_mps,
             pressure_pa: p.pressure_pa.or(self.default_pressure_pa),
+            ..*p
         })
     }
 }

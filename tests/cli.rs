@@ -2,23 +2,7 @@
 
 mod common;
 
-use std::process::{Command, Output};
-
-fn trackside(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackside"))
-        .args(args)
-        .current_dir(common::root())
-        .output()
-        .expect("run trackside")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{stderr, stdout, trackside};
 
 #[test]
 fn check_accepts_every_shipped_setup() {

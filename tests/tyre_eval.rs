@@ -3,9 +3,11 @@
 //!
 //! Every test passes `--model` so that none depends on the model the shipped setups choose.
 
+mod common;
+
+use common::{shared, stderr, stdout, trackside};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 use trackside::setup;
 use trackside::tyre::axle::{Axle, AxleTyres};
@@ -20,22 +22,6 @@ const HEADER_WITH_PRESSURE: &str =
 const PREFIX: &str = "trackside tyre eval: ";
 /// The project's own property file (not the shared reference).
 const FS_TIR: &str = "assets/tyres/fs-slick-16x7.5-10.tir";
-
-fn trackside(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackside"))
-        .args(args)
-        .current_dir(ROOT)
-        .output()
-        .expect("run trackside")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Runs `trackside tyre eval ARGS`, expects exit 0, returns stdout.
 fn eval_ok(args: &[&str]) -> String {
@@ -95,21 +81,6 @@ impl Table {
         text.parse()
             .unwrap_or_else(|_| panic!("row {row} {column}: {text:?} is not a number"))
     }
-}
-
-/// The shared reference file, or `None` (reason printed) when `../shared` is absent;
-/// with `TRACKSIDE_REQUIRE_SHARED=1` its absence fails the test.
-fn shared(relative: &str) -> Option<PathBuf> {
-    let path = Path::new(ROOT).join("../shared").join(relative);
-    if path.exists() {
-        return Some(path);
-    }
-    let reason = format!("skipped: {} is absent", path.display());
-    if std::env::var("TRACKSIDE_REQUIRE_SHARED").as_deref() == Ok("1") {
-        panic!("{reason}, and TRACKSIDE_REQUIRE_SHARED=1 requires it");
-    }
-    eprintln!("{reason}");
-    None
 }
 
 fn close(ours: f64, reference: f64, relative: f64, absolute: f64) -> bool {

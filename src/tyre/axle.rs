@@ -147,24 +147,13 @@ impl AxleTyres {
             },
         );
         let mut matched = matched::derive(&reference, &carcass, source);
-        let key = |suffix: &str| format!("tyres.{}.{suffix}", axle.name());
         if let Some(fiala) = given_fiala(&tyre.fiala, wheel.tyre_radius_m) {
             matched.fiala = fiala;
-            matched.steps.retain(|s| s.model != "Fiala");
-            for (suffix, value) in tyre.fiala.entries() {
-                matched
-                    .steps
-                    .push(given_step("Fiala", suffix, value, key(suffix)));
-            }
+            list_given(&mut matched.steps, "Fiala", axle, &tyre.fiala.entries());
         }
         if let Some(brush) = given_brush(&tyre.brush) {
             matched.brush = brush;
-            matched.steps.retain(|s| s.model != "Brush");
-            for (suffix, value) in tyre.brush.entries() {
-                matched
-                    .steps
-                    .push(given_step("Brush", suffix, value, key(suffix)));
-            }
+            list_given(&mut matched.steps, "Brush", axle, &tyre.brush.entries());
         }
         AxleTyres {
             axle,
@@ -228,18 +217,22 @@ fn given_brush(g: &BrushGiven) -> Option<Brush> {
     })
 }
 
-/// A derivation row for a parameter the setup gives under `key`.
-fn given_step(
+/// Replaces the derivation rows of `model` by the parameters the setup gives.
+fn list_given(
+    steps: &mut Vec<Step>,
     model: &'static str,
-    parameter: &'static str,
-    value: Option<f64>,
-    key: String,
-) -> Step {
-    Step {
-        model,
-        parameter,
-        value: value.unwrap_or(f64::NAN),
-        unit: crate::setup::field(&key).map_or("", |f| f.unit),
-        from: format!("given: {key}"),
+    axle: Axle,
+    given: &[(&'static str, Option<f64>)],
+) {
+    steps.retain(|s| s.model != model);
+    for &(parameter, value) in given {
+        let key = format!("tyres.{}.{parameter}", axle.name());
+        steps.push(Step {
+            model,
+            parameter,
+            value: value.unwrap_or(f64::NAN),
+            unit: crate::setup::field(&key).map_or("", |f| f.unit),
+            from: format!("given: {key}"),
+        });
     }
 }

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// The project's root folder.
 pub fn root() -> PathBuf {
@@ -34,4 +35,21 @@ pub fn shared(relative: &str) -> Option<PathBuf> {
     }
     eprintln!("{reason}");
     None
+}
+
+/// Runs the real `trackside` binary in the project root.
+pub fn trackside(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_trackside"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("run trackside")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
