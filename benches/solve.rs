@@ -6,7 +6,7 @@ use ratatui::backend::TestBackend;
 use std::hint::black_box;
 use trackside::setup;
 use trackside::solve::{Solver, solve};
-use trackside::tui::app::App;
+use trackside::tui::app::{App, Screen};
 use trackside::tui::theme::Theme;
 use trackside::tui::ui;
 
@@ -25,16 +25,19 @@ fn bench_solve(c: &mut Criterion) {
 }
 
 fn bench_render(c: &mut Criterion) {
-    let app = App::new(setup::builtin(&[]).unwrap());
+    let mut app = App::new(setup::builtin(&[]).unwrap());
     let theme = Theme {
         color: true,
         ascii: false,
     };
-    for (w, h) in [(80, 24), (120, 40)] {
-        let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
-        c.bench_function(&format!("render Setup screen {w}x{h}"), |b| {
-            b.iter(|| terminal.draw(|f| ui::render(&app, &theme, f)).unwrap().area)
-        });
+    for screen in [Screen::Setup, Screen::Tyres] {
+        app.screen = screen;
+        for (w, h) in [(80, 24), (120, 40)] {
+            let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
+            c.bench_function(&format!("render {} screen {w}x{h}", screen.title()), |b| {
+                b.iter(|| terminal.draw(|f| ui::render(&app, &theme, f)).unwrap().area)
+            });
+        }
     }
 }
 

@@ -3,7 +3,6 @@
 
 use super::analysis::{LoadCase, Summary, TyreAnalysis};
 use super::axle::AxleTyres;
-use super::mf::TABLE as COEFFICIENTS;
 use crate::table::{Cell, Column, Table};
 
 /// What the portfolio's comparison (§4.6) says of each model, in a few words, and the model's
@@ -59,7 +58,7 @@ fn inputs(axle: &AxleTyres, model: &str) -> usize {
         ("Simple MF", _) => super::simple::SimpleMf::INPUTS,
         ("Fiala", _) => super::fiala::Fiala::INPUTS,
         ("Brush", _) => super::brush::Brush::INPUTS,
-        (_, Some(mf)) => COEFFICIENTS.len() - mf.defaulted.len(),
+        (_, Some(mf)) => mf.read,
         (_, None) => 0,
     }
 }
@@ -272,7 +271,7 @@ pub fn property_files(analysis: &TyreAnalysis) -> Table {
             Some(mf) => vec![
                 Cell::from(axle.axle.name()),
                 Cell::from(mf.format.label()),
-                Cell::Number((COEFFICIENTS.len() - mf.defaulted.len()) as f64),
+                Cell::Number(mf.read as f64),
                 Cell::Text(if mf.defaulted.is_empty() {
                     "none".into()
                 } else {

@@ -67,9 +67,20 @@ pub struct MagicFormula {
     pub format: Format,
     pub equations: Equations,
     pub options: Options,
-    /// Keys the file left out, which took the standard's default.
+    /// Keys of this version the file left out, which took the standard's default.
     pub defaulted: Vec<&'static str>,
+    /// How many of the coefficients trackside evaluates the file gives.
+    pub read: usize,
 }
+
+/// Coefficients MF 6.x added (pressure, camber stiffness, …): a 5.2 file has none of them.
+const MF6_ONLY: &[&str] = &[
+    "INFLPRES", "NOMPRES", "PFZ1", "PRESMIN", "PRESMAX", "PPX1", "PPX2", "PPX3", "PPX4", "PPY1",
+    "PPY2", "PPY3", "PPY4", "PPY5", "PEY5", "PKY4", "PKY5", "PKY6", "PKY7", "PPZ1", "PPZ2",
+    "QDZ10", "QDZ11", "QSY5", "QSY6", "QSY7", "QSY8", "PPMX1", "QSX12", "QSX13", "QSX14",
+];
+/// Coefficients MF 6.x dropped.
+const MF52_ONLY: &[&str] = &["PHY3"];
 
 /// Everything one evaluation yields, ISO-W axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,12 +146,22 @@ impl MagicFormula {
             Format::Mf52 | Format::Pac2002 => Equations::Mf52,
             Format::Mf61 | Format::Mf62 => Equations::Mf61,
         };
+        let read = TABLE.len() - defaulted.len();
+        let other_version = match equations {
+            Equations::Mf52 => MF6_ONLY,
+            Equations::Mf61 => MF52_ONLY,
+        };
+        let defaulted = defaulted
+            .into_iter()
+            .filter(|k| !other_version.contains(k))
+            .collect();
         Ok(MagicFormula {
             coefficients,
             format,
             equations,
             options: Options::default(),
             defaulted,
+            read,
         })
     }
 
