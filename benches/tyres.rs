@@ -42,6 +42,9 @@ fn bench_tyres(c: &mut Criterion) {
     c.bench_function("MF 6.1 combined slip, one call (forces and moments)", |b| {
         b.iter(|| mf.evaluate(black_box(&op)))
     });
+    c.bench_function("MF 6.1 combined slip, one call (Fx, Fy only)", |b| {
+        b.iter(|| mf.combined_forces(black_box(&op)))
+    });
     let points = grid(700.0);
     let models = [
         Tyre::Mf(Arc::clone(&mf)),

@@ -105,6 +105,18 @@ fn forces_and_moments_match_mfeval_on_every_row() {
             failures.push(format!("{column}: {ratio:.3}× the tolerance at {place}"));
         }
     }
+    // The forces-only path gives the same Fx and Fy.
+    for (column, pick) in [("Fx", 0), ("Fy", 1)] {
+        let (ratio, place) = worst(&rows, column, 1e-6, 1e-3, |row| {
+            let (fx, fy) = tyre.combined_forces(&row.op);
+            [fx, fy][pick]
+        });
+        if ratio > 1.0 {
+            failures.push(format!(
+                "combined_forces {column}: {ratio:.3}× the tolerance at {place}"
+            ));
+        }
+    }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

@@ -149,7 +149,7 @@ impl TyresScreen<'_> {
         let n = |v: f64| format_significant(v, 4);
         let mut head = format!(
             "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>8}",
-            "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "ns"
+            "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "cost"
         );
         if wide {
             head.push_str(&format!("{:>6}{:>6}  {}", "μx", "μy", "combined slip"));

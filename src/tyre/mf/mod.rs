@@ -18,6 +18,7 @@
 
 mod coefficients;
 mod equations;
+mod moments;
 
 pub use coefficients::{Coefficients, Default, TABLE};
 
@@ -175,7 +176,14 @@ impl MagicFormula {
 
     /// Forces, moments and the stiffnesses at one operating point (combined slip).
     pub fn evaluate(&self, op: &Operating) -> Evaluation {
-        equations::evaluate(self, op)
+        moments::evaluate(self, equations::forces(self, op))
+    }
+
+    /// The combined-slip forces (Fx, Fy) alone, N, for analyses that need no moments; the
+    /// same numbers as [`MagicFormula::evaluate`] at less cost.
+    pub fn combined_forces(&self, op: &Operating) -> (f64, f64) {
+        let f = equations::forces(self, op);
+        (f.fx, f.fy)
     }
 
     /// Forces and moments at one operating point.
