@@ -212,6 +212,7 @@ pub(super) struct Slip {
 }
 
 /// The combined-slip forces at one operating point, with what the moments reuse.
+#[inline]
 pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
     let c = &mf.coefficients;
     let x = condition(mf, op);

@@ -176,7 +176,7 @@ impl MagicFormula {
 
     /// Forces, moments and the stiffnesses at one operating point (combined slip).
     pub fn evaluate(&self, op: &Operating) -> Evaluation {
-        moments::evaluate(self, equations::forces(self, op))
+        moments::evaluate(self, &equations::forces(self, op))
     }
 
     /// The combined-slip forces (Fx, Fy) alone, N, for analyses that need no moments; the

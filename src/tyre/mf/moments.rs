@@ -8,10 +8,10 @@ use super::equations::{Conditioned, EPSILON, Slip, cos_atan, lateral, sign, weig
 use super::{Equations, Evaluation, MagicFormula, RollingMomentForm, SlipAngleMeasure};
 
 /// Forces and all moments from the combined-slip forces `f`.
-pub(super) fn evaluate(mf: &MagicFormula, f: Slip) -> Evaluation {
+pub(super) fn evaluate(mf: &MagicFormula, f: &Slip) -> Evaluation {
     let c = &mf.coefficients;
-    let Slip {
-        x,
+    let &Slip {
+        ref x,
         fz0,
         dfz,
         dpi,
@@ -22,7 +22,7 @@ pub(super) fn evaluate(mf: &MagicFormula, f: Slip) -> Evaluation {
         cos_alpha_prime,
         kxk,
         mux,
-        lat,
+        ref lat,
         gyk,
         svyk,
         fx,
@@ -101,7 +101,7 @@ pub(super) fn evaluate(mf: &MagicFormula, f: Slip) -> Evaluation {
         fy_n: fy,
         mz_nm: mz,
         mx_nm: overturning_moment(mf, fz, g, dpi, fy),
-        my_nm: rolling_moment(mf, &x, fx),
+        my_nm: rolling_moment(mf, x, fx),
         kxk_n: kxk,
         kya_n_per_rad: lat.kya,
         mux,
