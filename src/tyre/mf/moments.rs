@@ -81,7 +81,11 @@ pub(super) fn evaluate(mf: &MagicFormula, f: &Slip) -> Evaluation {
         equivalent(tan_shifted(sht), alpha_t)
     }; // (A55)
     let s = r0 * (c.ssz1 + c.ssz2 * (fy / c.fnomin) + (c.ssz3 + c.ssz4 * dfz) * g) * c.ls; // (A56)
-    let mzr = dr * cos_atan(br * alpha_r_eq) * x.low_speed; // (4.E75), Cr = 1
+    let mzr = if dr == 0.0 {
+        0.0
+    } else {
+        dr * cos_atan(br * alpha_r_eq) * x.low_speed
+    }; // (4.E75), Cr = 1
     let trail = dt * weighting(bt, ct, et, alpha_t_eq) * cos_alpha_prime * c.lfzo * x.low_speed; // (4.E73)
     let mz = match mf.equations {
         Equations::Mf52 => -trail * (fy - svyk) + mzr + s * fx,
