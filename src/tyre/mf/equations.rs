@@ -196,12 +196,9 @@ pub(super) struct Slip {
     pub fz0: f64,
     pub dfz: f64,
     pub dpi: f64,
-    /// α* and γ* as the options measure them, tan α, cos α* and cos α'.
+    /// α* and γ* as the options measure them.
     pub alpha_s: f64,
     pub gamma_s: f64,
-    pub tan_alpha: f64,
-    pub cos_alpha_s: f64,
-    pub cos_alpha_prime: f64,
     pub kxk: f64,
     pub mux: f64,
     pub lat: Lateral,
@@ -220,22 +217,11 @@ pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
     let fz0 = c.lfzo * c.fnomin; // (4.E1)
     let dfz = (fz - fz0) / fz0; // (4.E2a)
     let dpi = pressure_increment(c.nompres, x.pressure);
-    let tan_alpha = x.alpha.tan();
-    let angle = mf.options.slip_angle == SlipAngleMeasure::Angle;
-    let (alpha_s, gamma_s) = if angle {
-        (x.alpha, x.gamma)
-    } else {
-        (tan_alpha * sign(vx), x.gamma.sin()) // (4.E3), (4.E4)
+    // tan α is taken here only for α* = tan α; the moments take it otherwise.
+    let (alpha_s, gamma_s) = match mf.options.slip_angle {
+        SlipAngleMeasure::Angle => (x.alpha, x.gamma),
+        SlipAngleMeasure::Tangent => (x.alpha.tan() * sign(vx), x.gamma.sin()), // (4.E3), (4.E4)
     };
-    // cos α* and tan of α* + a shift, reusing tan α where that is exact.
-    let cos_alpha_s = if angle {
-        cos_atan(tan_alpha)
-    } else {
-        alpha_s.cos()
-    };
-    // cos α' = Vcx / Vc' (4.E6), with Vcy = Vsy = tan α·|Vcx|.
-    let vc = (vx * vx + (tan_alpha * vx).powi(2)).sqrt();
-    let cos_alpha_prime = (vx / (vc + EPSILON)).clamp(-1.0, 1.0);
     let backwards = if vx < 0.0 { -1.0 } else { 1.0 };
 
     // Pure longitudinal slip (4.E9)-(4.E18).
@@ -299,9 +285,6 @@ pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
         dpi,
         alpha_s,
         gamma_s,
-        tan_alpha,
-        cos_alpha_s,
-        cos_alpha_prime,
         kxk,
         mux,
         lat,

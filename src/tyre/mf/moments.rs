@@ -17,9 +17,6 @@ pub(super) fn evaluate(mf: &MagicFormula, f: &Slip) -> Evaluation {
         dpi,
         alpha_s,
         gamma_s,
-        tan_alpha,
-        cos_alpha_s,
-        cos_alpha_prime,
         kxk,
         mux,
         ref lat,
@@ -30,6 +27,20 @@ pub(super) fn evaluate(mf: &MagicFormula, f: &Slip) -> Evaluation {
     } = f;
     let (fz, kappa, vx) = (x.fz, x.kappa, x.vx);
     let angle = mf.options.slip_angle == SlipAngleMeasure::Angle;
+    // tan α (α* = tan α·sgn Vx already is it), cos α* and cos α' = Vcx/Vc' (4.E6), with
+    // Vcy = Vsy = tan α·|Vcx|.
+    let tan_alpha = if angle {
+        x.alpha.tan()
+    } else {
+        alpha_s * sign(vx)
+    };
+    let cos_alpha_s = if angle {
+        cos_atan(tan_alpha)
+    } else {
+        alpha_s.cos()
+    };
+    let vc = (vx * vx + (tan_alpha * vx).powi(2)).sqrt();
+    let cos_alpha_prime = (vx / (vc + EPSILON)).clamp(-1.0, 1.0);
     // tan of α* + a shift, reusing tan α where that is exact.
     let tan_shifted = |shift: f64| {
         if angle && shift == 0.0 {
