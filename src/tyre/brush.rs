@@ -72,7 +72,7 @@ impl Brush {
         // direction stays finite when the wheel locks or the load is tiny.
         let nx = self.slip_stiffness_n * op.kappa / mu_x;
         let ny = self.cornering_stiffness_n_per_rad * op.alpha_rad.tan() / mu_y;
-        let n = nx.hypot(ny);
+        let n = (nx * nx + ny * ny).sqrt();
         if n.is_nan() || n == 0.0 {
             return Self::NO_FORCE;
         }

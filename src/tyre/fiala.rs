@@ -82,7 +82,9 @@ impl Fiala {
         }
 
         let tan_alpha = op.alpha_rad.tan();
-        let slip = op.kappa.hypot(tan_alpha).min(1.0);
+        let slip = (op.kappa * op.kappa + tan_alpha * tan_alpha)
+            .sqrt()
+            .min(1.0);
         let mu = self.mu0 - slip * (self.mu0 - self.mu1);
         let mu_fz = mu * fz;
         if mu_fz.is_nan() || mu_fz <= 0.0 {
@@ -131,10 +133,10 @@ impl Fiala {
     /// (Fy, Mz) from α alone (`mu_fz` > 0).
     fn lateral(&self, alpha: f64, tan_alpha: f64, mu_fz: f64) -> (f64, f64) {
         let c_alpha = self.cornering_stiffness_n_per_rad;
-        let critical = (3.0 * mu_fz / c_alpha).atan();
         let sign = alpha.signum();
-        if alpha.abs() <= critical {
-            let h = 1.0 - c_alpha * tan_alpha.abs() / (3.0 * mu_fz);
+        // |α| ≤ α* = atan(3μFz/Cα) is |tan α| ≤ 3μFz/Cα, that is H ≥ 0 (for |α| ≤ π/2).
+        let h = 1.0 - c_alpha * tan_alpha.abs() / (3.0 * mu_fz);
+        if h >= 0.0 && alpha.abs() <= std::f64::consts::FRAC_PI_2 {
             let h3 = h * h * h;
             let fy = -sign * mu_fz * (1.0 - h3);
             let mz = sign * 2.0 * mu_fz * self.carcass_radius_m * (1.0 - h) * h3;

@@ -54,7 +54,7 @@ impl SimpleMf {
             return Forces::default();
         }
         let (kappa, alpha) = (op.kappa + self.sh, op.alpha_rad);
-        let slip = kappa.hypot(alpha);
+        let slip = (kappa * kappa + alpha * alpha).sqrt();
         let (fx, fy) = if slip == 0.0 {
             (0.0, 0.0)
         } else {
