@@ -20,7 +20,7 @@ pub fn traits(model: &str) -> Traits {
     match model {
         "Simple MF" => Traits {
             outputs: "Fx Fy",
-            combined: "isotropic (resultant slip)",
+            combined: "isotropic",
             camber: "no",
             pressure: "no",
             advantages: "few inputs; the Magic Formula shape",
@@ -28,8 +28,8 @@ pub fn traits(model: &str) -> Traits {
         },
         "Fiala" => Traits {
             outputs: "Fx Fy Mz My",
-            combined: "no (shared μ only)",
-            camber: "no (Cγ ignored)",
+            combined: "no (shared μ)",
+            camber: "no (Cγ unused)",
             pressure: "no",
             advantages: "10 physical inputs; fast and simple",
             disadvantages: "no combined slip, camber, conicity or ply steer; Cα fixed with load",

@@ -152,7 +152,7 @@ impl TyresScreen<'_> {
             "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "cost"
         );
         if wide {
-            head.push_str(&format!("{:>6}{:>6}  {}", "μx", "μy", "combined slip"));
+            head.push_str(&format!("{:>5}{:>5} {:<14}{}", "μx", "μy", "combined slip", "camber"));
         }
         let mut lines = vec![Line::styled(head, self.theme.section())];
         for s in &case.summaries {
@@ -174,10 +174,11 @@ impl TyresScreen<'_> {
             if wide {
                 let t = crate::tyre::tables::traits(s.model);
                 row.push_str(&format!(
-                    "{:>6}{:>6}  {}",
+                    "{:>5}{:>5} {:<14}{}",
                     format_significant(s.peak_fx_n / case.fz_n, 3),
                     format_significant(s.peak_fy_n / case.fz_n, 3),
                     t.combined,
+                    t.camber,
                 ));
             }
             lines.push(Line::raw(row));
