@@ -267,7 +267,7 @@ fn matched_to_file(mf: &Arc<MagicFormula>, path: &Path, model: TyreModel) -> Res
         vertical_stiffness_n_per_m: c.vertical_stiffness,
         vertical_damping_ns_per_m: c.vertical_damping,
     };
-    let matched = matched::derive(&reference, &carcass, "the MF file");
+    let matched = matched::derive(&reference, &carcass, "MF");
     Ok(match model {
         TyreModel::Brush => Tyre::Brush(matched.brush),
         _ => Tyre::Fiala(matched.fiala),

@@ -8,7 +8,12 @@ use trackside::table::Cell;
 
 /// Indices of the numeric fields and their ranges.
 /// Why a cell may be empty in a valid setup: the model or sweep has no such output.
-const STRUCTURAL: &[&str] = &["model has no Mz", "not in this sweep", "no property file"];
+const STRUCTURAL: &[&str] = &[
+    "model has no Mz",
+    "model has no Mx",
+    "model has no My",
+    "no property file",
+];
 
 fn numeric_fields() -> Vec<(usize, f64, f64)> {
     fields()

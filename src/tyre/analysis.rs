@@ -8,7 +8,7 @@ use std::time::Instant;
 use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
 use super::matched::{ALPHA_RANGE_RAD, KAPPA_RANGE};
 use super::peak::peak;
-use super::{Operating, Tyre, tables};
+use super::{Forces, Operating, Tyre, tables};
 use crate::table::Table;
 
 /// The loads the curves are drawn at, as multiples of the static wheel load.
@@ -37,11 +37,24 @@ pub struct Summary {
     pub cost_ns: f64,
 }
 
-/// One model's curve: (slip, value) or, for the friction circle, (Fy, Fx) points.
+/// One model's curve for a chart: (slip, value) or, for the friction circle, (Fy, Fx) points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     pub model: &'static str,
+    /// The slip angle of a friction-circle curve (0 for the others).
+    pub alpha_deg: f64,
     pub points: Vec<(f64, f64)>,
+}
+
+/// One evaluated point of a sweep, with every output the model has.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurvePoint {
+    pub model: &'static str,
+    /// `alpha` (κ = 0), `kappa` (α = 0) or `friction_circle` (κ swept at a fixed α).
+    pub sweep: &'static str,
+    pub kappa: f64,
+    pub alpha_deg: f64,
+    pub forces: Forces,
 }
 
 /// Every model of one axle at one load.
@@ -57,8 +70,10 @@ pub struct LoadCase {
     pub fx_kappa: Vec<Curve>,
     /// Mz(α), α in degrees, for the models that have Mz.
     pub mz_alpha: Vec<Curve>,
-    /// Fx against Fy while κ sweeps, one curve per model and circle slip angle.
-    pub circle: Vec<(f64, Curve)>,
+    /// Fx against Fy while κ sweeps, one curve per model and circle slip angle: (Fy, Fx).
+    pub circle: Vec<Curve>,
+    /// Every point the curves were drawn from.
+    pub points: Vec<CurvePoint>,
 }
 
 /// The whole analysis.
@@ -149,58 +164,50 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
         pressure_pa: Some(axle.pressure_pa),
     };
     let models = axle.models();
-    let curve = |tyre: &Tyre, points: Vec<(f64, f64)>| Curve {
-        model: tyre.name(),
-        points,
+    let mut points = Vec::new();
+    for t in &models {
+        let mut add = |sweep: &'static str, kappa: f64, alpha_deg: f64| {
+            let forces = t.forces(&at(kappa, alpha_deg.to_radians()));
+            points.push(CurvePoint {
+                model: t.name(),
+                sweep,
+                kappa,
+                alpha_deg,
+                forces,
+            });
+        };
+        sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS).for_each(|a| add("alpha", 0.0, a));
+        sweep(KAPPA_SWEEP, SWEEP_POINTS).for_each(|k| add("kappa", k, 0.0));
+        for alpha in CIRCLE_ALPHAS_DEG {
+            sweep(CIRCLE_KAPPA_SWEEP, 51).for_each(|k| add("friction_circle", k, alpha));
+        }
+    }
+    // One curve per model (and circle slip angle) from the points of `sweep`.
+    let curves = |sweep: &str, xy: &dyn Fn(&CurvePoint) -> Option<(f64, f64)>| -> Vec<Curve> {
+        let mut curves: Vec<Curve> = Vec::new();
+        for p in points.iter().filter(|p| p.sweep == sweep) {
+            let Some(point) = xy(p) else { continue };
+            // A friction-circle curve holds one slip angle; the others one model.
+            let alpha_deg = if sweep == "friction_circle" {
+                p.alpha_deg
+            } else {
+                0.0
+            };
+            match curves.last_mut() {
+                Some(c) if c.model == p.model && c.alpha_deg == alpha_deg => c.points.push(point),
+                _ => curves.push(Curve {
+                    model: p.model,
+                    alpha_deg,
+                    points: vec![point],
+                }),
+            }
+        }
+        curves
     };
-    let fy_alpha = models
-        .iter()
-        .map(|t| {
-            curve(
-                t,
-                sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS)
-                    .map(|a| (a, t.forces(&at(0.0, a.to_radians())).fy_n))
-                    .collect(),
-            )
-        })
-        .collect();
-    let fx_kappa = models
-        .iter()
-        .map(|t| {
-            curve(
-                t,
-                sweep(KAPPA_SWEEP, SWEEP_POINTS)
-                    .map(|k| (k, t.forces(&at(k, 0.0)).fx_n))
-                    .collect(),
-            )
-        })
-        .collect();
-    let mz_alpha = models
-        .iter()
-        .filter(|t| t.forces(&at(0.0, 0.01)).mz_nm.is_some())
-        .map(|t| {
-            curve(
-                t,
-                sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS)
-                    .map(|a| (a, t.forces(&at(0.0, a.to_radians())).mz_nm.unwrap_or(0.0)))
-                    .collect(),
-            )
-        })
-        .collect();
-    let circle = CIRCLE_ALPHAS_DEG
-        .iter()
-        .flat_map(|&alpha| {
-            models.iter().map(move |t| {
-                let points = sweep(CIRCLE_KAPPA_SWEEP, 51)
-                    .map(|k| {
-                        let f = t.forces(&at(k, alpha.to_radians()));
-                        (f.fy_n, f.fx_n)
-                    })
-                    .collect();
-                (alpha, curve(t, points))
-            })
-        })
-        .collect();
+    let fy_alpha = curves("alpha", &|p| Some((p.alpha_deg, p.forces.fy_n)));
+    let fx_kappa = curves("kappa", &|p| Some((p.kappa, p.forces.fx_n)));
+    let mz_alpha = curves("alpha", &|p| p.forces.mz_nm.map(|mz| (p.alpha_deg, mz)));
+    let circle = curves("friction_circle", &|p| Some((p.forces.fy_n, p.forces.fx_n)));
     let summaries = models
         .iter()
         .map(|t| summary(t, &at(0.0, 0.0), load_factor == 1.0))
@@ -214,6 +221,7 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
         fx_kappa,
         mz_alpha,
         circle,
+        points,
     }
 }
 

@@ -124,7 +124,7 @@ impl AxleTyres {
                     },
                     vertical_damping_ns_per_m: c.vertical_damping,
                 };
-                (Tyre::Mf(Arc::clone(mf)), carcass, "the MF file")
+                (Tyre::Mf(Arc::clone(mf)), carcass, "MF")
             }
             None => {
                 let carcass = Carcass {
@@ -132,7 +132,7 @@ impl AxleTyres {
                     vertical_stiffness_n_per_m: axle_tyre_stiffness / 2.0,
                     vertical_damping_ns_per_m: 0.0,
                 };
-                (Tyre::Simple(simple), carcass, "the simple MF")
+                (Tyre::Simple(simple), carcass, "simple MF")
             }
         };
         let reference = matched::reference(

@@ -97,14 +97,11 @@ pub fn derive(r: &Reference, carcass: &Carcass, source: &str) -> Matched {
     let mu_x = r.peak_fx_n / fz;
     let mu_y = r.peak_fy_n / fz;
     let (half_length, half_length_from) = match r.trail_m {
-        Some(t) => (
-            3.0 * t,
-            format!("3 × trail {:.1} mm of {source} at zero slip", t * 1e3),
-        ),
+        Some(t) => (3.0 * t, format!("3 × trail {:.1} mm of {source}", t * 1e3)),
         None => {
             let a =
                 (2.0 * carcass.unloaded_radius_m * fz / carcass.vertical_stiffness_n_per_m).sqrt();
-            (a, format!("√(2·R0·Fz/Cz): {source} has no aligning moment"))
+            (a, format!("√(2·R0·Fz/Cz): {source} has no Mz"))
         }
     };
     let brush = Brush {
@@ -130,95 +127,66 @@ pub fn derive(r: &Reference, carcass: &Carcass, source: &str) -> Matched {
         mu1,
     };
     fiala.mu0 = solve_mu0(&fiala, fz, r.peak_fy_n);
-    let at_load = |what: &str| format!("{what} of {source} at Fz {fz:.0} N");
+    // Short texts: the derivation view shows two per line at 80 columns.
+    let of = |what: &str| format!("{what} of {source}");
     let steps = vec![
-        step("Brush", "a", half_length, "m", half_length_from.clone()),
-        step(
-            "Brush",
-            "C_Fκ",
-            r.slip_stiffness_n,
-            "N",
-            at_load("slip stiffness dFx/dκ"),
-        ),
+        step("Brush", "a", half_length, "m", half_length_from),
+        step("Brush", "C_Fκ", r.slip_stiffness_n, "N", of("dFx/dκ")),
         step(
             "Brush",
             "C_Fα",
             r.cornering_stiffness_n_per_rad,
             "N/rad",
-            at_load("|dFy/dα|"),
+            of("|dFy/dα|"),
         ),
-        step("Brush", "μx", mu_x, "-", at_load("peak Fx / Fz")),
-        step("Brush", "μy", mu_y, "-", at_load("peak |Fy| / Fz")),
-        step(
-            "Fiala",
-            "R1",
-            fiala.unloaded_radius_m,
-            "m",
-            "unloaded radius".into(),
-        ),
+        step("Brush", "μx", mu_x, "-", of("peak Fx/Fz")),
+        step("Brush", "μy", mu_y, "-", of("peak |Fy|/Fz")),
+        step("Fiala", "R1", fiala.unloaded_radius_m, "m", of("R0")),
         step(
             "Fiala",
             "R2",
             fiala.carcass_radius_m,
             "m",
-            format!("trail 2·R2/3 = a/3 (a {:.1} mm)", half_length * 1e3),
+            "a/2: trail 2·R2/3 = a/3".into(),
         ),
         step(
             "Fiala",
             "kz",
             fiala.vertical_stiffness_n_per_m,
             "N/m",
-            "vertical stiffness".into(),
+            "tyre vertical stiffness".into(),
         ),
         step(
             "Fiala",
             "ζ",
             fiala.vertical_damping_ratio,
             "-",
-            "c / (2·√(kz·Fz/g))".into(),
+            "c/(2·√(kz·Fz/g))".into(),
         ),
-        step(
-            "Fiala",
-            "Cs",
-            fiala.slip_stiffness_n,
-            "N",
-            at_load("slip stiffness"),
-        ),
+        step("Fiala", "Cs", fiala.slip_stiffness_n, "N", "= C_Fκ".into()),
         step(
             "Fiala",
             "Cα",
             fiala.cornering_stiffness_n_per_rad,
             "N/rad",
-            at_load("cornering stiffness"),
+            "= C_Fα".into(),
         ),
         step(
             "Fiala",
             "Cγ",
             fiala.camber_stiffness_n_per_rad,
             "N/rad",
-            "camber stiffness (Fiala ignores it)".into(),
+            of("|dFy/dγ|, unused"),
         ),
-        step(
-            "Fiala",
-            "Cr",
-            fiala.rolling_resistance_m,
-            "m",
-            at_load("−My / Fz"),
-        ),
+        step("Fiala", "Cr", fiala.rolling_resistance_m, "m", of("−My/Fz")),
         step(
             "Fiala",
             "μ0",
             fiala.mu0,
             "-",
-            "solved: Fiala peak |Fy| = reference peak |Fy|".into(),
+            "solved: peak |Fy| as the reference".into(),
         ),
-        step(
-            "Fiala",
-            "μ1",
-            fiala.mu1,
-            "-",
-            at_load("|Fx(κ = −1)| / Fz (locked wheel)"),
-        ),
+        step("Fiala", "μ1", fiala.mu1, "-", of("locked |Fx|/Fz")),
     ];
     Matched {
         fiala,

@@ -69,9 +69,4 @@ impl SimpleMf {
             my_nm: None,
         }
     }
-
-    /// Slope dF/dslip at zero slip: B·C·D (with SH = 0), the slip and cornering stiffness.
-    pub fn stiffness(&self, fz_n: f64) -> f64 {
-        self.b * self.c * self.mu(fz_n) * fz_n
-    }
 }

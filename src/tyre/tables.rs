@@ -145,7 +145,8 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
     ]
 }
 
-/// Every curve point: Fy(α), Fx(κ), Mz(α) and the friction-circle sweeps.
+/// Every curve point (the α and κ sweeps and the friction-circle sweeps) with every output:
+/// the columns `tyre eval` writes, α in degrees as the charts draw it.
 pub fn curves(analysis: &TyreAnalysis) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
@@ -155,65 +156,40 @@ pub fn curves(analysis: &TyreAnalysis) -> Table {
         Column::new("sweep", "sweep", ""),
         Column::new("kappa", "κ", "-"),
         Column::new("alpha_deg", "α", "deg"),
-        Column::new("value_n_or_nm", "Fy, Fx or Mz", "N or N·m"),
-        Column::new("fx_n", "Fx (circle)", "N"),
-        Column::new("fy_n", "Fy (circle)", "N"),
+        Column::new("fx_n", "Fx", "N"),
+        Column::new("fy_n", "Fy", "N"),
+        Column::new("mz_nm", "Mz", "N·m"),
+        Column::new("mx_nm", "Mx", "N·m"),
+        Column::new("my_nm", "My", "N·m"),
     ];
-    let none = || Cell::Missing {
-        missing: "not in this sweep".into(),
+    let moment = |m: Option<f64>, name: &str| match m {
+        Some(v) => Cell::number(v, "not finite"),
+        None => Cell::Missing {
+            missing: format!("model has no {name}"),
+        },
     };
-    let mut rows = Vec::new();
-    for case in &analysis.cases {
-        let head = |model: &str, sweep: &str| {
-            vec![
-                Cell::from(case.axle.name()),
-                Cell::Number(case.load_factor),
-                Cell::Number(case.fz_n),
-                Cell::from(model),
-                Cell::from(sweep),
-            ]
-        };
-        for (sweep, curves, slip_is_kappa) in [
-            ("fy_alpha", &case.fy_alpha, false),
-            ("fx_kappa", &case.fx_kappa, true),
-            ("mz_alpha", &case.mz_alpha, false),
-        ] {
-            for curve in curves {
-                for &(slip, value) in &curve.points {
-                    let mut row = head(curve.model, sweep);
-                    let (kappa, alpha) = if slip_is_kappa {
-                        (slip, 0.0)
-                    } else {
-                        (0.0, slip)
-                    };
-                    row.extend([
-                        Cell::Number(kappa),
-                        Cell::Number(alpha),
-                        Cell::number(value, "no output"),
-                        none(),
-                        none(),
-                    ]);
-                    rows.push(row);
-                }
-            }
-        }
-        for (alpha, curve) in &case.circle {
-            for (i, &(fy, fx)) in curve.points.iter().enumerate() {
-                let kappa = -super::analysis::CIRCLE_KAPPA_SWEEP
-                    + 2.0 * super::analysis::CIRCLE_KAPPA_SWEEP * i as f64
-                        / (curve.points.len() - 1) as f64;
-                let mut row = head(curve.model, "friction_circle");
-                row.extend([
-                    Cell::Number(kappa),
-                    Cell::Number(*alpha),
-                    none(),
-                    Cell::number(fx, "no output"),
-                    Cell::number(fy, "no output"),
-                ]);
-                rows.push(row);
-            }
-        }
-    }
+    let rows = analysis
+        .cases
+        .iter()
+        .flat_map(|case| {
+            case.points.iter().map(move |p| {
+                vec![
+                    Cell::from(case.axle.name()),
+                    Cell::Number(case.load_factor),
+                    Cell::Number(case.fz_n),
+                    Cell::from(p.model),
+                    Cell::from(p.sweep),
+                    Cell::Number(p.kappa),
+                    Cell::Number(p.alpha_deg),
+                    Cell::number(p.forces.fx_n, "not finite"),
+                    Cell::number(p.forces.fy_n, "not finite"),
+                    moment(p.forces.mz_nm, "Mz"),
+                    moment(p.forces.mx_nm, "Mx"),
+                    moment(p.forces.my_nm, "My"),
+                ]
+            })
+        })
+        .collect();
     Table {
         id: "tyre_curves".into(),
         title: "Tyre curves".into(),

@@ -1,5 +1,5 @@
-//! A small line chart: Braille dots (2 × 4 a cell) or, with `--ascii`, one character a cell,
-//! each series with its own glyph so curves stay apart without colour.
+//! A small line chart: Braille dots (2 × 4 a cell) in colour or, with `--ascii` or `NO_COLOR`,
+//! one character a cell, each series with its own glyph so curves stay apart without colour.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -108,7 +108,10 @@ impl Widget for Plot<'_> {
             plot.width as usize,
             dim,
         );
-        let canvas = Canvas::new(plot, xb, yb, self.theme.ascii);
+        // Without colour, Braille dots of overlaid curves cannot be told apart: each series
+        // then draws its own glyph, one a cell.
+        let glyphs = self.theme.ascii || !self.theme.color;
+        let canvas = Canvas::new(plot, xb, yb, glyphs);
         canvas.draw(buf, &self.series, dim);
     }
 }
@@ -118,19 +121,19 @@ struct Canvas {
     area: Rect,
     x: [f64; 2],
     y: [f64; 2],
-    ascii: bool,
+    glyphs: bool,
     /// Dots a cell: (2, 4) for Braille, (1, 1) for ASCII.
     dots: (u16, u16),
 }
 
 impl Canvas {
-    fn new(area: Rect, x: [f64; 2], y: [f64; 2], ascii: bool) -> Canvas {
+    fn new(area: Rect, x: [f64; 2], y: [f64; 2], glyphs: bool) -> Canvas {
         Canvas {
             area,
             x,
             y,
-            ascii,
-            dots: if ascii { (1, 1) } else { (2, 4) },
+            glyphs,
+            dots: if glyphs { (1, 1) } else { (2, 4) },
         }
     }
 
@@ -158,11 +161,12 @@ impl Canvas {
         for (c, r, glyph) in axes {
             if c < w && r < h {
                 buf[(self.area.x + c as u16, self.area.y + r as u16)]
-                    .set_char(if self.ascii { glyph } else { '·' })
+                    .set_char(if self.glyphs { glyph } else { '·' })
                     .set_style(axis_style);
             }
         }
-        for (index, s) in series.iter().enumerate() {
+        // The first series is drawn last, so it stays on top where curves overlap.
+        for (index, s) in series.iter().enumerate().rev() {
             let finite: Vec<(f64, f64)> = s
                 .points
                 .iter()
@@ -187,7 +191,7 @@ impl Canvas {
         }
         for (i, (bits, owner)) in cells.iter().enumerate() {
             let Some(owner) = owner else { continue };
-            let glyph = if self.ascii {
+            let glyph = if self.glyphs {
                 series[*owner].glyph
             } else {
                 char::from_u32(0x2800 + *bits as u32).unwrap_or('*')

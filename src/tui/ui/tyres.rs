@@ -3,7 +3,6 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
@@ -12,6 +11,7 @@ use crate::table::format_significant;
 use crate::tui::app::{App, TyreView};
 use crate::tui::theme::Theme;
 use crate::tyre::analysis::{Curve, LoadCase, TyreAnalysis};
+use crate::tyre::axle::AxleTyres;
 
 pub struct TyresScreen<'a> {
     pub app: &'a App,
@@ -46,7 +46,13 @@ impl Widget for TyresScreen<'_> {
             return;
         };
         let table_height = if view.details {
-            9
+            // Every derivation row and the wrapped list of defaulted coefficients, leaving the
+            // chart at least six rows.
+            let axle = analysis.axle(view.axle);
+            let width = area.width.saturating_sub(2).max(1) as usize;
+            let defaulted = defaulted_text(axle).chars().count().div_ceil(width);
+            let rows = axle.matched.steps.len().div_ceil(2) + defaulted + 2;
+            (rows as u16).min(area.height.saturating_sub(7))
         } else {
             3 + case.summaries.len() as u16
         };
@@ -83,7 +89,7 @@ impl TyresScreen<'_> {
             Some(mf) => mf.format.label().to_string(),
             None => "no property file".into(),
         };
-        Line::from(vec![
+        let mut spans = vec![
             Span::styled(format!(" {} axle ", view.axle.name()), self.theme.title()),
             Span::raw(format!(
                 "Fz {} N ({} × static) · {} bar · {} m/s · γ 0 · {file}   ",
@@ -92,8 +98,15 @@ impl TyresScreen<'_> {
                 format_significant(axle.pressure_pa / 1e5, 3),
                 crate::tyre::axle::CURVE_SPEED_MPS,
             )),
-            Span::styled("a axle · f load · c chart · d derivation", self.theme.dim()),
-        ])
+        ];
+        if let Some(clipped) = clipped(axle, case.fz_n) {
+            spans.push(Span::styled(format!("{clipped}   "), self.theme.error()));
+        }
+        spans.push(Span::styled(
+            "a axle · f load · c chart · d derivation",
+            self.theme.dim(),
+        ));
+        Line::from(spans)
     }
 
     fn series<'a>(&self, curves: &'a [Curve], names: &[&'static str]) -> Vec<Series<'a>> {
@@ -122,9 +135,8 @@ impl TyresScreen<'_> {
                 self.series(&case.mz_alpha, &names),
             ),
             _ => {
-                let curves: Vec<&Curve> = case.circle.iter().map(|(_, c)| c).collect();
                 let mut series: Vec<Series> = Vec::new();
-                for c in curves {
+                for c in &case.circle {
                     let i = names.iter().position(|n| *n == c.model).unwrap_or(0);
                     let first = !series.iter().any(|s| s.name == c.model);
                     series.push(Series {
@@ -152,7 +164,10 @@ impl TyresScreen<'_> {
             "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "cost"
         );
         if wide {
-            head.push_str(&format!("{:>5}{:>5} {:<14}{}", "μx", "μy", "combined slip", "camber"));
+            head.push_str(&format!(
+                "{:>5}{:>5} {:<14}{}",
+                "μx", "μy", "combined slip", "camber"
+            ));
         }
         let mut lines = vec![Line::styled(head, self.theme.section())];
         for s in &case.summaries {
@@ -197,21 +212,7 @@ impl TyresScreen<'_> {
         width: u16,
     ) -> Paragraph<'static> {
         let axle = analysis.axle(view.axle);
-        let mut lines = vec![Line::styled(
-            match &axle.mf {
-                Some(mf) if mf.defaulted.is_empty() => {
-                    format!("{}: every coefficient from the file", mf.format.label())
-                }
-                Some(mf) => format!(
-                    "{}: {} coefficients defaulted: {}",
-                    mf.format.label(),
-                    mf.defaulted.len(),
-                    mf.defaulted.join(" ")
-                ),
-                None => "no property file: matched to the simple MF".into(),
-            },
-            self.theme.dim(),
-        )];
+        let mut lines = vec![Line::styled(defaulted_text(axle), self.theme.dim())];
         let steps = &axle.matched.steps;
         let half = steps.len().div_ceil(2);
         let column = (width as usize).saturating_sub(4) / 2;
@@ -235,7 +236,7 @@ impl TyresScreen<'_> {
                 cell(i + half)
             )));
         }
-        Paragraph::new(lines).style(Style::new()).block(
+        Paragraph::new(lines).wrap(Wrap { trim: false }).block(
             Block::bordered()
                 .border_set(self.theme.border())
                 .title(format!(
@@ -244,4 +245,40 @@ impl TyresScreen<'_> {
                 )),
         )
     }
+}
+
+/// What the property file left to the standard's defaults, for the derivation view.
+fn defaulted_text(axle: &AxleTyres) -> String {
+    match &axle.mf {
+        Some(mf) if mf.defaulted.is_empty() => {
+            format!("{}: every coefficient from the file", mf.format.label())
+        }
+        Some(mf) => format!(
+            "{}: {} coefficients took the standard's default: {}",
+            mf.format.label(),
+            mf.defaulted.len(),
+            mf.defaulted.join(" ")
+        ),
+        None => "no property file: Fiala and Brush are matched to the simple MF".into(),
+    }
+}
+
+/// What the property file clips: the MF is evaluated at its range limits, so say so.
+fn clipped(axle: &AxleTyres, fz_n: f64) -> Option<String> {
+    let c = &axle.mf.as_ref()?.coefficients;
+    let bar = |pa: f64| format_significant(pa / 1e5, 3);
+    let mut said = Vec::new();
+    if !(c.presmin..=c.presmax).contains(&axle.pressure_pa) {
+        let at = axle.pressure_pa.clamp(c.presmin, c.presmax);
+        said.push(format!(
+            "MF at {} bar, the file's limit ({}-{} bar)",
+            bar(at),
+            bar(c.presmin),
+            bar(c.presmax)
+        ));
+    }
+    if fz_n > c.fzmax {
+        said.push(format!("MF at FZMAX {} N", format_significant(c.fzmax, 4)));
+    }
+    (!said.is_empty()).then(|| said.join(" · "))
 }

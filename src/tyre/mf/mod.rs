@@ -74,6 +74,72 @@ pub struct MagicFormula {
     pub read: usize,
 }
 
+/// Refuses values the equations cannot use: divisors that are not positive, inverted ranges,
+/// and the MF 5.2 / PAC2002 camber scaling factors, which trackside does not evaluate.
+fn check(file: &PropertyFile, c: &Coefficients) -> Result<(), MfError> {
+    let origin = || file.origin().to_string();
+    let line = |key: &str| file.line_of(key).unwrap_or(0);
+    for (key, value) in [
+        ("FNOMIN", c.fnomin),
+        ("UNLOADED_RADIUS", c.unloaded_radius),
+        ("LONGVL", c.longvl),
+        ("VXLOW", c.vxlow),
+        ("LFZO", c.lfzo),
+        ("LMUY", c.lmuy),
+    ] {
+        if value.is_nan() || value <= 0.0 {
+            return Err(MfError::NotPositive {
+                file: origin(),
+                line: line(key),
+                key,
+                value,
+            });
+        }
+    }
+    if c.nompres < 0.0 {
+        let key = "NOMPRES";
+        return Err(MfError::NotPositive {
+            file: origin(),
+            line: line(key),
+            key,
+            value: c.nompres,
+        });
+    }
+    for (low_key, low, high_key, high) in [
+        ("FZMIN", c.fzmin, "FZMAX", c.fzmax),
+        ("PRESMIN", c.presmin, "PRESMAX", c.presmax),
+        ("KPUMIN", c.kpumin, "KPUMAX", c.kpumax),
+        ("ALPMIN", c.alpmin, "ALPMAX", c.alpmax),
+        ("CAMMIN", c.cammin, "CAMMAX", c.cammax),
+    ] {
+        if low > high {
+            return Err(MfError::BadRange {
+                file: origin(),
+                line: line(low_key),
+                low_key,
+                low,
+                high_key,
+                high,
+            });
+        }
+    }
+    for key in ["LGAX", "LGAY", "LGAZ"] {
+        if let Some(value) = file.number(key)
+            && value != 1.0
+        {
+            let why = "the MF 5.2 camber scaling factors are evaluated as 1; set it to 1 and scale the camber coefficients instead";
+            return Err(MfError::Unsupported {
+                file: origin(),
+                line: line(key),
+                key,
+                value,
+                why,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Coefficients MF 6.x added (pressure, camber stiffness, …): a 5.2 file has none of them.
 const MF6_ONLY: &[&str] = &[
     "INFLPRES", "NOMPRES", "PFZ1", "PRESMIN", "PRESMAX", "PPX1", "PPX2", "PPX3", "PPX4", "PPY1",
@@ -119,6 +185,23 @@ pub enum MfError {
         key: &'static str,
         value: f64,
     },
+    #[error("{file}:{line}: {low_key}: {low} is above {high_key} {high}; a range needs min ≤ max")]
+    BadRange {
+        file: String,
+        line: usize,
+        low_key: &'static str,
+        low: f64,
+        high_key: &'static str,
+        high: f64,
+    },
+    #[error("{file}:{line}: {key}: {value} is not supported; {why}")]
+    Unsupported {
+        file: String,
+        line: usize,
+        key: &'static str,
+        value: f64,
+        why: &'static str,
+    },
 }
 
 impl MagicFormula {
@@ -129,18 +212,17 @@ impl MagicFormula {
                 file: file.origin().to_string(),
                 keys,
             })?;
-        for (key, value) in [
-            ("FNOMIN", coefficients.fnomin),
-            ("UNLOADED_RADIUS", coefficients.unloaded_radius),
-        ] {
-            if value.is_nan() || value <= 0.0 {
-                return Err(MfError::NotPositive {
-                    file: file.origin().to_string(),
-                    line: file.line_of(key).unwrap_or(0),
-                    key,
-                    value,
-                });
-            }
+        let mut coefficients = coefficients;
+        check(file, &coefficients)?;
+        // A file with one of the two pressures is evaluated at it (dpi = 0): the standard's
+        // INFLPRES defaults to NOMPRES, and NOMPRES to INFLPRES.
+        match (
+            defaulted.contains(&"INFLPRES"),
+            defaulted.contains(&"NOMPRES"),
+        ) {
+            (true, false) => coefficients.inflpres = coefficients.nompres,
+            (false, true) => coefficients.nompres = coefficients.inflpres,
+            _ => {}
         }
         let format = file.format();
         let equations = match format {
@@ -202,11 +284,6 @@ impl MagicFormula {
     /// (2010 paper eq. (1), (7); ω from Vx·(1 + κ)/Re, iterated).
     pub fn rolling_radius(&self, op: &Operating) -> (f64, f64) {
         equations::rolling_radius(self, op)
-    }
-
-    /// Nominal inflation pressure of the file (INFLPRES), Pa; 0 when the file has none.
-    pub fn inflation_pressure_pa(&self) -> f64 {
-        self.coefficients.inflpres
     }
 
     /// Nominal load FNOMIN, N.

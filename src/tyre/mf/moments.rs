@@ -101,12 +101,14 @@ pub(super) fn evaluate(mf: &MagicFormula, f: &Slip) -> Evaluation {
     let mz = match mf.equations {
         Equations::Mf52 => -trail * (fy - svyk) + mzr + s * fx,
         Equations::Mf61 => {
-            // Fy' is the combined Fy at γ = 0 (4.E74).
-            let fy0_upright = if gamma_s == 0.0 && x.low_speed == 1.0 {
+            // Fy' is the combined Fy at γ = 0 (4.E74), without the low-speed reduction of the
+            // shifts and, with α* = tan α, turned for Vx < 0 like Fy0 (as MFeval).
+            let upright = if gamma_s == 0.0 && x.low_speed == 1.0 {
                 lat.fy0
             } else {
                 lateral(mf, fz, dfz, dpi, alpha_s, 0.0, 1.0).fy0
             };
+            let fy0_upright = if angle { upright } else { upright * sign(vx) };
             -trail * gyk * fy0_upright + mzr + s * fx // (4.E71), (4.E72)
         }
     };
