@@ -435,7 +435,7 @@ macro_rules! tyre_fields {
     ($axle:ident) => {
         [
             path!(concat!("tyres.", stringify!($axle), ".tir"), "property file (.tir)", tyres.$axle.tir),
-            real!(concat!("tyres.", stringify!($axle), ".simple_b"), "simple MF B", "-", 0.1, 50.0, 0.1, 1.0, tyres.$axle.simple_b),
+            real!(concat!("tyres.", stringify!($axle), ".simple_b"), "simple MF B", "1/rad", 0.1, 50.0, 0.1, 1.0, tyres.$axle.simple_b),
             real!(concat!("tyres.", stringify!($axle), ".simple_c"), "simple MF C", "-", 0.5, 3.0, 0.01, 0.1, tyres.$axle.simple_c),
             real!(concat!("tyres.", stringify!($axle), ".simple_mu_peak"), "simple MF peak mu", "-", 0.1, 4.0, 0.01, 0.1, tyres.$axle.simple_mu_peak),
             real!(concat!("tyres.", stringify!($axle), ".simple_mu_load_sensitivity"), "simple MF mu load sens.", "-", -1.0, 0.5, 0.01, 0.05, tyres.$axle.simple_mu_load_sensitivity),

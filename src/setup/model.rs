@@ -98,6 +98,8 @@ pub struct AxleTyre {
     /// ([`crate::setup::tyre_files::attach`]); never written to the setup file.
     #[serde(skip)]
     pub property: Option<std::sync::Arc<crate::tyre::mf::MagicFormula>>,
+    /// Stiffness factor B per unit slip ratio and per radian of slip angle. The portfolio's
+    /// §3.3.4 value 0.10398 is per degree: multiply by 180/π (5.958 per rad).
     pub simple_b: f64,
     pub simple_c: f64,
     /// Peak friction coefficient at `simple_fz_nominal_n`.
