@@ -45,6 +45,20 @@ fn bench_tyres(c: &mut Criterion) {
     c.bench_function("MF 6.1 combined slip, one call (Fx, Fy only)", |b| {
         b.iter(|| mf.combined_forces(black_box(&op)))
     });
+    // A fitted file without zero, one or two coefficients to shortcut (MFeval's car sample).
+    let car = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/reference/tyre/MagicFormula61_Parameters.tir");
+    if let Ok(file) = trackside::tyre::tir::PropertyFile::read(&car) {
+        let car = trackside::tyre::mf::MagicFormula::from_file(&file).unwrap();
+        let op = Operating { fz_n: 6752.0, ..op };
+        c.bench_function(
+            "MF 6.1 car sample file, one call (forces and moments)",
+            |b| b.iter(|| car.evaluate(black_box(&op))),
+        );
+        c.bench_function("MF 6.1 car sample file, one call (Fx, Fy only)", |b| {
+            b.iter(|| car.combined_forces(black_box(&op)))
+        });
+    }
     let points = grid(700.0);
     let models = [
         Tyre::Mf(Arc::clone(&mf)),

@@ -36,7 +36,7 @@ pub fn traits(model: &str) -> Traits {
         },
         "Brush" => Traits {
             outputs: "Fx Fy Mz",
-            combined: "yes",
+            combined: "yes (elliptic)",
             camber: "no",
             pressure: "no",
             advantages: "physical insight; combined slip; few inputs",
