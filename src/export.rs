@@ -16,6 +16,7 @@ pub fn table_csv(table: &Table) -> Result<String, csv::Error> {
     for row in &table.rows {
         writer.write_record(row.iter().map(|c| match c {
             Cell::Number(v) => v.to_string(),
+            Cell::Count(n) => n.to_string(),
             Cell::Text(t) => t.clone(),
             Cell::Missing { .. } => String::new(),
         }))?;

@@ -39,7 +39,7 @@ pub fn table_text(table: &Table) -> String {
             table
                 .rows
                 .iter()
-                .any(|r| matches!(r.get(i), Some(Cell::Number(_))))
+                .any(|r| matches!(r.get(i), Some(Cell::Number(_) | Cell::Count(_))))
         })
         .collect();
     let line = |row: &[String]| {

@@ -17,8 +17,12 @@ pub struct Column {
 #[serde(untagged)]
 pub enum Cell {
     Number(f64),
+    /// A whole count (inputs, coefficients, nanoseconds), shown without decimals.
+    Count(u64),
     Text(String),
-    Missing { missing: String },
+    Missing {
+        missing: String,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -56,6 +60,7 @@ impl Cell {
     pub fn display(&self, digits: usize) -> String {
         match self {
             Cell::Number(v) => format_significant(*v, digits),
+            Cell::Count(n) => n.to_string(),
             Cell::Text(t) => t.clone(),
             Cell::Missing { missing } => format!("n/a ({missing})"),
         }

@@ -63,7 +63,7 @@ proptest! {
                                     STRUCTURAL.contains(&missing.as_str()),
                                     "missing value: {row:?}"
                                 ),
-                                Cell::Text(_) => {}
+                                Cell::Text(_) | Cell::Count(_) => {}
                             }
                         }
                     }

@@ -119,7 +119,7 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
         Cell::Number(case.load_factor),
         Cell::number(fz, "no load"),
         Cell::from(s.model),
-        Cell::Number(inputs(axle, s.model) as f64),
+        Cell::Count(inputs(axle, s.model) as u64),
         Cell::from(t.outputs),
         Cell::from(t.combined),
         Cell::from(t.camber),
@@ -139,7 +139,13 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
                 missing: "model has no Mz".into(),
             },
         },
-        Cell::number(s.cost_ns.round(), "not measured"),
+        if s.cost_ns.is_finite() {
+            Cell::Count(s.cost_ns.round() as u64)
+        } else {
+            Cell::Missing {
+                missing: "not measured".into(),
+            }
+        },
         Cell::from(t.advantages),
         Cell::from(t.disadvantages),
     ]
@@ -247,7 +253,7 @@ pub fn property_files(analysis: &TyreAnalysis) -> Table {
             Some(mf) => vec![
                 Cell::from(axle.axle.name()),
                 Cell::from(mf.format.label()),
-                Cell::Number(mf.read as f64),
+                Cell::Count(mf.read as u64),
                 Cell::Text(if mf.defaulted.is_empty() {
                     "none".into()
                 } else {
