@@ -223,27 +223,28 @@ fn fiala_is_odd_in_slip() {
     }
 }
 
+/// At α = ±1e-5: Mz has the sign of α, Fy the opposite one, and −Mz/Fy is the trail at zero
+/// slip to 1e-3.
+fn assert_small_alpha_trail(forces: impl Fn(f64) -> Forces, trail: f64) {
+    for a in [1e-5, -1e-5] {
+        let f = forces(a);
+        let mz = f.mz_nm.expect("Fiala and Brush have Mz");
+        assert_eq!(mz.signum(), a.signum(), "Mz has the sign of α");
+        assert_eq!(f.fy_n.signum(), -a.signum(), "Fy opposes α");
+        assert_rel(-mz / f.fy_n, trail, 1e-3, "trail");
+    }
+}
+
 #[test]
 fn fiala_mz_sign_and_trail_at_small_alpha() {
     // Small α: −Mz/Fy = 2R2·H³/(1 + H + H²) → 2R2/3 = 0.0666… m; relative error ≈ 2x with
     // x = Cα·α/(3μFz) = 20000·1e-5/4800 ≈ 4e-5.
     let t = fiala(1.6, 1.2);
     assert_rel(t.pneumatic_trail_at_zero_m(), 0.2 / 3.0, 1e-15, "2R2/3");
-    for a in [1e-5, -1e-5] {
-        let f = t.forces(&op(1000.0, 0.0, a));
-        assert_eq!(
-            f.mz_nm.expect("Fiala and Brush have Mz").signum(),
-            a.signum(),
-            "Mz has the sign of α"
-        );
-        assert_eq!(f.fy_n.signum(), -a.signum(), "Fy opposes α");
-        assert_rel(
-            -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n,
-            t.pneumatic_trail_at_zero_m(),
-            1e-3,
-            "trail",
-        );
-    }
+    assert_small_alpha_trail(
+        |a| t.forces(&op(1000.0, 0.0, a)),
+        t.pneumatic_trail_at_zero_m(),
+    );
 }
 
 #[test]
@@ -388,21 +389,10 @@ fn brush_mz_sign_and_trail_at_small_alpha() {
     // t(φ) = a·(1 − φ)³/(3 − 3φ + φ²) ≈ (a/3)·(1 − 2φ); φ = 30000·1e-5/(3·1.6·1000) ≈ 6e-5.
     let t = brush_aniso();
     assert_rel(t.pneumatic_trail_at_zero_m(), 0.07 / 3.0, 1e-15, "a/3");
-    for a in [1e-5, -1e-5] {
-        let f = t.forces(&op(1000.0, 0.0, a));
-        assert_eq!(
-            f.mz_nm.expect("Fiala and Brush have Mz").signum(),
-            a.signum(),
-            "Mz has the sign of α"
-        );
-        assert_eq!(f.fy_n.signum(), -a.signum(), "Fy opposes α");
-        assert_rel(
-            -f.mz_nm.expect("Fiala and Brush have Mz") / f.fy_n,
-            t.pneumatic_trail_at_zero_m(),
-            1e-3,
-            "trail",
-        );
-    }
+    assert_small_alpha_trail(
+        |a| t.forces(&op(1000.0, 0.0, a)),
+        t.pneumatic_trail_at_zero_m(),
+    );
 }
 
 /// Integrates the rigid-carcass brush along the contact line: adhesion force per length
