@@ -160,12 +160,12 @@ impl TyresScreen<'_> {
     fn comparison(&self, case: &LoadCase, wide: bool) -> Paragraph<'static> {
         let n = |v: f64| format_significant(v, 4);
         let mut head = format!(
-            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>8}",
+            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>7}",
             "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "cost"
         );
         if wide {
             head.push_str(&format!(
-                "{:>5}{:>5} {:<14}{}",
+                "{:>6}{:>5} {:<15}{}",
                 "μx", "μy", "combined slip", "camber"
             ));
         }
@@ -175,7 +175,7 @@ impl TyresScreen<'_> {
                 .peak_mz_nm
                 .map_or_else(|| "none".to_string(), |v| format_significant(v, 3));
             let mut row = format!(
-                "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>8}",
+                "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>7}",
                 s.model,
                 n(s.peak_fx_n),
                 format_significant(s.kappa_at_peak_fx, 2),
@@ -189,7 +189,7 @@ impl TyresScreen<'_> {
             if wide {
                 let t = crate::tyre::tables::traits(s.model);
                 row.push_str(&format!(
-                    "{:>5}{:>5} {:<14}{}",
+                    "{:>6}{:>5} {:<15}{}",
                     format_significant(s.peak_fx_n / case.fz_n, 3),
                     format_significant(s.peak_fy_n / case.fz_n, 3),
                     t.combined,
