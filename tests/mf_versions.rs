@@ -122,3 +122,17 @@ fn mf52_camber_shift_follows_phy3() {
     assert_eq!(mf.evaluate(&upright).fy_n, before.0);
     assert_ne!(mf.evaluate(&cambered).fy_n, before.1);
 }
+
+#[test]
+fn mf52_rolling_moment_is_the_mf_tyre_manual_form() {
+    // MF 5.2: My = −R0·Fz·LMY·(QSY1 + QSY2·Fx/Fz0 + QSY3·|Vx/V0| + QSY4·(Vx/V0)⁴), with the
+    // sample's R0 0.4 m, QSY1 0.01 and QSY2-4 zero: −0.4·Fz·0.01, proportional to the load
+    // (the 6.1 paper form would be R0·Fz0·(Fz/Fz0)^QSY7 instead).
+    let Some(mf) = tyre("reference/tyre/more/mfeval_MagicFormula52_Parameters.tir") else {
+        return;
+    };
+    for fz in [2000.0, 9416.6, 12000.0] {
+        let my = mf.evaluate(&at(fz, 0.0, 0.0, 0.0)).my_nm;
+        assert!((my - (-0.4 * fz * 0.01)).abs() < 1e-9, "My {my} at {fz} N");
+    }
+}
