@@ -1,9 +1,10 @@
 //! The largest value of a tyre curve over a slip range.
 
-/// Where `f` is largest on [lo, hi]: a 200-point scan, then golden-section refinement of the
-/// best interval, so a peak is found to ~1e-9 of the range (and a monotone curve gives an end).
+/// Where `f` is largest on [lo, hi]: a 100-point scan, then golden-section refinement of the
+/// best interval (40 steps), so a peak is found to ~1e-10 of the range (a monotone curve gives
+/// an end).
 pub fn peak(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
-    const SCAN: usize = 200;
+    const SCAN: usize = 100;
     let step = (hi - lo) / SCAN as f64;
     let best = (0..=SCAN)
         .map(|i| lo + step * i as f64)
@@ -14,7 +15,7 @@ pub fn peak(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
         );
     let (mut a, mut b) = ((best.0 - step).max(lo), (best.0 + step).min(hi));
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..60 {
+    for _ in 0..40 {
         let (c, d) = (b - ratio * (b - a), a + ratio * (b - a));
         if f(c) >= f(d) {
             b = d;
