@@ -81,18 +81,22 @@ fn slope(g: impl Fn(f64) -> f64) -> f64 {
 
 // ---------------------------------------------------------------- Fiala
 
+/// dFx/dκ, dFy/dα and dMz/dα at zero slip, by central differences.
+fn zero_slip_slopes(forces: impl Fn(f64, f64) -> Forces) -> (f64, f64, f64) {
+    let mz = |a| forces(0.0, a).mz_nm.expect("Fiala and Brush have Mz");
+    (
+        slope(|k| forces(k, 0.0).fx_n),
+        slope(|a| forces(0.0, a).fy_n),
+        slope(mz),
+    )
+}
+
 #[test]
 fn fiala_slopes_at_zero_equal_the_stiffnesses() {
     // μ0 ≠ μ1 on purpose: the linear terms do not depend on μ.
     let t = fiala(1.6, 1.2);
     let fz = 1000.0;
-    let dfx = slope(|k| t.forces(&op(fz, k, 0.0)).fx_n);
-    let dfy = slope(|a| t.forces(&op(fz, 0.0, a)).fy_n);
-    let dmz = slope(|a| {
-        t.forces(&op(fz, 0.0, a))
-            .mz_nm
-            .expect("Fiala and Brush have Mz")
-    });
+    let (dfx, dfy, dmz) = zero_slip_slopes(|k, a| t.forces(&op(fz, k, a)));
     assert_rel(dfx, 30_000.0, 1e-4, "dFx/dκ = Cs");
     // ISO-W: α > 0 gives Fy < 0.
     assert_rel(dfy, -20_000.0, 1e-4, "dFy/dα = −Cα");
@@ -314,13 +318,7 @@ fn fiala_rolling_resistance_and_edge_cases() {
 fn brush_slopes_at_zero_equal_the_stiffnesses() {
     let t = brush_aniso();
     let fz = 1000.0;
-    let dfx = slope(|k| t.forces(&op(fz, k, 0.0)).fx_n);
-    let dfy = slope(|a| t.forces(&op(fz, 0.0, a)).fy_n);
-    let dmz = slope(|a| {
-        t.forces(&op(fz, 0.0, a))
-            .mz_nm
-            .expect("Fiala and Brush have Mz")
-    });
+    let (dfx, dfy, dmz) = zero_slip_slopes(|k, a| t.forces(&op(fz, k, a)));
     assert_rel(dfx, 40_000.0, 1e-4, "dFx/dκ = C_Fκ");
     assert_rel(dfy, -30_000.0, 1e-4, "dFy/dα = −C_Fα");
     // dMz/dα = C_Fα·a/3 = 30000·0.07/3 = 700 N·m/rad.
