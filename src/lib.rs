@@ -4,6 +4,7 @@
 //! [`solve::Results`] and draws them; `report` and `export` render the same tables as text,
 //! JSON and CSV.
 
+pub mod accel;
 pub mod assets;
 pub mod cli;
 pub mod derived;

@@ -98,6 +98,7 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
     json!({
         "setup": { "name": file.setup.meta.name, "file": file.display_name() },
         "derived": key_values(&results.derived.table),
+        "accel": results.accel.json(),
         "tables": tables,
     })
 }

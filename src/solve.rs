@@ -6,11 +6,12 @@
 
 use std::sync::Arc;
 
+use crate::accel::{Accel, AccelInputs};
 use crate::derived::Derived;
 use crate::setup::Setup;
 use crate::table::Table;
 use crate::tyre::analysis::TyreAnalysis;
-use crate::tyre::axle::TyreInputs;
+use crate::tyre::axle::{Axle, TyreInputs};
 
 /// One solve's output. `generation` counts solves, so a screen can tell a current result
 /// from a stale one.
@@ -19,6 +20,7 @@ pub struct Results {
     pub generation: u64,
     pub derived: Arc<Derived>,
     pub tyres: Arc<TyreAnalysis>,
+    pub accel: Arc<Accel>,
 }
 
 impl Results {
@@ -26,6 +28,7 @@ impl Results {
     pub fn tables(&self) -> Vec<&Table> {
         let mut tables = vec![&self.derived.table];
         tables.extend(self.tyres.tables.iter());
+        tables.extend(self.accel.tables.iter());
         tables
     }
 }
@@ -68,6 +71,7 @@ pub struct Solver {
     generation: u64,
     pub derived: Cached<Setup, Derived>,
     pub tyres: Cached<TyreInputs, TyreAnalysis>,
+    pub accel: Cached<AccelInputs, Accel>,
 }
 
 impl Solver {
@@ -76,10 +80,13 @@ impl Solver {
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
         let derived = self.derived.get(setup.clone(), Derived::new);
         let tyres = self.tyres.get(TyreInputs::of(setup), TyreAnalysis::new);
+        let chosen = [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen());
+        let accel = self.accel.get(AccelInputs::of(setup, chosen), Accel::of);
         Results {
             generation: self.generation,
             derived,
             tyres,
+            accel,
         }
     }
 }

@@ -7,12 +7,14 @@ use trackside::solve::solve;
 use trackside::table::Cell;
 
 /// Indices of the numeric fields and their ranges.
-/// Why a cell may be empty in a valid setup: the model or sweep has no such output.
+/// Why a cell may be empty in a valid setup: the model has no such output, or the car never
+/// reaches that distance or speed.
 const STRUCTURAL: &[&str] = &[
     "model has no Mz",
     "model has no Mx",
     "model has no My",
     "no property file",
+    "not reached",
 ];
 
 fn numeric_fields() -> Vec<(usize, f64, f64)> {

@@ -1,0 +1,259 @@
+//! What an acceleration run is worth: event and standstill times, speeds at the marks, shifts,
+//! and how much of the run the tyres limited; as tables and the JSON `accel` object.
+
+use serde_json::{Value as Json, json};
+
+use super::{AccelInputs, Limit, Run, simulate};
+use crate::table::{Cell, Column, Table};
+
+/// Time step of the run, s (halving it changes t(100 m) by well under 1 ms).
+pub const DT_S: f64 = 0.005;
+/// The FS acceleration event: 75 m, the car staged 0.30 m behind the start line.
+pub const EVENT_M: f64 = 75.0;
+pub const STAGING_M: f64 = 0.30;
+const KMH: f64 = 3.6;
+
+/// The splits of one run; `None` where the run never got there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Splits {
+    pub t_75m_event_s: Option<f64>,
+    pub t_75m_s: Option<f64>,
+    pub t_100m_s: Option<f64>,
+    pub t_0_100kmh_s: Option<f64>,
+    pub v_75m_kmh: Option<f64>,
+    pub v_100m_kmh: Option<f64>,
+    /// Share of the time to 100 m the tyres limited the drive.
+    pub limited_by_tyre_fraction: Option<f64>,
+    pub wheelie: bool,
+}
+
+/// The acceleration analysis of a setup.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Accel {
+    pub run: Run,
+    pub splits: Splits,
+    /// `accel_splits`, `accel_trace`.
+    pub tables: Vec<Table>,
+}
+
+impl Accel {
+    pub fn of(inputs: &AccelInputs) -> Accel {
+        let run = simulate(
+            inputs,
+            DT_S,
+            100.0_f64.max(EVENT_M + STAGING_M),
+            100.0 / KMH,
+        );
+        let splits = Splits::of(&run);
+        let tables = vec![splits_table(&splits, &run), trace_table(&run)];
+        Accel {
+            run,
+            splits,
+            tables,
+        }
+    }
+
+    /// The `accel` object of `report --json`.
+    pub fn json(&self) -> Json {
+        let s = &self.splits;
+        json!({
+            "t_75m_event_s": s.t_75m_event_s,
+            "t_75m_s": s.t_75m_s,
+            "t_100m_s": s.t_100m_s,
+            "t_0_100kmh_s": s.t_0_100kmh_s,
+            "v_75m_kmh": s.v_75m_kmh,
+            "v_100m_kmh": s.v_100m_kmh,
+            "shifts": self.run.shifts.iter().map(|sh| json!({
+                "t_s": sh.t_s, "v_kmh": sh.v_mps * KMH, "from_gear": sh.from_gear, "to_gear": sh.to_gear,
+            })).collect::<Vec<_>>(),
+            "limited_by_tyre_fraction": s.limited_by_tyre_fraction,
+            "wheelie": s.wheelie,
+        })
+    }
+}
+
+impl Splits {
+    pub fn of(run: &Run) -> Splits {
+        let at = |x| time_at_distance(run, x);
+        let t_100 = at(100.0);
+        Splits {
+            t_75m_event_s: at(EVENT_M + STAGING_M)
+                .zip(at(STAGING_M))
+                .map(|(end, start)| end - start),
+            t_75m_s: at(EVENT_M),
+            t_100m_s: t_100,
+            t_0_100kmh_s: time_at_speed(run, 100.0 / KMH),
+            v_75m_kmh: at(EVENT_M).map(|t| speed_at(run, t) * KMH),
+            v_100m_kmh: t_100.map(|t| speed_at(run, t) * KMH),
+            limited_by_tyre_fraction: t_100.map(|t| tyre_limited_time(run, t) / t),
+            wheelie: run.wheelie,
+        }
+    }
+}
+
+/// The samples with the time each one lasts.
+fn steps(run: &Run) -> impl Iterator<Item = (&super::Sample, f64)> {
+    run.samples.iter().enumerate().map(|(k, s)| {
+        let end = run.samples.get(k + 1).map_or(run.end_t_s, |n| n.t_s);
+        (s, end - s.t_s)
+    })
+}
+
+/// When the car reaches distance `x`, solved inside the step (constant acceleration there).
+pub fn time_at_distance(run: &Run, x: f64) -> Option<f64> {
+    steps(run).find_map(|(s, h)| {
+        let left = x - s.x_m;
+        let tau = if s.a_mps2.abs() > 1e-12 {
+            (-s.v_mps + (s.v_mps * s.v_mps + 2.0 * s.a_mps2 * left).max(0.0).sqrt()) / s.a_mps2
+        } else if s.v_mps > 0.0 {
+            left / s.v_mps
+        } else {
+            f64::INFINITY
+        };
+        (left >= 0.0 && tau <= h + 1e-12).then_some(s.t_s + tau)
+    })
+}
+
+/// When the car reaches speed `v`, solved inside the step.
+pub fn time_at_speed(run: &Run, v: f64) -> Option<f64> {
+    steps(run).find_map(|(s, h)| {
+        let tau = if s.a_mps2 > 0.0 {
+            (v - s.v_mps) / s.a_mps2
+        } else {
+            f64::INFINITY
+        };
+        (v >= s.v_mps && tau <= h + 1e-12).then_some(s.t_s + tau)
+    })
+}
+
+/// Speed at time `t`.
+pub fn speed_at(run: &Run, t: f64) -> f64 {
+    steps(run)
+        .find(|(s, h)| t >= s.t_s && t <= s.t_s + h)
+        .map_or(0.0, |(s, _)| s.v_mps + s.a_mps2 * (t - s.t_s))
+}
+
+/// How long the tyres limited the drive before time `t`.
+fn tyre_limited_time(run: &Run, t: f64) -> f64 {
+    steps(run)
+        .filter(|(s, _)| s.limit == Limit::Tyre && s.t_s < t)
+        .map(|(s, h)| h.min(t - s.t_s))
+        .sum()
+}
+
+fn splits_table(s: &Splits, run: &Run) -> Table {
+    let value = |v: Option<f64>| {
+        v.map_or(
+            Cell::Missing {
+                missing: "not reached".into(),
+            },
+            Cell::Number,
+        )
+    };
+    let mut rows = vec![
+        row(
+            "t_75m_event_s",
+            "FS event, 75 m from the line",
+            value(s.t_75m_event_s),
+            "s",
+        ),
+        row("t_75m_s", "0-75 m from standstill", value(s.t_75m_s), "s"),
+        row(
+            "t_100m_s",
+            "0-100 m from standstill",
+            value(s.t_100m_s),
+            "s",
+        ),
+        row("t_0_100kmh_s", "0-100 km/h", value(s.t_0_100kmh_s), "s"),
+        row("v_75m_kmh", "speed at 75 m", value(s.v_75m_kmh), "km/h"),
+        row("v_100m_kmh", "speed at 100 m", value(s.v_100m_kmh), "km/h"),
+        row(
+            "limited_by_tyre_fraction",
+            "share of the time tyre-limited",
+            value(s.limited_by_tyre_fraction),
+            "-",
+        ),
+        row(
+            "wheelie",
+            "front axle lifted",
+            Cell::from(if s.wheelie { "yes" } else { "no" }),
+            "",
+        ),
+    ];
+    for (n, sh) in run.shifts.iter().enumerate() {
+        let what = format!("shift {}→{}", sh.from_gear, sh.to_gear);
+        rows.push(row(
+            &format!("shift_{}_t_s", n + 1),
+            &format!("{what} at"),
+            Cell::Number(sh.t_s),
+            "s",
+        ));
+        rows.push(row(
+            &format!("shift_{}_v_kmh", n + 1),
+            &format!("{what} speed"),
+            Cell::Number(sh.v_mps * KMH),
+            "km/h",
+        ));
+    }
+    Table {
+        id: "accel_splits".into(),
+        title: "Acceleration splits".into(),
+        columns: vec![
+            Column::new("key", "key", ""),
+            Column::new("quantity", "quantity", ""),
+            Column::new("value", "value", ""),
+            Column::new("unit", "unit", ""),
+        ],
+        rows,
+    }
+}
+
+fn row(key: &str, quantity: &str, value: Cell, unit: &str) -> Vec<Cell> {
+    vec![
+        Cell::from(key),
+        Cell::from(quantity),
+        value,
+        Cell::from(unit),
+    ]
+}
+
+fn trace_table(run: &Run) -> Table {
+    let columns = vec![
+        Column::new("t_s", "t", "s"),
+        Column::new("x_m", "x", "m"),
+        Column::new("v_mps", "v", "m/s"),
+        Column::new("a_mps2", "a", "m/s²"),
+        Column::new("gear", "gear", "-"),
+        Column::new("rpm", "engine speed", "rpm"),
+        Column::new("drive_force_n", "drive force", "N"),
+        Column::new("fz_front_n", "Fz front axle", "N"),
+        Column::new("fz_rear_n", "Fz rear axle", "N"),
+        Column::new("slip_ratio", "slip ratio", "-"),
+        Column::new("limit", "limited by", ""),
+    ];
+    let rows = run
+        .samples
+        .iter()
+        .map(|s| {
+            vec![
+                Cell::Number(s.t_s),
+                Cell::Number(s.x_m),
+                Cell::Number(s.v_mps),
+                Cell::number(s.a_mps2, "not finite"),
+                Cell::Count(s.gear as u64),
+                Cell::number(s.rpm, "not finite"),
+                Cell::number(s.drive_force_n, "not finite"),
+                Cell::number(s.fz_front_n, "not finite"),
+                Cell::number(s.fz_rear_n, "not finite"),
+                Cell::Number(s.slip_ratio),
+                Cell::from(s.limit.name()),
+            ]
+        })
+        .collect();
+    Table {
+        id: "accel_trace".into(),
+        title: "Acceleration trace".into(),
+        columns,
+        rows,
+    }
+}

@@ -1,0 +1,170 @@
+//! The acceleration run against closed forms, in the limit where they hold, and the effects of
+//! the setup going the right way on the shipped cars.
+
+use std::path::Path;
+
+use trackside::accel::{Accel, AccelInputs, simulate};
+use trackside::derived::G;
+use trackside::setup::{self, Override, Setup};
+use trackside::solve::solve;
+use trackside::tyre::Tyre;
+use trackside::tyre::axle::Axle;
+use trackside::tyre::simple::SimpleMf;
+
+/// A tyre that never limits: the drive force is the engine's.
+fn endless_grip() -> Tyre {
+    Tyre::Simple(SimpleMf {
+        b: 10.0,
+        c: 1.5,
+        mu_peak: 1e6,
+        mu_load_sensitivity: 0.0,
+        fz_nominal_n: 1000.0,
+        e: 0.0,
+        sh: 0.0,
+        sv_n: 0.0,
+    })
+}
+
+/// 300 kg pushed by a constant F = T·i/r = 100·5/0.25 = 2000 N, nothing else.
+fn constant_force() -> AccelInputs {
+    AccelInputs {
+        mass_kg: 300.0,
+        cg_height_m: 0.3,
+        wheelbase_m: 1.5,
+        front_weight_fraction: 0.5,
+        downforce_n_per_v2: 0.0,
+        drag_n_per_v2: 0.0,
+        aero_front_fraction: 0.5,
+        slope_rad: 0.0,
+        rolling_base: 0.0,
+        pressure_bar: 1e12,
+        tyres: [endless_grip(), endless_grip()],
+        wheel_radius_m: [0.25, 0.25],
+        front_drive_fraction: 0.0,
+        grip_scale: 1.0,
+        target_slip_ratio: 0.1,
+        wheels_equivalent_mass_kg: 0.0,
+        driveline_inertia_kgm2: 0.0,
+        torque_rpm: vec![0.0, 1e9],
+        torque_nm: vec![100.0, 100.0],
+        overall_ratios: vec![5.0],
+        efficiency: 1.0,
+        shift_time_s: 0.0,
+        rev_limit_rpm: 1e12,
+        power_cap_w: None,
+        launch_rpm: 0.0,
+    }
+}
+
+fn t100(i: &AccelInputs) -> f64 {
+    Accel::of(i).splits.t_100m_s.expect("reaches 100 m")
+}
+
+#[test]
+fn a_constant_force_covers_x_in_the_square_root_time() {
+    // t = √(2·x·m/F) with F = 2000 N, m = 300 kg.
+    let i = constant_force();
+    assert!((t100(&i) - (2.0 * 100.0 * 300.0 / 2000.0_f64).sqrt()).abs() < 1e-9);
+    // Rotating inertia adds I/r² to the mass: 20 kg more.
+    let heavier = AccelInputs {
+        wheels_equivalent_mass_kg: 20.0,
+        ..constant_force()
+    };
+    assert!((t100(&heavier) - (2.0 * 100.0 * 320.0 / 2000.0_f64).sqrt()).abs() < 1e-9);
+    // Uphill the weight takes m·g·sin θ off the force.
+    let theta = 5f64.to_radians();
+    let uphill = AccelInputs {
+        slope_rad: theta,
+        ..constant_force()
+    };
+    let f = 2000.0 - 300.0 * G * theta.sin();
+    assert!((t100(&uphill) - (2.0 * 100.0 * 300.0 / f).sqrt()).abs() < 1e-9);
+}
+
+#[test]
+fn drag_alone_gives_the_log_cosh_distance_and_the_terminal_speed() {
+    // m·dv/dt = F − k·v²: x(t) = (m/k)·ln cosh(t·√(F·k)/m), v → √(F/k).
+    let k = 0.8;
+    let i = AccelInputs {
+        drag_n_per_v2: k,
+        ..constant_force()
+    };
+    let (m, f) = (300.0, 2000.0_f64);
+    let t = m / (f * k).sqrt() * (100.0 * k / m).exp().acosh();
+    assert!((t100(&i) - t).abs() < 1e-4, "{} vs {t}", t100(&i));
+    let long = simulate(&i, 0.005, 3000.0, 0.0);
+    let v_end = long.samples.last().unwrap().v_mps;
+    assert!(
+        (v_end - (f / k).sqrt()).abs() < 1e-3 * (f / k).sqrt(),
+        "{v_end}"
+    );
+}
+
+fn shipped(name: &str, sets: &[&str]) -> Setup {
+    let overrides: Vec<Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
+    setup::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("setups")
+            .join(name),
+        &overrides,
+    )
+    .unwrap()
+    .setup
+}
+
+fn inputs(s: &Setup) -> AccelInputs {
+    let tyres = solve(s).tyres;
+    AccelInputs::of(s, [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen()))
+}
+
+#[test]
+fn halving_the_time_step_changes_t100_by_less_than_a_millisecond() {
+    for name in ["fs-ev.toml", "fs-combustion.toml"] {
+        let i = inputs(&shipped(name, &[]));
+        let at = |dt: f64| {
+            let run = simulate(&i, dt, 100.0, 0.0);
+            trackside::accel::Splits::of(&run).t_100m_s.unwrap()
+        };
+        let (coarse, fine) = (at(0.005), at(0.0025));
+        assert!((coarse - fine).abs() < 1e-3, "{name}: {coarse} vs {fine}");
+    }
+}
+
+#[test]
+fn the_setup_effects_go_the_right_way() {
+    let t = |name: &str, sets: &[&str]| solve(&shipped(name, sets)).accel.splits.t_100m_s.unwrap();
+    let base = t("fs-combustion.toml", &[]);
+    assert!(
+        t("fs-combustion.toml", &["powertrain.shift_time_s=0.15"]) > base,
+        "longer shifts are slower"
+    );
+    assert!(
+        t("fs-combustion.toml", &["aero.drag_coefficient=2.0"]) > base,
+        "more drag is slower"
+    );
+    assert!(
+        t("fs-combustion.toml", &["environment.slope_deg=2"]) > base,
+        "uphill is slower"
+    );
+}
+
+#[test]
+fn a_higher_cg_puts_more_load_on_the_rear_at_launch() {
+    // RWD and tyre-limited at launch: load transfer m·a·h/L grows with h, and so does the
+    // drive the rear tyres can take.
+    let launch = |h: &str| {
+        solve(&shipped("fs-combustion.toml", &[h]))
+            .accel
+            .run
+            .samples[0]
+    };
+    let (low, high) = (
+        launch("vehicle.cg_height_m=0.25"),
+        launch("vehicle.cg_height_m=0.35"),
+    );
+    assert!(high.fz_rear_n > low.fz_rear_n && high.drive_force_n > low.drive_force_n);
+    // AWD with load-sensitive tyres: the same transfer costs more at the front than it gains at
+    // the rear, so the launch acceleration falls.
+    let awd = |h: &str| solve(&shipped("fs-ev.toml", &[h])).accel.run.samples[0].a_mps2;
+    assert!(awd("vehicle.cg_height_m=0.35") < awd("vehicle.cg_height_m=0.20"));
+}
