@@ -4,11 +4,13 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;
+use trackside::accel::{Accel, AccelInputs};
 use trackside::setup;
 use trackside::solve::{Solver, solve};
 use trackside::tui::app::{App, Screen};
 use trackside::tui::theme::Theme;
 use trackside::tui::ui;
+use trackside::tyre::axle::Axle;
 
 fn bench_solve(c: &mut Criterion) {
     let file = setup::builtin(&[]).unwrap();
@@ -19,6 +21,20 @@ fn bench_solve(c: &mut Criterion) {
     c.bench_function("solve default setup (cached, unchanged)", |b| {
         b.iter(|| solver.solve(black_box(&file.setup)))
     });
+    for name in ["fs-ev.toml", "fs-combustion.toml"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("setups")
+            .join(name);
+        let setup = setup::load(&path, &[]).unwrap().setup;
+        let tyres = solve(&setup).tyres;
+        let inputs = AccelInputs::of(
+            &setup,
+            [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen()),
+        );
+        c.bench_function(&format!("acceleration run, {name}"), |b| {
+            b.iter(|| Accel::of(black_box(&inputs)))
+        });
+    }
     c.bench_function("load and check the default setup", |b| {
         b.iter(|| setup::builtin(&[]).unwrap())
     });

@@ -125,7 +125,7 @@ fn halving_the_time_step_changes_t100_by_less_than_a_millisecond() {
             let run = simulate(&i, dt, 100.0, 0.0);
             trackside::accel::Splits::of(&run).t_100m_s.unwrap()
         };
-        let (coarse, fine) = (at(0.005), at(0.0025));
+        let (coarse, fine) = (at(trackside::accel::DT_S), at(trackside::accel::DT_S / 2.0));
         assert!((coarse - fine).abs() < 1e-3, "{name}: {coarse} vs {fine}");
     }
 }

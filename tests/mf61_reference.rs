@@ -105,6 +105,24 @@ fn forces_and_moments_match_mfeval_on_every_row() {
             failures.push(format!("{column}: {ratio:.3}× the tolerance at {place}"));
         }
     }
+    // The pure-longitudinal path gives the same Fx on the α = 0 rows.
+    let pure: Vec<Row> = rows
+        .iter()
+        .filter(|r| r.op.alpha_rad == 0.0)
+        .map(|r| Row {
+            case: r.case.clone(),
+            op: r.op,
+            values: r.values.clone(),
+        })
+        .collect();
+    let (ratio, place) = worst(&pure, "Fx", 1e-6, 1e-3, |row| {
+        tyre.pure_longitudinal_force(&row.op)
+    });
+    if ratio > 1.0 {
+        failures.push(format!(
+            "pure_longitudinal_force: {ratio:.3}× the tolerance at {place}"
+        ));
+    }
     // The forces-only path gives the same Fx and Fy.
     for (column, pick) in [("Fx", 0), ("Fy", 1)] {
         let (ratio, place) = worst(&rows, column, 1e-6, 1e-3, |row| {

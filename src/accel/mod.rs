@@ -10,4 +10,4 @@ mod splits;
 
 pub use inputs::AccelInputs;
 pub use simulate::{Limit, Run, Sample, Shift, simulate};
-pub use splits::{Accel, Splits};
+pub use splits::{Accel, DT_S, Splits};

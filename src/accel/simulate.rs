@@ -166,16 +166,8 @@ fn balance(i: &AccelInputs, v: f64, gear: Option<usize>, a_guess: f64) -> Balanc
         + i.driveline_inertia_kgm2 * (ratio / drive_radius(i)).powi(2);
     let (rpm, engine_force, engine_limit) = engine(i, gear, v);
     let shares = [i.front_drive_fraction, 1.0 - i.front_drive_fraction];
-    let mut a = a_guess;
-    let mut out = Balance {
-        a,
-        drive: 0.0,
-        fz: [0.0; 2],
-        rpm,
-        limit: engine_limit,
-        wheelie: false,
-    };
-    for _ in 0..50 {
+    // The acceleration the forces give when the loads follow acceleration `a`.
+    let response = |a: f64| {
         let (fz, wheelie) = axle_loads(i, v, a);
         let mut drive = 0.0;
         let mut limit = engine_limit;
@@ -191,20 +183,37 @@ fn balance(i: &AccelInputs, v: f64, gear: Option<usize>, a_guess: f64) -> Balanc
             drive += wanted.min(tyre).max(0.0);
         }
         let next = settle(v, (drive - resistance) / m_eq);
-        out = Balance {
+        Balance {
             a: next,
             drive,
             fz,
             rpm,
             limit,
             wheelie,
-        };
-        if (next - a).abs() < 1e-9 {
+        }
+    };
+    // Solve a = response(a) by the secant method from the guess (the fixed point contracts,
+    // μ·h/L < 1, so this takes a few evaluations).
+    let (mut a0, mut b0) = (a_guess, response(a_guess));
+    if (b0.a - a0).abs() < 1e-7 {
+        return b0;
+    }
+    let (mut a1, mut b1) = (b0.a, response(b0.a));
+    for _ in 0..30 {
+        if (b1.a - a1).abs() < 1e-7 {
             break;
         }
-        a = next;
+        let (g0, g1) = (b0.a - a0, b1.a - a1);
+        let next = if (g1 - g0).abs() > 1e-15 {
+            a1 - g1 * (a1 - a0) / (g1 - g0)
+        } else {
+            b1.a
+        };
+        (a0, b0) = (a1, b1);
+        a1 = next;
+        b1 = response(a1);
     }
-    out
+    b1
 }
 
 /// A car at rest does not roll backwards under its own resistance.
@@ -222,7 +231,7 @@ fn tyre_force(i: &AccelInputs, axle: usize, fz_n: f64, v: f64) -> f64 {
         vx_mps: v.max(TYRE_SPEED_FLOOR_MPS),
         pressure_pa: Some(i.pressure_bar * 1e5),
     };
-    i.tyres[axle].forces(&op).fx_n
+    i.tyres[axle].longitudinal_force(&op)
 }
 
 /// Whether to change up: at the rev limit, or once the next gear gives more drive at this speed.

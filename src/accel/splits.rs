@@ -6,8 +6,10 @@ use serde_json::{Value as Json, json};
 use super::{AccelInputs, Limit, Run, simulate};
 use crate::table::{Cell, Column, Table};
 
-/// Time step of the run, s (halving it changes t(100 m) by well under 1 ms).
-pub const DT_S: f64 = 0.005;
+/// Time step of the run, s: halving it changes t(100 m) by less than 1 ms (a test holds this;
+/// shifts and crossings are found inside the step, and Heun's method is second order away from
+/// the rev limiter). 20 ms keeps one run under 0.3 ms.
+pub const DT_S: f64 = 0.02;
 /// The FS acceleration event: 75 m, the car staged 0.30 m behind the start line.
 pub const EVENT_M: f64 = 75.0;
 pub const STAGING_M: f64 = 0.30;

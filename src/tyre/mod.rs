@@ -61,6 +61,14 @@ impl Tyre {
         }
     }
 
+    /// Fx alone, N: the same as `forces(op).fx_n`, without the moments the MF would compute.
+    pub fn longitudinal_force(&self, op: &Operating) -> f64 {
+        match self {
+            Tyre::Mf(t) => t.pure_longitudinal_force(op),
+            other => other.forces(op).fx_n,
+        }
+    }
+
     /// The model's name as the comparison shows it.
     pub fn name(&self) -> &'static str {
         match self {

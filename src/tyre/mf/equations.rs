@@ -208,23 +208,11 @@ pub(super) struct Slip {
     pub fy: f64,
 }
 
-/// The combined-slip forces at one operating point, with what the moments reuse.
-#[inline]
-pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
+/// Pure longitudinal slip (4.E9)-(4.E18): Fx0, μx and Kxκ.
+fn longitudinal(mf: &MagicFormula, x: &Conditioned, dfz: f64, dpi: f64) -> (f64, f64, f64) {
     let c = &mf.coefficients;
-    let x = condition(mf, op);
-    let (fz, kappa, vx) = (x.fz, x.kappa, x.vx);
-    let fz0 = c.lfzo * c.fnomin; // (4.E1)
-    let dfz = (fz - fz0) / fz0; // (4.E2a)
-    let dpi = pressure_increment(c.nompres, x.pressure);
-    // tan α is taken here only for α* = tan α; the moments take it otherwise.
-    let (alpha_s, gamma_s) = match mf.options.slip_angle {
-        SlipAngleMeasure::Angle => (x.alpha, x.gamma),
-        SlipAngleMeasure::Tangent => (x.alpha.tan() * sign(vx), x.gamma.sin()), // (4.E3), (4.E4)
-    };
-    let backwards = if vx < 0.0 { -1.0 } else { 1.0 };
-
-    // Pure longitudinal slip (4.E9)-(4.E18).
+    let (fz, kappa) = (x.fz, x.kappa);
+    let backwards = if x.vx < 0.0 { -1.0 } else { 1.0 };
     let cx = c.pcx1 * c.lcx;
     let mux = if fz == 0.0 {
         0.0
@@ -248,6 +236,41 @@ pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
         ((c.pex1 + c.pex2 * dfz + c.pex3 * dfz * dfz) * (1.0 - c.pex4 * sign(kappa_x)) * c.lex)
             .min(1.0);
     let fx0 = (magic(bx, cx, dx, ex, kappa_x) + svx) * backwards;
+    (fx0, mux, kxk)
+}
+
+/// Fx in pure longitudinal slip (α = 0), where the combined-slip weighting Gxα is exactly 1:
+/// the same number as [`forces`] gives, without the lateral work.
+pub(super) fn pure_longitudinal_force(mf: &MagicFormula, op: &Operating) -> f64 {
+    let x = condition(mf, op);
+    let c = &mf.coefficients;
+    let fz0 = c.lfzo * c.fnomin;
+    longitudinal(
+        mf,
+        &x,
+        (x.fz - fz0) / fz0,
+        pressure_increment(c.nompres, x.pressure),
+    )
+    .0
+}
+
+/// The combined-slip forces at one operating point, with what the moments reuse.
+#[inline]
+pub(super) fn forces(mf: &MagicFormula, op: &Operating) -> Slip {
+    let c = &mf.coefficients;
+    let x = condition(mf, op);
+    let (fz, kappa, vx) = (x.fz, x.kappa, x.vx);
+    let fz0 = c.lfzo * c.fnomin; // (4.E1)
+    let dfz = (fz - fz0) / fz0; // (4.E2a)
+    let dpi = pressure_increment(c.nompres, x.pressure);
+    // tan α is taken here only for α* = tan α; the moments take it otherwise.
+    let (alpha_s, gamma_s) = match mf.options.slip_angle {
+        SlipAngleMeasure::Angle => (x.alpha, x.gamma),
+        SlipAngleMeasure::Tangent => (x.alpha.tan() * sign(vx), x.gamma.sin()), // (4.E3), (4.E4)
+    };
+    let backwards = if vx < 0.0 { -1.0 } else { 1.0 };
+
+    let (fx0, mux, kxk) = longitudinal(mf, &x, dfz, dpi);
 
     let lat = lateral(mf, fz, dfz, dpi, alpha_s, gamma_s, x.low_speed);
     let fy0 = match mf.options.slip_angle {

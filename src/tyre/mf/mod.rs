@@ -268,6 +268,16 @@ impl MagicFormula {
         (f.fx, f.fy)
     }
 
+    /// Fx at zero slip angle, N: the same as `evaluate(op).fx_n` when `op.alpha_rad` is 0
+    /// (the combined-slip weighting is then exactly 1), at a fraction of the cost.
+    pub fn pure_longitudinal_force(&self, op: &Operating) -> f64 {
+        if op.alpha_rad == 0.0 {
+            equations::pure_longitudinal_force(self, op)
+        } else {
+            self.combined_forces(op).0
+        }
+    }
+
     /// Forces and moments at one operating point.
     pub fn forces(&self, op: &Operating) -> Forces {
         let e = self.evaluate(op);
