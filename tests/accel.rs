@@ -168,3 +168,20 @@ fn a_higher_cg_puts_more_load_on_the_rear_at_launch() {
     let awd = |h: &str| solve(&shipped("fs-ev.toml", &[h])).accel.run.samples[0].a_mps2;
     assert!(awd("vehicle.cg_height_m=0.35") < awd("vehicle.cg_height_m=0.20"));
 }
+
+#[test]
+fn a_lifting_front_axle_is_reported_not_hidden() {
+    // Front static load 285·9.81·0.3 = 839 N against a launch transfer m·a·h/L of about
+    // 285·12·0.9/1.53 = 2000 N: the front wheels lift and carry nothing.
+    let s = shipped(
+        "fs-ev.toml",
+        &[
+            "vehicle.cg_height_m=0.9",
+            "vehicle.front_weight_fraction=0.3",
+        ],
+    );
+    let accel = solve(&s).accel;
+    assert!(accel.splits.wheelie);
+    assert_eq!(accel.run.samples[0].fz_front_n, 0.0);
+    assert!(!solve(&shipped("fs-ev.toml", &[])).accel.splits.wheelie);
+}
