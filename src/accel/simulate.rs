@@ -66,7 +66,8 @@ pub struct Run {
     pub shifts: Vec<Shift>,
     /// The front axle lifted (its load would be negative) at some instant.
     pub wheelie: bool,
-    /// The car could not reach the distance and 100 km/h within the time limit.
+    /// The car could not reach the distance and the speed: out of time, or topped out in the
+    /// last gear past the distance.
     pub stalled: bool,
     /// When the run ended (the end of the last sample's step), s.
     pub end_t_s: f64,
@@ -278,7 +279,11 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
         end_t_s: 0.0,
     };
     while x < distance_m || v < speed_mps {
-        if t > TIME_LIMIT_S || i.overall_ratios.is_empty() {
+        // Past the distance in top gear without acceleration, the speed is out of reach.
+        let topped_out = x >= distance_m
+            && gear + 1 >= i.overall_ratios.len()
+            && run.samples.last().is_some_and(|s| s.a_mps2 <= 0.0);
+        if t > TIME_LIMIT_S || i.overall_ratios.is_empty() || topped_out {
             run.stalled = true;
             break;
         }
