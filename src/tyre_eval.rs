@@ -262,12 +262,7 @@ fn matched_to_file(mf: &Arc<MagicFormula>, path: &Path, model: TyreModel) -> Res
             path.display()
         )));
     }
-    let carcass = Carcass {
-        unloaded_radius_m: c.unloaded_radius,
-        vertical_stiffness_n_per_m: c.vertical_stiffness,
-        vertical_damping_ns_per_m: c.vertical_damping,
-    };
-    let matched = matched::derive(&reference, &carcass, "MF");
+    let matched = matched::derive(&reference, &Carcass::of_file(c), "MF");
     Ok(match model {
         TyreModel::Brush => Tyre::Brush(matched.brush),
         _ => Tyre::Fiala(matched.fiala),

@@ -6,7 +6,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
-use super::matched::{ALPHA_RANGE_RAD, KAPPA_RANGE};
+use super::matched::{ALPHA_RANGE_RAD, pure_slip};
 use super::peak::peak;
 use super::{Forces, Operating, Tyre, tables};
 use crate::table::Table;
@@ -228,32 +228,25 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
 /// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point
 /// `at_rest`. The cost does not depend on the load, so it is measured at the static load only.
 fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
-    let at = |kappa: f64, alpha_rad: f64| {
+    let at = |alpha_rad: f64| {
         tyre.forces(&Operating {
-            kappa,
+            kappa: 0.0,
             alpha_rad,
             ..*at_rest
         })
     };
-    let h = 1e-6;
-    let (kappa_at_peak_fx, peak_fx_n) = peak(|k| at(k, 0.0).fx_n, 0.0, KAPPA_RANGE);
-    let (alpha_at_peak_fy_rad, peak_fy_n) = peak(|a| at(0.0, a).fy_n.abs(), 0.0, ALPHA_RANGE_RAD);
-    let peak_mz_nm = at(0.0, 0.01).mz_nm.map(|_| {
-        peak(
-            |a| at(0.0, a).mz_nm.unwrap_or(0.0).abs(),
-            0.0,
-            ALPHA_RANGE_RAD,
-        )
-        .1
-    });
+    let pure = pure_slip(tyre, at_rest);
+    let peak_mz_nm = at(0.01)
+        .mz_nm
+        .map(|_| peak(|a| at(a).mz_nm.unwrap_or(0.0).abs(), 0.0, ALPHA_RANGE_RAD).1);
     Summary {
         model: tyre.name(),
-        peak_fx_n,
-        kappa_at_peak_fx,
-        peak_fy_n,
-        alpha_at_peak_fy_rad,
-        cornering_stiffness_n_per_rad: ((at(0.0, h).fy_n - at(0.0, -h).fy_n) / (2.0 * h)).abs(),
-        slip_stiffness_n: (at(h, 0.0).fx_n - at(-h, 0.0).fx_n) / (2.0 * h),
+        peak_fx_n: pure.peak_fx_n,
+        kappa_at_peak_fx: pure.kappa_at_peak_fx,
+        peak_fy_n: pure.peak_fy_n,
+        alpha_at_peak_fy_rad: pure.alpha_at_peak_fy_rad,
+        cornering_stiffness_n_per_rad: pure.cornering_stiffness_n_per_rad,
+        slip_stiffness_n: pure.slip_stiffness_n,
         peak_mz_nm,
         cost_ns: if timed {
             cost_ns(tyre, at_rest)

@@ -115,15 +115,10 @@ impl AxleTyres {
         let (reference_tyre, carcass, source) = match &tyre.property {
             Some(mf) => {
                 let c = &mf.coefficients;
-                let carcass = Carcass {
-                    unloaded_radius_m: c.unloaded_radius,
-                    vertical_stiffness_n_per_m: if c.vertical_stiffness > 0.0 {
-                        c.vertical_stiffness
-                    } else {
-                        axle_tyre_stiffness / 2.0
-                    },
-                    vertical_damping_ns_per_m: c.vertical_damping,
-                };
+                let mut carcass = Carcass::of_file(c);
+                if carcass.vertical_stiffness_n_per_m <= 0.0 {
+                    carcass.vertical_stiffness_n_per_m = axle_tyre_stiffness / 2.0;
+                }
                 (Tyre::Mf(Arc::clone(mf)), carcass, "MF")
             }
             None => {

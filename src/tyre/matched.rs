@@ -63,6 +63,40 @@ pub struct Matched {
 }
 
 /// Measures `tyre` about the free-rolling point `at_rest` (its load, speed and pressure).
+/// A tyre's pure-slip stiffnesses and peaks about a free-rolling point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PureSlip {
+    pub slip_stiffness_n: f64,
+    pub cornering_stiffness_n_per_rad: f64,
+    pub kappa_at_peak_fx: f64,
+    pub peak_fx_n: f64,
+    pub alpha_at_peak_fy_rad: f64,
+    pub peak_fy_n: f64,
+}
+
+/// Slopes at zero slip (central differences over ±1e-6) and the pure-slip peaks of `tyre`
+/// about `at_rest` (its load, camber, speed and pressure).
+pub fn pure_slip(tyre: &Tyre, at_rest: &Operating) -> PureSlip {
+    let at = |kappa: f64, alpha_rad: f64| {
+        tyre.forces(&Operating {
+            kappa,
+            alpha_rad,
+            ..*at_rest
+        })
+    };
+    let h = 1e-6;
+    let (kappa_at_peak_fx, peak_fx_n) = peak(|k| at(k, 0.0).fx_n, 0.0, KAPPA_RANGE);
+    let (alpha_at_peak_fy_rad, peak_fy_n) = peak(|a| at(0.0, a).fy_n.abs(), 0.0, ALPHA_RANGE_RAD);
+    PureSlip {
+        slip_stiffness_n: (at(h, 0.0).fx_n - at(-h, 0.0).fx_n) / (2.0 * h),
+        cornering_stiffness_n_per_rad: ((at(0.0, h).fy_n - at(0.0, -h).fy_n) / (2.0 * h)).abs(),
+        kappa_at_peak_fx,
+        peak_fx_n,
+        alpha_at_peak_fy_rad,
+        peak_fy_n,
+    }
+}
+
 pub fn reference(tyre: &Tyre, at_rest: &Operating) -> Reference {
     let fz_n = at_rest.fz_n;
     let at = |kappa: f64, alpha_rad: f64, gamma_rad: f64| {
@@ -75,19 +109,31 @@ pub fn reference(tyre: &Tyre, at_rest: &Operating) -> Reference {
     };
     let h = 1e-6;
     let slope = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
+    let pure = pure_slip(tyre, at_rest);
+    let cornering = pure.cornering_stiffness_n_per_rad;
     let mz_slope = slope(&|a| at(0.0, a, 0.0).mz_nm.unwrap_or(0.0));
-    let cornering = slope(&|a| at(0.0, a, 0.0).fy_n).abs();
     let trail = (mz_slope != 0.0).then(|| mz_slope / cornering);
     Reference {
         fz_n,
-        slip_stiffness_n: slope(&|k| at(k, 0.0, 0.0).fx_n),
+        slip_stiffness_n: pure.slip_stiffness_n,
         cornering_stiffness_n_per_rad: cornering,
         camber_stiffness_n_per_rad: slope(&|g| at(0.0, 0.0, g).fy_n).abs(),
-        peak_fx_n: peak(|k| at(k, 0.0, 0.0).fx_n, 0.0, KAPPA_RANGE).1,
-        peak_fy_n: peak(|a| at(0.0, a, 0.0).fy_n.abs(), 0.0, ALPHA_RANGE_RAD).1,
+        peak_fx_n: pure.peak_fx_n,
+        peak_fy_n: pure.peak_fy_n,
         locked_fx_n: at(-1.0, 0.0, 0.0).fx_n.abs(),
         trail_m: trail.filter(|t| t.is_finite() && *t > 0.0),
         rolling_resistance_m: -at(0.0, 0.0, 0.0).my_nm.unwrap_or(0.0) / fz_n,
+    }
+}
+
+impl Carcass {
+    /// Radius, vertical stiffness and damping as a property file gives them.
+    pub fn of_file(c: &super::mf::Coefficients) -> Carcass {
+        Carcass {
+            unloaded_radius_m: c.unloaded_radius,
+            vertical_stiffness_n_per_m: c.vertical_stiffness,
+            vertical_damping_ns_per_m: c.vertical_damping,
+        }
     }
 }
 
