@@ -4,7 +4,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;
-use trackside::accel::{Accel, AccelInputs};
+use trackside::accel::{Accel, AccelStudies, StudyInputs};
 use trackside::setup;
 use trackside::solve::{Solver, solve};
 use trackside::tui::app::{App, Screen};
@@ -27,12 +27,15 @@ fn bench_solve(c: &mut Criterion) {
             .join(name);
         let setup = setup::load(&path, &[]).unwrap().setup;
         let tyres = solve(&setup).tyres;
-        let inputs = AccelInputs::of(
+        let study = StudyInputs::of(
             &setup,
             [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen()),
         );
         c.bench_function(&format!("acceleration run, {name}"), |b| {
-            b.iter(|| Accel::of(black_box(&inputs)))
+            b.iter(|| Accel::of(black_box(&study.run)))
+        });
+        c.bench_function(&format!("CG study and sensitivity, {name}"), |b| {
+            b.iter(|| AccelStudies::of(black_box(&study)))
         });
     }
     c.bench_function("load and check the default setup", |b| {

@@ -95,10 +95,14 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         .into_iter()
         .map(|t| (t.id.clone(), serde_json::to_value(t).unwrap_or(Json::Null)))
         .collect();
+    let mut accel = results.accel.json();
+    if let (Json::Object(run), Json::Object(studies)) = (&mut accel, results.accel_studies.json()) {
+        run.extend(studies);
+    }
     json!({
         "setup": { "name": file.setup.meta.name, "file": file.display_name() },
         "derived": key_values(&results.derived.table),
-        "accel": results.accel.json(),
+        "accel": accel,
         "tables": tables,
     })
 }

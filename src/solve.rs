@@ -6,7 +6,7 @@
 
 use std::sync::Arc;
 
-use crate::accel::{Accel, AccelInputs};
+use crate::accel::{Accel, AccelInputs, AccelStudies, StudyInputs};
 use crate::derived::Derived;
 use crate::setup::Setup;
 use crate::table::Table;
@@ -21,6 +21,7 @@ pub struct Results {
     pub derived: Arc<Derived>,
     pub tyres: Arc<TyreAnalysis>,
     pub accel: Arc<Accel>,
+    pub accel_studies: Arc<AccelStudies>,
 }
 
 impl Results {
@@ -29,6 +30,7 @@ impl Results {
         let mut tables = vec![&self.derived.table];
         tables.extend(self.tyres.tables.iter());
         tables.extend(self.accel.tables.iter());
+        tables.extend(self.accel_studies.tables.iter());
         tables
     }
 }
@@ -72,6 +74,7 @@ pub struct Solver {
     pub derived: Cached<Setup, Derived>,
     pub tyres: Cached<TyreInputs, TyreAnalysis>,
     pub accel: Cached<AccelInputs, Accel>,
+    pub accel_studies: Cached<StudyInputs, AccelStudies>,
 }
 
 impl Solver {
@@ -81,12 +84,15 @@ impl Solver {
         let derived = self.derived.get(setup.clone(), Derived::new);
         let tyres = self.tyres.get(TyreInputs::of(setup), TyreAnalysis::new);
         let chosen = [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen());
-        let accel = self.accel.get(AccelInputs::of(setup, chosen), Accel::of);
+        let study = StudyInputs::of(setup, chosen);
+        let accel = self.accel.get(study.run.clone(), Accel::of);
+        let accel_studies = self.accel_studies.get(study, AccelStudies::of);
         Results {
             generation: self.generation,
             derived,
             tyres,
             accel,
+            accel_studies,
         }
     }
 }

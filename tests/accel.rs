@@ -3,8 +3,11 @@
 
 use std::path::Path;
 
-use trackside::accel::{Accel, AccelInputs, simulate};
+use trackside::accel::cg_study::CgStudy;
+use trackside::accel::sensitivity::{Sensitivity, sensitivities};
+use trackside::accel::{Accel, AccelInputs, StudyInputs, simulate};
 use trackside::derived::G;
+use trackside::setup::choice::Layout;
 use trackside::setup::{self, Override, Setup};
 use trackside::solve::solve;
 use trackside::tyre::Tyre;
@@ -184,4 +187,103 @@ fn a_lifting_front_axle_is_reported_not_hidden() {
     assert!(accel.splits.wheelie);
     assert_eq!(accel.run.samples[0].fz_front_n, 0.0);
     assert!(!solve(&shipped("fs-ev.toml", &[])).accel.splits.wheelie);
+}
+
+/// The constant-force car as the studies see it: overall ratio 5 is the final drive.
+fn constant_force_study() -> StudyInputs {
+    StudyInputs {
+        run: constant_force(),
+        layout: Layout::Rwd,
+        awd_front_torque_fraction: 0.5,
+        altitude_m: 0.0,
+        air_temperature_c: 15.0,
+        final_drive_ratio: 5.0,
+    }
+}
+
+fn per_unit(rows: &[Sensitivity], key: &str) -> f64 {
+    rows.iter()
+        .find(|r| r.key == key)
+        .and_then(|r| r.dt_100m_s_per_unit())
+        .unwrap()
+}
+
+#[test]
+fn the_sensitivities_of_a_constant_force_car_are_the_derivatives_of_its_square_root_time() {
+    // t = √(2·x·m_eq/F): ∂t/∂m = t/(2m); F ∝ η and ∝ the final drive i: ∂t/∂η = −t/(2η),
+    // ∂t/∂i = −t/(2i); uphill F − m·g·sin θ: ∂t/∂θ = t·m·g/(2F) per rad at θ = 0.
+    let rows = sensitivities(&constant_force_study());
+    let (x, m, f) = (100.0, 300.0, 2000.0_f64);
+    let t = (2.0 * x * m / f).sqrt();
+    let near = |got: f64, want: f64, tol: f64| {
+        assert!((got / want - 1.0).abs() < tol, "{got} vs {want}");
+    };
+    near(per_unit(&rows, "vehicle.mass_kg"), t / (2.0 * m), 1e-4);
+    near(
+        per_unit(&rows, "powertrain.final_drive_ratio"),
+        -t / 10.0,
+        1e-3,
+    );
+    // Efficiency 1 is at its bound: a one-sided step, so the derivative is from 0.99 to 1.
+    let eta_mid = 0.995_f64;
+    near(
+        per_unit(&rows, "powertrain.efficiency"),
+        -t / (2.0 * eta_mid.powf(1.5)),
+        1e-4,
+    );
+    near(
+        per_unit(&rows, "environment.slope_deg"),
+        t * m * G / (2.0 * f) * 1f64.to_radians(),
+        1e-3,
+    );
+    // With endless grip and no resistances the CG, the slip target and the air change nothing.
+    for key in [
+        "vehicle.cg_height_m",
+        "aero.cl_a_m2",
+        "environment.altitude_m",
+    ] {
+        assert!(per_unit(&rows, key).abs() < 1e-12, "{key}");
+    }
+}
+
+#[test]
+fn the_cg_study_spans_100_mm_each_side_for_both_layouts_and_gives_the_rwd_verdict() {
+    let s = shipped("fs-combustion.toml", &[]);
+    let tyres = solve(&s).tyres;
+    let study = StudyInputs::of(
+        &s,
+        [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen()),
+    );
+    let cg = CgStudy::of(&study);
+    assert_eq!(cg.layouts, vec![Layout::Rwd, Layout::Awd]);
+    let heights: Vec<f64> = cg.series(Layout::Rwd).map(|p| p.cg_height_m).collect();
+    assert_eq!(heights.len(), 11);
+    assert!((heights[0] - (s.vehicle.cg_height_m - 0.1)).abs() < 1e-12);
+    assert!((heights[10] - (s.vehicle.cg_height_m + 0.1)).abs() < 1e-12);
+    // A traction-limited RWD car is quicker with a higher CG: more load on the driven axle.
+    let t75 = |l| {
+        cg.series(l)
+            .map(|p| p.splits.t_75m_event_s.unwrap())
+            .collect::<Vec<_>>()
+    };
+    let rwd = t75(Layout::Rwd);
+    assert!(rwd.windows(2).all(|w| w[1] < w[0]), "{rwd:?}");
+    assert!(
+        cg.verdict.starts_with("Raise the CG of this RWD"),
+        "{}",
+        cg.verdict
+    );
+    // The same car with every wheel driven (split as the static loads) loses with height.
+    let awd = t75(Layout::Awd);
+    assert!(awd[10] > awd[0], "{awd:?}");
+}
+
+#[test]
+fn the_cg_height_of_an_untroubled_car_hardly_matters() {
+    let cg = CgStudy::of(&constant_force_study());
+    assert!(
+        cg.verdict.starts_with("CG height hardly matters"),
+        "{}",
+        cg.verdict
+    );
 }

@@ -4,10 +4,16 @@
 //! step, aero, rolling resistance, air density, slope, rotating inertia, gears with shift time,
 //! the rev limiter and an optional power cap.
 
+pub mod cg_study;
 mod inputs;
+pub mod sensitivity;
 mod simulate;
 mod splits;
+mod studies;
+mod study_inputs;
 
 pub use inputs::AccelInputs;
 pub use simulate::{Limit, Run, Sample, Shift, simulate};
 pub use splits::{Accel, DT_S, Splits};
+pub use studies::AccelStudies;
+pub use study_inputs::StudyInputs;

@@ -14,6 +14,13 @@ pub const DT_S: f64 = 0.02;
 pub const EVENT_M: f64 = 75.0;
 pub const STAGING_M: f64 = 0.30;
 const KMH: f64 = 3.6;
+/// A run goes on until both the farthest mark and 100 km/h are reached.
+pub const RUN_DISTANCE_M: f64 = if EVENT_M + STAGING_M > 100.0 {
+    EVENT_M + STAGING_M
+} else {
+    100.0
+};
+pub const RUN_SPEED_MPS: f64 = 100.0 / KMH;
 
 /// The splits of one run; `None` where the run never got there.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,12 +47,7 @@ pub struct Accel {
 
 impl Accel {
     pub fn of(inputs: &AccelInputs) -> Accel {
-        let run = simulate(
-            inputs,
-            DT_S,
-            100.0_f64.max(EVENT_M + STAGING_M),
-            100.0 / KMH,
-        );
+        let run = simulate(inputs, DT_S, RUN_DISTANCE_M, RUN_SPEED_MPS);
         let splits = Splits::of(&run);
         let tables = vec![splits_table(&splits, &run), trace_table(&run)];
         Accel {

@@ -1,0 +1,62 @@
+//! What the CG-height study and the sensitivity table read: the run's inputs and the few setup
+//! values a re-solve needs to change one of them (density from altitude, the AWD split, the
+//! final drive). Both studies re-solve the full run; nothing is linearised.
+
+use super::splits::{RUN_DISTANCE_M, RUN_SPEED_MPS};
+use super::{AccelInputs, DT_S, Splits, simulate};
+use crate::derived::air_density_kg_m3;
+use crate::setup::Setup;
+use crate::setup::choice::Layout;
+use crate::tyre::Tyre;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyInputs {
+    pub run: AccelInputs,
+    pub layout: Layout,
+    /// The front torque share when the study runs the car as AWD: the setup's, or for a
+    /// two-wheel-drive setup (share 0 or 1) the static front weight fraction.
+    pub awd_front_torque_fraction: f64,
+    pub altitude_m: f64,
+    pub air_temperature_c: f64,
+    pub final_drive_ratio: f64,
+}
+
+impl StudyInputs {
+    pub fn of(setup: &Setup, tyres: [Tyre; 2]) -> StudyInputs {
+        StudyInputs {
+            run: AccelInputs::of(setup, tyres),
+            layout: setup.powertrain.layout,
+            awd_front_torque_fraction: match setup.powertrain.front_torque_fraction {
+                share if share > 0.0 && share < 1.0 => share,
+                _ => setup.vehicle.front_weight_fraction,
+            },
+            altitude_m: setup.environment.altitude_m,
+            air_temperature_c: setup.environment.air_temperature_c,
+            final_drive_ratio: setup.powertrain.final_drive_ratio,
+        }
+    }
+
+    /// Air density of the run, kg/m³.
+    pub fn air_density_kg_m3(&self) -> f64 {
+        air_density_kg_m3(self.altitude_m, self.air_temperature_c)
+    }
+
+    /// The run's inputs with the car driven as `layout`.
+    pub fn with_layout(&self, layout: Layout) -> AccelInputs {
+        AccelInputs {
+            front_drive_fraction: match layout {
+                Layout::Rwd => 0.0,
+                Layout::Fwd => 1.0,
+                Layout::Awd => self.awd_front_torque_fraction,
+            },
+            ..self.run.clone()
+        }
+    }
+}
+
+/// The splits of one full run of `inputs`, the launch (first driven) sample beside them.
+pub fn splits_of(inputs: &AccelInputs) -> (Splits, Option<super::Sample>) {
+    let run = simulate(inputs, DT_S, RUN_DISTANCE_M, RUN_SPEED_MPS);
+    let launch = run.samples.first().copied();
+    (Splits::of(&run), launch)
+}
