@@ -269,8 +269,8 @@ fn the_cg_study_spans_100_mm_each_side_for_both_layouts_and_gives_the_rwd_verdic
     let rwd = t75(Layout::Rwd);
     assert!(rwd.windows(2).all(|w| w[1] < w[0]), "{rwd:?}");
     assert!(
-        cg.verdict.starts_with("Raise the CG of this RWD"),
-        "{}",
+        cg.verdict.advice.starts_with("Raise the CG (RWD)"),
+        "{:?}",
         cg.verdict
     );
     // The same car with every wheel driven (split as the static loads) loses with height.
@@ -282,8 +282,8 @@ fn the_cg_study_spans_100_mm_each_side_for_both_layouts_and_gives_the_rwd_verdic
 fn the_cg_height_of_an_untroubled_car_hardly_matters() {
     let cg = CgStudy::of(&constant_force_study());
     assert!(
-        cg.verdict.starts_with("CG height hardly matters"),
-        "{}",
+        cg.verdict.advice.starts_with("CG height hardly matters"),
+        "{:?}",
         cg.verdict
     );
 }

@@ -312,14 +312,14 @@ fn snapshot_broken_rule() {
 #[test]
 fn snapshot_tyres() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('2'));
+    key(&mut app, KeyCode::Char('3'));
     snapshot("tyres_start", &app);
 }
 
 #[test]
 fn snapshot_tyres_rear_heavy_load_derivation() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('2'));
+    key(&mut app, KeyCode::Char('3'));
     for c in ['a', 'f', 'c', 'd'] {
         key(&mut app, KeyCode::Char(c));
     }
@@ -330,7 +330,7 @@ fn snapshot_tyres_rear_heavy_load_derivation() {
 fn a_tyre_edit_re_solves_the_tyres_screen() {
     let mut app = builtin_app();
     go_to(&mut app, "tyres.pressure_bar");
-    key(&mut app, KeyCode::Char('2'));
+    key(&mut app, KeyCode::Char('3'));
     let before = screen(&app, 120, 40);
     key(&mut app, KeyCode::Right);
     let after = screen(&app, 120, 40);
@@ -348,4 +348,53 @@ fn a_tyre_edit_re_solves_the_tyres_screen() {
         peak(&after),
         "the MF row follows the pressure"
     );
+}
+
+#[test]
+fn snapshot_acceleration() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('2'));
+    snapshot("acceleration_start", &app);
+}
+
+#[test]
+fn snapshot_acceleration_cg_study_and_sensitivity() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('2'));
+    key(&mut app, KeyCode::Char('d'));
+    key(&mut app, KeyCode::Char('c'));
+    snapshot("acceleration_cg_study", &app);
+    key(&mut app, KeyCode::Char('d'));
+    key(&mut app, KeyCode::Char('c'));
+    snapshot("acceleration_sensitivity", &app);
+}
+
+#[test]
+fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('2'));
+    assert_eq!(app.field().key, "vehicle.mass_kg");
+    key(&mut app, KeyCode::End);
+    assert_eq!(app.field().key, "powertrain.power_cap_kw");
+    key(&mut app, KeyCode::Home);
+    key(&mut app, KeyCode::Down);
+    assert_eq!(app.field().key, "vehicle.cg_height_m");
+    let event = |app: &App| {
+        app.results
+            .as_ref()
+            .unwrap()
+            .accel
+            .splits
+            .t_75m_event_s
+            .unwrap()
+    };
+    let (before, text_before) = (event(&app), screen(&app, 80, 24));
+    // The built-in AWD car loses time as the CG rises (its CG study says so).
+    press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
+    assert!(event(&app) > before);
+    assert_ne!(text_before, screen(&app, 80, 24));
+    assert!(screen(&app, 80, 24).contains(&format!("FS event {:.3} s", event(&app))));
+    // The Setup screen keeps the field the editor left selected.
+    key(&mut app, KeyCode::Char('1'));
+    assert_eq!(app.field().key, "vehicle.cg_height_m");
 }

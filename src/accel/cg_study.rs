@@ -27,11 +27,32 @@ pub struct CgPoint {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct CgStudy {
+    /// The setup's own CG height, m.
+    pub cg_height_m: f64,
     /// The setup's layout first.
     pub layouts: Vec<Layout>,
     pub points: Vec<CgPoint>,
-    /// What to do with the CG for this car, and why, in one sentence each.
-    pub verdict: String,
+    pub verdict: Verdict,
+}
+
+/// What to do with the CG for this car, why, and what the other layouts would say.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Verdict {
+    pub advice: String,
+    pub reason: String,
+    pub other_layouts: String,
+}
+
+impl Verdict {
+    /// The whole verdict as one paragraph.
+    pub fn text(&self) -> String {
+        [&self.advice, &self.reason, &self.other_layouts]
+            .into_iter()
+            .filter(|s| !s.is_empty())
+            .cloned()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
 }
 
 impl CgStudy {
@@ -56,6 +77,7 @@ impl CgStudy {
             .collect::<Vec<_>>();
         let verdict = verdict(&layouts, &points);
         CgStudy {
+            cg_height_m: h0,
             layouts,
             points,
             verdict,
@@ -99,30 +121,34 @@ fn trend(points: &[&CgPoint]) -> Option<(f64, f64, f64)> {
     (dt.is_finite() && dfz.is_finite() && dforce.is_finite()).then_some((dt, dfz, dforce))
 }
 
-fn verdict(layouts: &[Layout], points: &[CgPoint]) -> String {
+fn verdict(layouts: &[Layout], points: &[CgPoint]) -> Verdict {
     let series = |l: Layout| points.iter().filter(|p| p.layout == l).collect::<Vec<_>>();
     let own = series(layouts[0]);
     let name = |l: Layout| l.word().to_uppercase();
     let Some((dt, dfz, dforce)) = trend(&own) else {
-        return "No verdict: the car does not reach 75 m at every CG height of the study.".into();
+        return Verdict {
+            advice: "No verdict: the car does not reach 75 m at every CG height of the study."
+                .into(),
+            reason: String::new(),
+            other_layouts: String::new(),
+        };
     };
     let span = (own.len() - 1) as f64 * CG_STEP_M / 0.01;
     let advice = if (dt * span).abs() < NO_EFFECT_S {
         format!(
-            "CG height hardly matters for this {}: under 1 ms over the study's span.",
+            "CG height hardly matters ({}): under 1 ms over the study's span.",
             name(layouts[0])
         )
     } else {
         format!(
-            "{} the CG of this {}: {:+.1} ms at 75 m per +10 mm.",
+            "{} the CG ({}): {:+.1} ms at 75 m per +10 mm.",
             if dt < 0.0 { "Raise" } else { "Lower" },
             name(layouts[0]),
             dt * 1e3
         )
     };
-    let why = format!(
-        " Each +10 mm moves {dfz:.0} N to the rear axle at launch and changes the launch drive \
-         force by {dforce:+.0} N{}.",
+    let reason = format!(
+        "Per +10 mm at launch: rear load {dfz:+.0} N, drive force {dforce:+.0} N{}.",
         if dforce.abs() < 1.0 {
             " (the engine, not the tyres, limits there)"
         } else if dforce > 0.0 {
@@ -131,12 +157,17 @@ fn verdict(layouts: &[Layout], points: &[CgPoint]) -> String {
             " (the front tyres lose more than the rear gain)"
         }
     );
-    let others = layouts[1..]
+    let other_layouts = layouts[1..]
         .iter()
         .filter_map(|&l| {
             trend(&series(l))
-                .map(|(dt, ..)| format!(" As {}: {:+.1} ms per +10 mm.", name(l), dt * 1e3))
+                .map(|(dt, ..)| format!("{}: {:+.1} ms per +10 mm.", name(l), dt * 1e3))
         })
-        .collect::<String>();
-    advice + &why + &others
+        .collect::<Vec<_>>()
+        .join(" ");
+    Verdict {
+        advice,
+        reason,
+        other_layouts,
+    }
 }

@@ -38,7 +38,7 @@ impl AccelStudies {
     pub fn json(&self) -> Json {
         json!({
             "cg_study": {
-                "verdict": self.cg.verdict,
+                "verdict": self.cg.verdict.text(),
                 "points": self.cg.points.iter().map(|p| json!({
                     "layout": p.layout.word(),
                     "cg_height_m": p.cg_height_m,

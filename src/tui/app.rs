@@ -36,11 +36,12 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
-    /// Tyres screen: the other axle, the next load, the next chart, table or derivation.
+    /// Tyres screen: the other axle, the next load.
     TyreAxle,
     TyreLoad,
-    TyreChart,
-    TyreDetails,
+    /// The screen's next chart, and its next table (or view).
+    NextChart,
+    NextTable,
     Help,
     Quit,
     Yes,
@@ -80,18 +81,56 @@ pub enum Purpose {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Screen {
     Setup,
+    Acceleration,
     Tyres,
 }
 
 impl Screen {
-    pub const ALL: &'static [Screen] = &[Screen::Setup, Screen::Tyres];
+    pub const ALL: &'static [Screen] = &[Screen::Setup, Screen::Acceleration, Screen::Tyres];
 
     pub fn title(self) -> &'static str {
         match self {
             Screen::Setup => "Setup",
+            Screen::Acceleration => "Acceleration",
             Screen::Tyres => "Tyres",
         }
     }
+
+    /// The setup keys the screen's compact editor offers (none: the screen has no editor).
+    pub fn editor(self) -> &'static [&'static str] {
+        match self {
+            Screen::Acceleration => &[
+                "vehicle.mass_kg",
+                "vehicle.cg_height_m",
+                "aero.downforce_coefficient",
+                "aero.drag_coefficient",
+                "aero.front_balance_fraction",
+                "powertrain.layout",
+                "powertrain.gear_ratios",
+                "powertrain.final_drive_ratio",
+                "powertrain.shift_time_s",
+                "driver.target_slip_ratio",
+                "powertrain.front_torque_fraction",
+                "powertrain.power_cap_kw",
+            ],
+            Screen::Setup | Screen::Tyres => &[],
+        }
+    }
+}
+
+/// What the Acceleration screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct AccelView {
+    /// Index into [`AccelView::CHARTS`]: the one chart of a narrow terminal, the lower of the
+    /// two (under v(t)) of a wide one.
+    pub chart: usize,
+    /// Index into [`AccelView::TABLES`].
+    pub table: usize,
+}
+
+impl AccelView {
+    pub const CHARTS: [&'static str; 3] = ["v(t)", "a(t)", "x(t)"];
+    pub const TABLES: [&'static str; 3] = ["splits", "CG height study", "sensitivity"];
 }
 
 /// What the Tyres screen shows.
@@ -145,6 +184,7 @@ pub struct App {
     pub selected: usize,
     pub screen: Screen,
     pub tyre_view: TyreView,
+    pub accel_view: AccelView,
     pub mode: Mode,
     pub status: Option<Status>,
     solver: Solver,
@@ -167,6 +207,7 @@ impl App {
             selected: 0,
             screen: Screen::Setup,
             tyre_view: TyreView::default(),
+            accel_view: AccelView::default(),
             mode: Mode::Browse,
             status: None,
             solver: Solver::default(),
@@ -233,10 +274,7 @@ impl App {
 
     fn browse(&mut self, action: Action) {
         match action {
-            Action::Move(n) => {
-                let last = fields().len() as i64 - 1;
-                self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
-            }
+            Action::Move(n) => self.move_selection(n),
             Action::Nudge { steps, coarse } => self.nudge(steps, coarse),
             Action::StartEdit => {
                 let buffer = match self.field().value(&self.setup) {
@@ -259,19 +297,67 @@ impl App {
                     .iter()
                     .position(|s| *s == self.screen)
                     .unwrap_or(0) as i32;
-                self.screen = Screen::ALL[(i + step).rem_euclid(n) as usize];
+                self.show(Screen::ALL[(i + step).rem_euclid(n) as usize]);
             }
             Action::GoToScreen(i) => match Screen::ALL.get(i) {
-                Some(s) => self.screen = *s,
+                Some(s) => self.show(*s),
                 None => self.error(format!("there is no screen {}", i + 1)),
             },
-            Action::TyreAxle | Action::TyreLoad | Action::TyreChart | Action::TyreDetails => {
-                self.tyre_action(action)
-            }
+            Action::TyreAxle | Action::TyreLoad => self.tyre_action(action),
+            Action::NextChart | Action::NextTable => self.view_action(action),
             Action::Help => self.mode = Mode::Help,
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
             Action::Quit => self.quit = true,
             _ => {}
+        }
+    }
+
+    /// Moves the field cursor: through the screen's compact editor, or through every field.
+    fn move_selection(&mut self, n: i32) {
+        let editor = self.screen.editor();
+        if editor.is_empty() {
+            let last = fields().len() as i64 - 1;
+            self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
+            return;
+        }
+        let at = editor
+            .iter()
+            .position(|k| *k == self.field().key)
+            .unwrap_or(0) as i64;
+        let next = (at + n as i64).clamp(0, editor.len() as i64 - 1) as usize;
+        self.select(editor[next]);
+    }
+
+    fn select(&mut self, key: &str) {
+        if let Some(i) = fields().iter().position(|f| f.key == key) {
+            self.selected = i;
+        }
+    }
+
+    /// Switches screens; a screen with an editor starts on its first field unless the
+    /// selected field is one of its own.
+    fn show(&mut self, screen: Screen) {
+        self.screen = screen;
+        let editor = screen.editor();
+        if let Some(first) = editor.first()
+            && !editor.contains(&self.field().key)
+        {
+            self.select(first);
+        }
+    }
+
+    fn view_action(&mut self, action: Action) {
+        let next = |i: &mut usize, n: usize| *i = (*i + 1) % n;
+        match (self.screen, action) {
+            (Screen::Tyres, Action::NextChart) => {
+                next(&mut self.tyre_view.chart, TyreView::CHARTS.len())
+            }
+            (Screen::Tyres, _) => self.tyre_view.details = !self.tyre_view.details,
+            (Screen::Acceleration, Action::NextChart) => {
+                next(&mut self.accel_view.chart, AccelView::CHARTS.len())
+            }
+            (Screen::Acceleration, _) => next(&mut self.accel_view.table, AccelView::TABLES.len()),
+            (Screen::Setup, _) => self.info("the Setup screen has no charts or views"),
         }
     }
 
@@ -288,9 +374,7 @@ impl App {
                     Axle::Rear => Axle::Front,
                 }
             }
-            Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
-            Action::TyreChart => view.chart = (view.chart + 1) % TyreView::CHARTS.len(),
-            _ => view.details = !view.details,
+            _ => view.load = (view.load + 1) % LOAD_FACTORS.len(),
         }
     }
 

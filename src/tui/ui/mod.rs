@@ -1,8 +1,11 @@
 //! Drawing: the frame (tabs, status, key bar, overlays) and one file per screen.
 
+mod accel;
+mod editor;
 mod help;
 mod plot;
 mod setup;
+mod text;
 mod tyres;
 
 use ratatui::Frame;
@@ -42,6 +45,7 @@ pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
     frame.render_widget(tab_line(app, theme), tabs);
     match app.screen {
         Screen::Setup => frame.render_widget(setup::SetupScreen { app, theme }, body),
+        Screen::Acceleration => frame.render_widget(accel::AccelScreen { app, theme }, body),
         Screen::Tyres => frame.render_widget(tyres::TyresScreen { app, theme }, body),
     }
     frame.render_widget(info_line(app, theme), info);

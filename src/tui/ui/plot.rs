@@ -23,6 +23,10 @@ pub struct Plot<'a> {
     pub title: String,
     pub x_label: &'a str,
     pub series: Vec<Series<'a>>,
+    /// Vertical marks at x, labelled at the top, drawn behind the curves.
+    pub marks: Vec<(f64, String)>,
+    /// One character a column under the curves: each entry holds from its x on (sorted by x).
+    pub band: Vec<(f64, char, Style)>,
     pub theme: &'a Theme,
 }
 
@@ -51,7 +55,13 @@ impl Plot<'_> {
             y = [y[0] - 1.0, y[0] + 1.0];
         }
         let pad = 0.05 * (y[1] - y[0]);
-        Some((x, [y[0] - pad, y[1] + pad]))
+        // A curve that starts from zero (a speed, a distance) keeps zero as its floor.
+        let floor = if y[0] >= 0.0 {
+            (y[0] - pad).max(0.0)
+        } else {
+            y[0] - pad
+        };
+        Some((x, [floor, y[1] + pad]))
     }
 }
 
@@ -83,11 +93,12 @@ impl Widget for Plot<'_> {
             );
             return;
         };
+        let band_rows = u16::from(!self.band.is_empty() && inner.height > 6);
         let plot = Rect {
             x: inner.x + Y_LABELS,
             y: inner.y + 1,
             width: inner.width - Y_LABELS,
-            height: inner.height - 2,
+            height: inner.height - 2 - band_rows,
         };
         let dim = self.theme.dim();
         for (row, value) in [(plot.y, yb[1]), (plot.y + plot.height - 1, yb[0])] {
@@ -103,16 +114,59 @@ impl Widget for Plot<'_> {
         );
         buf.set_stringn(
             plot.x,
-            plot.y + plot.height,
+            plot.y + plot.height + band_rows,
             x_axis,
             plot.width as usize,
             dim,
         );
+        if band_rows > 0 {
+            self.draw_band(buf, plot, xb);
+        }
+        self.draw_marks(buf, plot, xb);
         // Without colour, Braille dots of overlaid curves cannot be told apart: each series
         // then draws its own glyph, one a cell.
         let glyphs = self.theme.ascii || !self.theme.color;
         let canvas = Canvas::new(plot, xb, yb, glyphs);
         canvas.draw(buf, &self.series, dim);
+    }
+}
+
+impl Plot<'_> {
+    /// The column of `x` in `plot`, if inside it.
+    fn column(plot: Rect, xb: [f64; 2], x: f64) -> Option<u16> {
+        let c = ((x - xb[0]) / (xb[1] - xb[0]) * f64::from(plot.width - 1)).round();
+        (c >= 0.0 && c < f64::from(plot.width)).then_some(c as u16)
+    }
+
+    fn draw_band(&self, buf: &mut Buffer, plot: Rect, xb: [f64; 2]) {
+        let row = plot.y + plot.height;
+        for c in 0..plot.width {
+            let x = xb[0] + (f64::from(c) + 0.5) / f64::from(plot.width) * (xb[1] - xb[0]);
+            if let Some((_, glyph, style)) = self.band.iter().rev().find(|(from, ..)| *from <= x) {
+                buf[(plot.x + c, row)].set_char(*glyph).set_style(*style);
+            }
+        }
+    }
+
+    /// The marks' lines, and their labels on the row above the curves (the legend row), each
+    /// label left out where it would run into the previous one.
+    fn draw_marks(&self, buf: &mut Buffer, plot: Rect, xb: [f64; 2]) {
+        let dim = self.theme.dim();
+        let line = if self.theme.ascii { ':' } else { '┊' };
+        let mut free_from = 0;
+        for (x, label) in &self.marks {
+            let Some(c) = Self::column(plot, xb, *x) else {
+                continue;
+            };
+            for r in 0..plot.height {
+                buf[(plot.x + c, plot.y + r)].set_char(line).set_style(dim);
+            }
+            let width = label.chars().count() as u16;
+            if c >= free_from && c + width <= plot.width {
+                buf.set_stringn(plot.x + c, plot.y - 1, label, width as usize, dim);
+                free_from = c + width + 1;
+            }
+        }
     }
 }
 

@@ -12,6 +12,8 @@ use crate::table::Cell;
 use crate::tui::app::{App, Mode};
 use crate::tui::theme::Theme;
 
+use super::text::{fit, fit_left};
+
 pub struct SetupScreen<'a> {
     pub app: &'a App,
     pub theme: &'a Theme,
@@ -196,23 +198,4 @@ impl SetupScreen<'_> {
         }
         Paragraph::new(lines).render(inner, buf);
     }
-}
-
-/// Cuts text to `width` characters, marking the cut.
-fn fit(text: &str, width: usize, ellipsis: &str) -> String {
-    if text.chars().count() <= width {
-        return text.to_string();
-    }
-    let kept: String = text.chars().take(width.saturating_sub(1)).collect();
-    format!("{kept}{ellipsis}")
-}
-
-/// Like [`fit`] but keeps the end (the cursor end of a typed value).
-fn fit_left(text: &str, width: usize, ellipsis: &str) -> String {
-    let n = text.chars().count();
-    if n <= width {
-        return text.to_string();
-    }
-    let kept: String = text.chars().skip(n - width + 1).collect();
-    format!("{ellipsis}{kept}")
 }

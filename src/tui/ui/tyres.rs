@@ -153,6 +153,8 @@ impl TyresScreen<'_> {
             title: title.into(),
             x_label,
             series,
+            marks: Vec::new(),
+            band: Vec::new(),
             theme: self.theme,
         }
     }

@@ -1,0 +1,301 @@
+//! The Acceleration screen: the splits, v(t), a(t) and x(t) with the shifts, the 75 and 100 m
+//! marks and what limited the drive along the run, the CG-height study, the sensitivity table
+//! and a compact editor for the inputs that matter here.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
+
+use super::editor::Editor;
+use super::plot::{Plot, Series};
+use super::text::fit;
+use crate::accel::{Accel, AccelStudies, Limit, Splits};
+use crate::setup::choice::{self, Choice};
+use crate::table::format_significant;
+use crate::tui::app::{AccelView, App, Screen};
+use crate::tui::theme::Theme;
+
+pub struct AccelScreen<'a> {
+    pub app: &'a App,
+    pub theme: &'a Theme,
+}
+
+const KMH: f64 = 3.6;
+
+/// Wide enough for v(t) above a(t) and x(t) side by side.
+fn is_wide(area: Rect) -> bool {
+    area.width >= 110 && area.height >= 34
+}
+
+/// What each limit draws in the band under a chart, and its colour index.
+fn limit_glyph(limit: Limit) -> (char, usize) {
+    match limit {
+        Limit::Tyre => ('T', 0),
+        Limit::Engine => ('E', 1),
+        Limit::PowerCap => ('P', 2),
+        Limit::Shift => ('S', 3),
+    }
+}
+
+impl Widget for AccelScreen<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let (app, theme) = (self.app, self.theme);
+        let keys = Screen::Acceleration.editor();
+        let [header, editor, rest] = Layout::vertical([
+            Constraint::Length(1),
+            Constraint::Length(Editor::height(keys, area.width)),
+            Constraint::Min(0),
+        ])
+        .areas(area);
+        Editor { app, theme, keys }.render(editor, buf);
+        let Some(results) = &app.results else {
+            let text = format!(
+                "No acceleration run: the setup breaks {} rule(s); they are listed on the Setup screen.",
+                app.problems.len()
+            );
+            Paragraph::new(text)
+                .style(theme.error())
+                .wrap(Wrap { trim: true })
+                .render(rest, buf);
+            return;
+        };
+        let (accel, studies) = (&results.accel, &results.accel_studies);
+        self.header(&accel.splits).render(header, buf);
+        let wide = is_wide(area);
+        let [charts, table] = Layout::horizontal([
+            Constraint::Fill(1),
+            Constraint::Length(if wide { 52 } else { 38 }),
+        ])
+        .areas(rest);
+        let traces = Traces::of(accel);
+        if wide {
+            let [top, bottom] = Layout::vertical([Constraint::Fill(1); 2]).areas(charts);
+            let [a, x] = Layout::horizontal([Constraint::Fill(1); 2]).areas(bottom);
+            self.chart(accel, &traces, 0).render(top, buf);
+            self.chart(accel, &traces, 1).render(a, buf);
+            self.chart(accel, &traces, 2).render(x, buf);
+        } else {
+            self.chart(accel, &traces, app.accel_view.chart)
+                .render(charts, buf);
+        }
+        match app.accel_view.table {
+            0 => self.splits(accel, table.width),
+            1 => self.cg_study(studies, table, wide),
+            _ => self.sensitivity(studies, table.width),
+        }
+        .render(table, buf);
+    }
+}
+
+/// The run's curves against time, for the charts.
+struct Traces {
+    v_kmh: Vec<(f64, f64)>,
+    a_mps2: Vec<(f64, f64)>,
+    x_m: Vec<(f64, f64)>,
+}
+
+impl Traces {
+    fn of(accel: &Accel) -> Traces {
+        let s = &accel.run.samples;
+        let mut v_kmh: Vec<(f64, f64)> = s.iter().map(|p| (p.t_s, p.v_mps * KMH)).collect();
+        let mut x_m: Vec<(f64, f64)> = s.iter().map(|p| (p.t_s, p.x_m)).collect();
+        // a is constant over a step: draw it as steps.
+        let a_mps2 = accel
+            .run
+            .samples
+            .iter()
+            .enumerate()
+            .flat_map(|(k, p)| {
+                let end = s.get(k + 1).map_or(accel.run.end_t_s, |n| n.t_s);
+                [(p.t_s, p.a_mps2), (end, p.a_mps2)]
+            })
+            .collect();
+        if let Some(last) = s.last() {
+            let h = accel.run.end_t_s - last.t_s;
+            v_kmh.push((accel.run.end_t_s, (last.v_mps + last.a_mps2 * h) * KMH));
+            x_m.push((
+                accel.run.end_t_s,
+                last.x_m + last.v_mps * h + 0.5 * last.a_mps2 * h * h,
+            ));
+        }
+        Traces { v_kmh, a_mps2, x_m }
+    }
+}
+
+impl AccelScreen<'_> {
+    fn header(&self, s: &Splits) -> Line<'static> {
+        let t = |v: Option<f64>| v.map_or("not reached".into(), |v| format!("{v:.3} s"));
+        let mut text = format!(
+            " FS event {} · 0-75 m {} · 0-100 m {} · 0-100 km/h {}",
+            t(s.t_75m_event_s),
+            t(s.t_75m_s),
+            t(s.t_100m_s),
+            t(s.t_0_100kmh_s)
+        );
+        if s.wheelie {
+            text += " · FRONT LIFTS";
+        }
+        Line::styled(text, self.theme.title())
+    }
+
+    fn chart<'a>(&'a self, accel: &Accel, traces: &'a Traces, chart: usize) -> Plot<'a> {
+        let (title, points) = match chart {
+            0 => ("v(t), km/h", &traces.v_kmh),
+            1 => ("a(t), m/s²", &traces.a_mps2),
+            _ => ("x(t), m", &traces.x_m),
+        };
+        let mut marks: Vec<(f64, String)> = accel
+            .run
+            .shifts
+            .iter()
+            .map(|sh| (sh.t_s, sh.to_gear.to_string()))
+            .collect();
+        for (t, label) in [
+            (accel.splits.t_75m_s, "75m"),
+            (accel.splits.t_100m_s, "100m"),
+        ] {
+            if let Some(t) = t {
+                marks.push((t, label.into()));
+            }
+        }
+        let band = accel
+            .run
+            .samples
+            .iter()
+            .map(|s| {
+                let (glyph, colour) = limit_glyph(s.limit);
+                (s.t_s, glyph, self.theme.series(colour))
+            })
+            .collect();
+        Plot {
+            title: title.into(),
+            x_label: "t, s",
+            series: vec![Series {
+                name: "",
+                points,
+                style: self.theme.series(0),
+                glyph: '*',
+            }],
+            marks,
+            band,
+            theme: self.theme,
+        }
+    }
+
+    fn block(&self, which: usize) -> Block<'static> {
+        Block::bordered()
+            .border_set(self.theme.border())
+            .title(format!(
+                " {} (d: {}) ",
+                AccelView::TABLES[which],
+                AccelView::TABLES[(which + 1) % AccelView::TABLES.len()]
+            ))
+    }
+
+    fn splits(&self, accel: &Accel, width: u16) -> Paragraph<'static> {
+        let width = width.saturating_sub(2) as usize;
+        let table = &accel.tables[0];
+        // Rows: key, quantity, value, unit; the header shows the times already.
+        let mut lines: Vec<Line> = table
+            .rows
+            .iter()
+            .skip(4)
+            .map(|row| {
+                let value = row[2].display(4);
+                let unit = match row[3].display(4) {
+                    u if u == "-" => String::new(),
+                    u => u,
+                };
+                let room = width.saturating_sub(value.len() + unit.len() + 2);
+                Line::raw(format!(
+                    "{:<room$} {value} {unit}",
+                    fit(&row[1].display(4), room, self.theme.ellipsis())
+                ))
+            })
+            .collect();
+        lines.push(Line::styled(
+            "Chart: a number marks a shift into that gear; under the curve, what limits the \
+             drive: T tyre, E engine, P power cap, S shift",
+            self.theme.dim(),
+        ));
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: true })
+            .block(self.block(0))
+    }
+
+    /// The verdict (its reason only when wide) and the event times against CG height,
+    /// every other height when the panel is short; the setup's own height is marked.
+    fn cg_study(&self, studies: &AccelStudies, area: Rect, wide: bool) -> Paragraph<'static> {
+        let cg = &studies.cg;
+        let name = |l: choice::Layout| l.word().to_uppercase();
+        let verdict = &cg.verdict;
+        let mut text = verdict.advice.clone();
+        if wide {
+            text = verdict.text();
+        } else if !verdict.other_layouts.is_empty() {
+            text = format!("{text} {}", verdict.other_layouts);
+        }
+        let width = area.width.saturating_sub(2).max(1) as usize;
+        let verdict_rows = text.chars().count().div_ceil(width) + 1;
+        let mut head = format!("{:>8}", "CG mm");
+        for l in &cg.layouts {
+            head += &format!("{:>11}", format!("{} event", name(*l)));
+        }
+        let mut lines = vec![Line::raw(text), Line::styled(head, self.theme.section())];
+        let own: Vec<_> = cg.series(cg.layouts[0]).collect();
+        let room = (area.height.saturating_sub(2) as usize).saturating_sub(verdict_rows + 1);
+        let step = own.len().div_ceil(room.max(1)).max(1);
+        let middle = own
+            .iter()
+            .position(|p| (p.cg_height_m - cg.cg_height_m).abs() < 1e-9)
+            .unwrap_or(0);
+        for (k, p) in own.iter().enumerate() {
+            if k.abs_diff(middle) % step != 0 {
+                continue;
+            }
+            let mark = match (k == middle, self.theme.ascii) {
+                (false, _) => " ",
+                (true, false) => "▸",
+                (true, true) => ">",
+            };
+            let mut row = format!("{mark}{:>7.0}", p.cg_height_m * 1e3);
+            for l in &cg.layouts {
+                let t = cg
+                    .series(*l)
+                    .nth(k)
+                    .and_then(|q| q.splits.t_75m_event_s)
+                    .map_or("n/a".to_string(), |t| format!("{t:.3} s"));
+                row += &format!("{t:>11}");
+            }
+            lines.push(Line::raw(row));
+        }
+        // Not trimmed: the table's columns keep their leading spaces.
+        Paragraph::new(lines)
+            .wrap(Wrap { trim: false })
+            .block(self.block(1))
+    }
+
+    fn sensitivity(&self, studies: &AccelStudies, width: u16) -> Paragraph<'static> {
+        let label_width = (width.saturating_sub(2) as usize).saturating_sub(28);
+        let ms = |v: Option<f64>| v.map_or("n/a".to_string(), |v| format!("{:+.1}", v * 1e3));
+        let mut lines = vec![Line::styled(
+            format!(
+                "{:<label_width$}{:>10}{:>9}{:>9}",
+                "Δt in ms for", "a step", "100 m", "event"
+            ),
+            self.theme.section(),
+        )];
+        for s in &studies.sensitivity {
+            let unit = if s.unit == "-" { "" } else { s.unit };
+            let step = format!("+{}{unit}", format_significant(s.step, 2));
+            lines.push(Line::raw(format!(
+                "{:<label_width$}{step:>10}{:>9}{:>9}",
+                fit(s.label, label_width, self.theme.ellipsis()),
+                ms(s.dt_100m_s),
+                ms(s.dt_75m_event_s)
+            )));
+        }
+        Paragraph::new(lines).block(self.block(2))
+    }
+}

@@ -1,0 +1,107 @@
+//! A screen's compact editor: the setup keys that matter there, in columns, edited with the
+//! same keys and checks as the Setup screen.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Widget};
+
+use super::text::{fit, fit_left};
+use crate::setup::fields::field;
+use crate::tui::app::{App, Mode};
+use crate::tui::theme::Theme;
+
+pub struct Editor<'a> {
+    pub app: &'a App,
+    pub theme: &'a Theme,
+    pub keys: &'static [&'static str],
+}
+
+/// The narrowest column a field is drawn in.
+const COLUMN_WIDTH: u16 = 26;
+const VALUE_WIDTH: usize = 9;
+
+impl Editor<'_> {
+    /// Rows the editor needs at `width`, its border included.
+    pub fn height(keys: &[&str], width: u16) -> u16 {
+        let columns = (width.saturating_sub(2) / COLUMN_WIDTH).max(1) as usize;
+        keys.len().div_ceil(columns) as u16 + 2
+    }
+}
+
+impl Widget for Editor<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let block = Block::bordered()
+            .border_set(self.theme.border())
+            .title(" Inputs (↑↓ select, ←→ nudge, Enter type) ");
+        let inner = block.inner(area);
+        block.render(area, buf);
+        let columns = (inner.width / COLUMN_WIDTH).max(1) as usize;
+        let width = inner.width as usize / columns;
+        let rows = self.keys.len().div_ceil(columns);
+        for (i, key) in self.keys.iter().enumerate() {
+            let (row, column) = (i % rows, i / rows);
+            if row >= inner.height as usize {
+                continue;
+            }
+            let place = Rect {
+                x: inner.x + (column * width) as u16,
+                y: inner.y + row as u16,
+                width: width as u16,
+                height: 1,
+            };
+            Paragraph::new(self.cell(key, width)).render(place, buf);
+        }
+    }
+}
+
+impl Editor<'_> {
+    /// `*label value unit`, the selected field highlighted, a changed one marked.
+    fn cell(&self, key: &str, width: usize) -> Line<'static> {
+        let (app, theme) = (self.app, self.theme);
+        let Some(f) = field(key) else {
+            return Line::styled(format!("unknown key {key}"), theme.error());
+        };
+        let selected = app.field().key == f.key;
+        let dirty = app.is_field_dirty(f);
+        let unit = if f.unit == "-" { "" } else { f.unit };
+        let unit_width = unit.chars().count().min(5);
+        let value = match (&app.mode, selected) {
+            (Mode::Editing { buffer, .. }, true) => fit_left(
+                &format!("{buffer}{}", theme.cursor()),
+                VALUE_WIDTH,
+                theme.ellipsis(),
+            ),
+            _ => fit(
+                &f.value(&app.setup).display(),
+                VALUE_WIDTH,
+                theme.ellipsis(),
+            ),
+        };
+        let label_width = width.saturating_sub(3 + VALUE_WIDTH + unit_width + 1);
+        let label = fit(f.label, label_width, theme.ellipsis());
+        let unit = fit(unit, unit_width, theme.ellipsis());
+        let mut style = if dirty {
+            theme.changed()
+        } else {
+            Style::default()
+        };
+        if selected {
+            style = style.patch(theme.selected());
+        }
+        let flag = if app.problem_for(f.key).is_some() {
+            "!"
+        } else {
+            " "
+        };
+        Line::from(vec![
+            Span::styled(flag, theme.error()),
+            Span::styled(if dirty { "*" } else { " " }, theme.changed()),
+            Span::styled(
+                format!("{label:<label_width$}{value:>VALUE_WIDTH$} {unit:<unit_width$}"),
+                style,
+            ),
+        ])
+    }
+}

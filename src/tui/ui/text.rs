@@ -1,0 +1,20 @@
+//! Text that must fit a cell of the screen.
+
+/// Cuts text to `width` characters, marking the cut.
+pub fn fit(text: &str, width: usize, ellipsis: &str) -> String {
+    if text.chars().count() <= width {
+        return text.to_string();
+    }
+    let kept: String = text.chars().take(width.saturating_sub(1)).collect();
+    format!("{kept}{ellipsis}")
+}
+
+/// Like [`fit`] but keeps the end (the cursor end of a typed value).
+pub fn fit_left(text: &str, width: usize, ellipsis: &str) -> String {
+    let n = text.chars().count();
+    if n <= width {
+        return text.to_string();
+    }
+    let kept: String = text.chars().skip(n - width + 1).collect();
+    format!("{ellipsis}{kept}")
+}
