@@ -398,3 +398,27 @@ fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
     key(&mut app, KeyCode::Char('1'));
     assert_eq!(app.field().key, "vehicle.cg_height_m");
 }
+
+#[test]
+fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
+    let mut app = builtin_app().with_worker();
+    key(&mut app, KeyCode::Char('2'));
+    key(&mut app, KeyCode::Down);
+    assert_eq!(app.field().key, "vehicle.cg_height_m");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    assert!(app.is_solving());
+    assert!(screen(&app, 80, 24).contains("solving…"));
+    let start = std::time::Instant::now();
+    while !app.receive() {
+        assert!(start.elapsed().as_secs() < 20, "no answer from the worker");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    assert!(!app.is_solving());
+    // The answer is for the setup as it is now, the same as solving it here.
+    let here = trackside::solve::solve(&app.setup);
+    let shown = &app.results.as_ref().unwrap().accel.splits;
+    assert_eq!(shown.t_75m_event_s, here.accel.splits.t_75m_event_s);
+    assert!(screen(&app, 80, 24).contains("solved in"));
+}

@@ -8,6 +8,7 @@ use crate::setup::rules::{self, Broken};
 use crate::setup::tyre_files;
 use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
+use crate::tui::worker::{Answer, Worker};
 use crate::tyre::analysis::LOAD_FACTORS;
 use crate::tyre::axle::Axle;
 
@@ -173,6 +174,12 @@ pub struct Status {
 
 const UNDO_LIMIT: usize = 1000;
 
+/// Where solves run: on this thread (tests, benchmarks) or on a worker (the workbench).
+enum Engine {
+    Inline(Solver),
+    Worker(Worker),
+}
+
 pub struct App {
     /// The setup as loaded or last saved, with its document.
     pub file: SetupFile,
@@ -187,8 +194,12 @@ pub struct App {
     pub accel_view: AccelView,
     pub mode: Mode,
     pub status: Option<Status>,
-    solver: Solver,
-    /// The current setup's results; `None` while it breaks a rule between keys.
+    engine: Engine,
+    /// The number of the last solve asked for, and whether its answer is still to come.
+    requested: u64,
+    solving: bool,
+    /// The current setup's results; `None` while it breaks a rule between keys. While
+    /// [`App::is_solving`], these are the previous setup's.
     pub results: Option<Results>,
     /// Rules between keys the current setup breaks.
     pub problems: Vec<Broken>,
@@ -210,7 +221,9 @@ impl App {
             accel_view: AccelView::default(),
             mode: Mode::Browse,
             status: None,
-            solver: Solver::default(),
+            engine: Engine::Inline(Solver::default()),
+            requested: 0,
+            solving: false,
             results: None,
             problems: Vec::new(),
             last_solve: None,
@@ -218,6 +231,65 @@ impl App {
         };
         app.resolve();
         app
+    }
+
+    /// The workbench's way: later solves run on a worker thread, so drawing never waits for
+    /// one. (The first solve, in [`App::new`], ran here: the first frame has results.)
+    pub fn with_worker(mut self) -> App {
+        self.engine = Engine::Worker(Worker::start());
+        self
+    }
+
+    /// A solve was asked for and its results have not come yet.
+    pub fn is_solving(&self) -> bool {
+        self.solving
+    }
+
+    /// Takes the worker's answer to the last request, if it has come; true when it did.
+    pub fn receive(&mut self) -> bool {
+        let Engine::Worker(worker) = &self.engine else {
+            return false;
+        };
+        match self
+            .solving
+            .then(|| worker.answer(self.requested))
+            .flatten()
+        {
+            Some(answer) => {
+                self.accept(answer);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Waits for the last request's results (export needs the current ones).
+    fn settle(&mut self) {
+        if let (Engine::Worker(worker), true) = (&self.engine, self.solving) {
+            match worker.wait(self.requested) {
+                Some(answer) => self.accept(answer),
+                None => self.solve_inline(),
+            }
+        }
+    }
+
+    fn accept(&mut self, answer: Answer) {
+        self.results = Some(answer.results);
+        self.last_solve = Some(answer.took);
+        self.solving = false;
+    }
+
+    /// Solves on this thread; also the fallback should the worker have stopped.
+    fn solve_inline(&mut self) {
+        if !matches!(self.engine, Engine::Inline(_)) {
+            self.engine = Engine::Inline(Solver::default());
+        }
+        if let Engine::Inline(solver) = &mut self.engine {
+            let start = Instant::now();
+            self.results = Some(solver.solve(&self.setup));
+            self.last_solve = Some(start.elapsed());
+        }
+        self.solving = false;
     }
 
     pub fn field(&self) -> &'static Field {
@@ -522,12 +594,17 @@ impl App {
         self.problems = rules::check(&self.setup, &base_dir);
         self.problems
             .extend(tyre_files::attach(&mut self.setup, &base_dir));
-        if self.problems.is_empty() {
-            let start = Instant::now();
-            self.results = Some(self.solver.solve(&self.setup));
-            self.last_solve = Some(start.elapsed());
-        } else {
+        if !self.problems.is_empty() {
             self.results = None;
+            self.solving = false;
+            return;
+        }
+        self.requested += 1;
+        match &self.engine {
+            Engine::Worker(worker) if worker.request(self.requested, self.setup.clone()) => {
+                self.solving = true
+            }
+            _ => self.solve_inline(),
         }
     }
 
@@ -564,6 +641,7 @@ impl App {
     }
 
     fn export(&mut self, dir: &std::path::Path) {
+        self.settle();
         let Some(results) = &self.results else {
             self.error("nothing to export: the setup breaks a rule (see the Setup screen)".into());
             return;

@@ -111,6 +111,10 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
         spans.push(Span::styled(" [modified]", theme.changed()));
     }
     match (&app.results, app.last_solve) {
+        _ if app.is_solving() => spans.push(Span::styled(
+            " · solving… (the numbers shown are the last setup's)",
+            theme.changed(),
+        )),
         (Some(_), Some(t)) => spans.push(Span::raw(format!(
             " · solved in {:.2} ms",
             t.as_secs_f64() * 1e3
