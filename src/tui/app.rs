@@ -176,7 +176,7 @@ const UNDO_LIMIT: usize = 1000;
 
 /// Where solves run: on this thread (tests, benchmarks) or on a worker (the workbench).
 enum Engine {
-    Inline(Solver),
+    Inline(Box<Solver>),
     Worker(Worker),
 }
 
@@ -221,7 +221,7 @@ impl App {
             accel_view: AccelView::default(),
             mode: Mode::Browse,
             status: None,
-            engine: Engine::Inline(Solver::default()),
+            engine: Engine::Inline(Box::default()),
             requested: 0,
             solving: false,
             results: None,
@@ -282,7 +282,7 @@ impl App {
     /// Solves on this thread; also the fallback should the worker have stopped.
     fn solve_inline(&mut self) {
         if !matches!(self.engine, Engine::Inline(_)) {
-            self.engine = Engine::Inline(Solver::default());
+            self.engine = Engine::Inline(Box::default());
         }
         if let Engine::Inline(solver) = &mut self.engine {
             let start = Instant::now();
