@@ -76,6 +76,8 @@ pub struct Run {
 /// Tyres are evaluated at least at this speed: the driver's slip target sets the operating
 /// point, and the Magic Formula's fade below VXLOW belongs to transient wheel models.
 const TYRE_SPEED_FLOOR_MPS: f64 = 3.0;
+/// The share of the rev limit over which the limiter fades the torque out.
+const LIMITER_BAND: f64 = 0.01;
 /// A run gives up after this long.
 const TIME_LIMIT_S: f64 = 60.0;
 
@@ -95,11 +97,10 @@ fn engine(i: &AccelInputs, gear: usize, v: f64) -> (f64, f64, Limit) {
     let radius = drive_radius(i);
     let wheel = v * (1.0 + i.target_slip_ratio) / radius;
     let rpm = (wheel * ratio * 60.0 / (2.0 * PI)).max(i.launch_rpm);
-    let mut torque = if rpm >= i.rev_limit_rpm {
-        0.0
-    } else {
-        interpolate(&i.torque_rpm, &i.torque_nm, rpm)
-    };
+    // The limiter takes the torque away over the last part below the limit, so the car settles
+    // at the limiter speed instead of chattering against a hard cut from step to step.
+    let fade = ((i.rev_limit_rpm - rpm) / (LIMITER_BAND * i.rev_limit_rpm)).clamp(0.0, 1.0);
+    let mut torque = interpolate(&i.torque_rpm, &i.torque_nm, rpm) * fade;
     let mut limit = Limit::Engine;
     if let Some(cap) = i.power_cap_w {
         let omega = rpm * 2.0 * PI / 60.0;
