@@ -10,6 +10,7 @@ pub mod cli;
 pub mod derived;
 pub mod export;
 pub mod report;
+pub mod ride;
 pub mod setup;
 pub mod solve;
 pub mod table;

@@ -103,6 +103,7 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         "setup": { "name": file.setup.meta.name, "file": file.display_name() },
         "derived": key_values(&results.derived.table),
         "accel": accel,
+        "ride": results.ride.json(),
         "tables": tables,
     })
 }

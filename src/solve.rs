@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::accel::{Accel, AccelInputs, AccelStudies, StudyInputs};
 use crate::derived::Derived;
+use crate::ride::{Ride, RideInputs};
 use crate::setup::Setup;
 use crate::table::Table;
 use crate::tyre::analysis::TyreAnalysis;
@@ -22,6 +23,7 @@ pub struct Results {
     pub tyres: Arc<TyreAnalysis>,
     pub accel: Arc<Accel>,
     pub accel_studies: Arc<AccelStudies>,
+    pub ride: Arc<Ride>,
 }
 
 impl Results {
@@ -31,6 +33,7 @@ impl Results {
         tables.extend(self.tyres.tables.iter());
         tables.extend(self.accel.tables.iter());
         tables.extend(self.accel_studies.tables.iter());
+        tables.extend(self.ride.tables.iter());
         tables
     }
 }
@@ -75,6 +78,7 @@ pub struct Solver {
     pub tyres: Cached<TyreInputs, TyreAnalysis>,
     pub accel: Cached<AccelInputs, Accel>,
     pub accel_studies: Cached<StudyInputs, AccelStudies>,
+    pub ride: Cached<RideInputs, Ride>,
 }
 
 impl Solver {
@@ -87,12 +91,14 @@ impl Solver {
         let study = StudyInputs::of(setup, chosen);
         let accel = self.accel.get(study.run.clone(), Accel::of);
         let accel_studies = self.accel_studies.get(study, AccelStudies::of);
+        let ride = self.ride.get(RideInputs::of(setup), Ride::of);
         Results {
             generation: self.generation,
             derived,
             tyres,
             accel,
             accel_studies,
+            ride,
         }
     }
 }

@@ -15,6 +15,12 @@ const STRUCTURAL: &[&str] = &[
     "model has no My",
     "no property file",
     "not reached",
+    // Ride: travel is checked, not optimised; a matrix cell off the case list; a mode of the
+    // winner's car with no counterpart at the setup's dampers; the J row's sum-only columns.
+    "not optimised",
+    "not a case",
+    "no match",
+    "a sum",
 ];
 
 fn numeric_fields() -> Vec<(usize, f64, f64)> {

@@ -11,7 +11,7 @@ use super::fields::{field, fields};
 use super::model::Setup;
 use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, line_col};
 use super::write::write_value;
-use super::{rules, tyre_files};
+use super::{files, rules};
 
 /// The built-in default setup, also written by `trackside new`.
 pub const DEFAULT_SETUP_TOML: &str = include_str!("../../setups/fs-ev.toml");
@@ -164,8 +164,8 @@ pub fn parse(
     match toml::from_str::<Setup>(&doc.to_string()) {
         Ok(mut setup) => {
             let reported: BTreeSet<String> = problems.iter().map(|p| p.key.clone()).collect();
-            let mut broken = rules::check(&setup, base_dir);
-            broken.extend(tyre_files::attach(&mut setup, base_dir));
+            let mut broken = rules::check(&setup);
+            broken.extend(files::attach(&mut setup, base_dir));
             problems.extend(
                 broken
                     .into_iter()

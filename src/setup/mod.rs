@@ -3,12 +3,12 @@
 pub mod choice;
 mod document;
 pub mod fields;
+pub mod files;
 mod load;
 pub mod model;
 pub mod problem;
 pub mod rules;
 mod save;
-pub mod tyre_files;
 mod write;
 
 pub use fields::{Field, Kind, Value, field, fields};

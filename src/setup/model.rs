@@ -95,7 +95,7 @@ pub struct AxleTyre {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tir: Option<String>,
     /// The property file `tir` names, read and checked when the setup is loaded or edited
-    /// ([`crate::setup::tyre_files::attach`]); never written to the setup file.
+    /// ([`crate::setup::files::attach`]); never written to the setup file.
     #[serde(skip)]
     pub property: Option<std::sync::Arc<crate::tyre::mf::MagicFormula>>,
     /// Stiffness factor B per unit slip ratio and per radian of slip angle. The portfolio's
@@ -279,6 +279,10 @@ pub struct Ride {
     /// `x_m,z_m` CSV, relative to the setup file; used when `road = "profile"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub road_profile: Option<String>,
+    /// The profile read from `road_profile` ([`crate::setup::files::attach`]); never written to
+    /// the setup file.
+    #[serde(skip)]
+    pub profile: Option<std::sync::Arc<crate::ride::road::Profile>>,
     pub bump_height_m: f64,
     pub bump_length_m: f64,
     pub speed_kmh: f64,

@@ -1,15 +1,13 @@
 //! Checks that involve more than one key (each key's own range is in the field table).
 
-use std::path::Path;
-
 use super::choice::{RoadKind, StiffnessSource, TyreModel};
 use super::model::{AxleSuspension, Setup, Wheel};
 
 /// A rule broken: the key to point at and what is wrong.
 pub type Broken = (String, String);
 
-/// Every cross-key rule this setup breaks; file paths are checked against `base_dir`.
-pub fn check(setup: &Setup, base_dir: &Path) -> Vec<Broken> {
+/// Every cross-key rule this setup breaks.
+pub fn check(setup: &Setup) -> Vec<Broken> {
     let mut broken = Vec::new();
     let mut fail = |key: &str, message: String| broken.push((key.to_string(), message));
 
@@ -176,18 +174,7 @@ pub fn check(setup: &Setup, base_dir: &Path) -> Vec<Broken> {
         }
     }
 
-    // Tyre property files are read (and checked) by `tyre_files::attach`.
-    if let Some(p) = ride.road_profile.as_deref()
-        && !base_dir.join(p).is_file()
-    {
-        fail(
-            "ride.road_profile",
-            format!(
-                "file \"{p}\" not found (looked in {})",
-                base_dir.join(p).display()
-            ),
-        );
-    }
+    // The files a setup names are read (and checked) by `files::attach`.
     broken
 }
 

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use crate::export;
+use crate::setup::files;
 use crate::setup::rules::{self, Broken};
-use crate::setup::tyre_files;
 use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
 use crate::tui::worker::{Answer, Worker};
@@ -591,9 +591,9 @@ impl App {
     /// Checks the rules between keys and, when they hold, solves.
     fn resolve(&mut self) {
         let base_dir = self.file.base_dir();
-        self.problems = rules::check(&self.setup, &base_dir);
+        self.problems = rules::check(&self.setup);
         self.problems
-            .extend(tyre_files::attach(&mut self.setup, &base_dir));
+            .extend(files::attach(&mut self.setup, &base_dir));
         if !self.problems.is_empty() {
             self.results = None;
             self.solving = false;

@@ -1,20 +1,35 @@
-//! Reads the tyre property files a setup names and attaches them to it.
+//! Reads the files a setup names (tyre property files, the road profile) and attaches them
+//! to it, so the analyses never touch the disk.
 //!
 //! A path is read relative to the setup's folder. When that file does not exist and the path
-//! points into `assets/tyres/` at a file trackside ships, the built-in copy is used, so the
-//! built-in setup and setups made by `trackside new` work wherever they are.
+//! points into `assets/tyres/` or `assets/roads/` at a file trackside ships, the built-in copy
+//! is used, so the built-in setup and setups made by `trackside new` work wherever they are.
 
 use std::path::Path;
 use std::sync::Arc;
 
 use super::Setup;
+use crate::ride::road::read_profile;
 use crate::tyre::mf::MagicFormula;
 use crate::tyre::tir::PropertyFile;
 
-/// Reads `tyres.front.tir` and `tyres.rear.tir` into the setup; returns (key, problem) for
-/// each file that is missing or broken (and leaves that axle without a property file).
+/// Reads `tyres.front.tir`, `tyres.rear.tir` and `ride.road_profile` into the setup; returns
+/// (key, problem) for each file that is missing or broken (and leaves it unattached).
 pub fn attach(setup: &mut Setup, base_dir: &Path) -> Vec<(String, String)> {
     let mut problems = Vec::new();
+    let ride = &mut setup.ride;
+    ride.profile = match ride
+        .road_profile
+        .as_deref()
+        .map(|p| read_profile(p, base_dir))
+    {
+        None => None,
+        Some(Ok(profile)) => Some(Arc::new(profile)),
+        Some(Err(problem)) => {
+            problems.push(("ride.road_profile".to_string(), problem));
+            None
+        }
+    };
     for (axle, tyre) in [
         ("front", &mut setup.tyres.front),
         ("rear", &mut setup.tyres.rear),

@@ -1,0 +1,402 @@
+//! Ride optimisation (portfolio §2, issue 5): a pitch-plane half car on a road, the RMS of the
+//! contact-patch force variations, heave and pitch accelerations and suspension travels, the
+//! per-metric damper optima (§2.3, Table 3), the cost ("cosh") function ranking of their
+//! combinations with the refinement of cases 17-20 (§2.4, Tables 8-10), the travel check
+//! (§2.5) and the theoretical ζ = 0.4 dampers beside the optimum (§2.6).
+//!
+//! Sources: portfolio §2.1-2.6 as corrected by `reference/NOTES.md` ("Half-car ride
+//! conventions", the cost function); ISO 8608:2016 for the road classes. Random roads are solved
+//! exactly in the frequency domain ([`frequency`]); profiles and bumps, and the travel check, in
+//! the time domain ([`time`]).
+//!
+//! Files: [`inputs`] (what is read from the setup), [`model`] (M, C, K, state space), [`modes`],
+//! [`road`], [`frequency`], [`time`], [`optimise`], [`ranking`], [`travel`], [`tables`].
+
+pub mod frequency;
+pub mod inputs;
+pub mod model;
+pub mod modes;
+pub mod optimise;
+pub mod ranking;
+pub mod road;
+pub mod tables;
+pub mod time;
+pub mod travel;
+
+use serde_json::{Value as Json, json};
+
+pub use inputs::{AxleInputs, RideInputs};
+pub use modes::Mode;
+pub use optimise::{Optimum, SearchBox};
+pub use ranking::{Case, Ranking};
+pub use road::RoadInput;
+pub use travel::TravelCheck;
+
+use crate::derived::FIRST_GUESS_ZETA;
+use crate::table::Table;
+use frequency::{FrequencyDomain, GridSpec};
+use model::{HalfCar, OUTPUTS};
+use road::SynthRoad;
+use time::TimeRoad;
+
+/// Machine keys of the six outputs (order of [`model::OUTPUTS`]).
+pub const OUTPUT_KEYS: [&str; OUTPUTS] = [
+    "rear_patch_n",
+    "front_patch_n",
+    "heave_mps2",
+    "pitch_radps2",
+    "front_travel_m",
+    "rear_travel_m",
+];
+/// Names of the six outputs.
+pub const OUTPUT_NAMES: [&str; OUTPUTS] = [
+    "rear patch force",
+    "front patch force",
+    "heave acceleration",
+    "pitch acceleration",
+    "front travel",
+    "rear travel",
+];
+/// Units of the six outputs.
+pub const OUTPUT_UNITS: [&str; OUTPUTS] = ["N", "N", "m/s²", "rad/s²", "m", "m"];
+
+/// Seed of the synthesised ISO road's phases.
+pub const ROAD_SEED: u64 = 8608;
+/// Length of the synthesised road of the travel check, m (rounded up to 2^k samples).
+pub const TRAVEL_ROAD_M: f64 = 160.0;
+/// Points of each damper sweep and of the transfer-function chart.
+pub const SWEEP_POINTS: usize = 41;
+pub const TRANSFER_POINTS: usize = 121;
+/// The transfer functions' frequency range, Hz (log grid).
+pub const TRANSFER_HZ: [f64; 2] = [0.1, 100.0];
+
+/// How the RMS values are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// ∫ |H|²·G_d dn on a random road.
+    FrequencyDomain,
+    /// A run over a profile or bump.
+    TimeDomain,
+}
+
+impl Method {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Method::FrequencyDomain => "frequency domain, exact integral of |H|²·G_d",
+            Method::TimeDomain => "time domain, exact stepping of the linear model",
+        }
+    }
+}
+
+/// RMS values of the six outputs at one damper pair.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Metrics {
+    pub dampers: [f64; 2],
+    pub rms: [f64; OUTPUTS],
+    /// The cost J of these dampers against the ranking's minima and weights.
+    pub cost: f64,
+}
+
+/// The theoretical ζ = 0.4 dampers (portfolio §2.3) beside the winner (§2.6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Theory {
+    pub zeta: f64,
+    pub metrics: Metrics,
+    /// Winner − theory, [C_f, C_r], N·s/m.
+    pub difference_ns_per_m: [f64; 2],
+}
+
+/// RMS of every output along one damper with the other held (a chart through the winner).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// 0: C_f varies at the winner's C_r; 1: C_r varies at the winner's C_f.
+    pub axle: usize,
+    pub held_ns_per_m: f64,
+    pub dampers_ns_per_m: Vec<f64>,
+    pub rms: Vec<[f64; OUTPUTS]>,
+}
+
+/// |H(f)| of the six outputs at the winner's dampers, road height under the front wheel as input.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transfer {
+    pub f_hz: Vec<f64>,
+    pub magnitude: Vec<[f64; OUTPUTS]>,
+}
+
+/// Everything the ride analysis found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    pub method: Method,
+    /// Modes at the setup's dampers and at the winner's.
+    pub modes: Vec<Mode>,
+    pub best_modes: Vec<Mode>,
+    /// The setup's dampers.
+    pub baseline: Metrics,
+    /// Per metric, in the portfolio's order (rear patch, front patch, heave, pitch).
+    pub optima: [Optimum; 4],
+    pub ranking: Ranking,
+    pub best: Case,
+    pub theory: Theory,
+    pub travel: TravelCheck,
+    pub sweeps: [Sweep; 2],
+    pub transfer: Transfer,
+    /// Model evaluations of the optimisation and ranking.
+    pub evaluations: usize,
+}
+
+/// The ride analysis of a setup.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ride {
+    pub road: String,
+    /// The analysis, or why it could not run (an unreadable profile, an impossible model).
+    pub solution: Result<Solution, String>,
+    /// `ride_metrics`, `ride_optima`, `ride_ranking`, `ride_cases`, `ride_travel`, `ride_modes`,
+    /// `ride_winner`, `ride_dampers`.
+    pub tables: Vec<Table>,
+}
+
+/// Evaluates all six RMS values at any dampers on the setup's road.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Evaluator {
+    Frequency(FrequencyDomain),
+    Time(TimeRoad),
+}
+
+impl Evaluator {
+    /// The evaluator of the setup's road.
+    pub fn of(inputs: &RideInputs, car: &HalfCar) -> Result<Evaluator, String> {
+        let v = inputs.speed_mps;
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("the ride speed {v} m/s must be positive"));
+        }
+        Ok(match &inputs.road {
+            RoadInput::Iso8608 { gd_n0_m3, .. } => Evaluator::Frequency(FrequencyDomain::new(
+                car,
+                *gd_n0_m3,
+                v,
+                inputs.band_cycles_per_m,
+                GridSpec::DEFAULT,
+            )),
+            RoadInput::Profile { profile, .. } => Evaluator::Time(TimeRoad::profile(
+                car,
+                profile.as_ref().map_err(Clone::clone)?,
+                v,
+            )),
+            RoadInput::Bump { height_m, length_m } => {
+                Evaluator::Time(TimeRoad::bump(car, *height_m, *length_m, v))
+            }
+        })
+    }
+
+    pub fn rms(&self, car: &HalfCar, dampers: [f64; 2]) -> [f64; OUTPUTS] {
+        match self {
+            Evaluator::Frequency(f) => f.rms(dampers),
+            Evaluator::Time(t) => t.run(car, dampers).rms,
+        }
+    }
+
+    pub fn method(&self) -> Method {
+        match self {
+            Evaluator::Frequency(_) => Method::FrequencyDomain,
+            Evaluator::Time(_) => Method::TimeDomain,
+        }
+    }
+}
+
+impl Ride {
+    pub fn of(inputs: &RideInputs) -> Ride {
+        let solution = solve(inputs);
+        let road = inputs.road.describe();
+        let tables = tables::tables(&solution, inputs);
+        Ride {
+            road,
+            solution,
+            tables,
+        }
+    }
+
+    /// The `ride` object of `report --json`.
+    pub fn json(&self) -> Json {
+        let s = match &self.solution {
+            Ok(s) => s,
+            Err(e) => return json!({ "road": self.road, "error": e }),
+        };
+        let outputs = |rms: &[f64; OUTPUTS]| -> Json {
+            OUTPUT_KEYS
+                .iter()
+                .zip(rms)
+                .map(|(k, v)| (k.to_string(), json!(v)))
+                .collect::<serde_json::Map<_, _>>()
+                .into()
+        };
+        let metrics = |m: &Metrics| {
+            json!({
+                "cf_ns_per_m": m.dampers[0], "cr_ns_per_m": m.dampers[1],
+                "rms": outputs(&m.rms), "cost": m.cost,
+            })
+        };
+        let case = |c: &Case| {
+            json!({
+                "case": c.number, "cf_ns_per_m": c.dampers[0], "cr_ns_per_m": c.dampers[1],
+                "cost": c.cost, "rank": c.rank, "mark": s.ranking.mark(c),
+            })
+        };
+        let axle_travel = |a: &travel::AxleTravel| {
+            json!({
+                "rms_m": a.rms_m, "three_sigma_m": a.three_sigma_m, "largest_m": a.largest_m,
+                "clearance_m": a.clearance_m, "pass": a.pass,
+            })
+        };
+        let best = &s.best;
+        json!({
+            "road": self.road,
+            "method": s.method.describe(),
+            "modes": s.modes.iter().map(|m| json!({
+                "mode": m.name, "f_hz": m.f_hz, "zeta": m.zeta,
+                "undamped_f_hz": m.undamped_f_hz, "nominal_zeta": m.nominal_zeta,
+            })).collect::<Vec<_>>(),
+            "baseline": metrics(&s.baseline),
+            "optima": s.optima.iter().map(|o| json!({
+                "metric": OUTPUT_KEYS[o.metric], "cf_ns_per_m": o.dampers[0],
+                "cr_ns_per_m": o.dampers[1], "rms": o.rms, "iterations": o.iterations,
+                "evaluations": o.evaluations, "on_edge": o.on_edge(),
+            })).collect::<Vec<_>>(),
+            "ranking": s.ranking.cases.iter().map(case).collect::<Vec<_>>(),
+            "best": {
+                "case": best.number, "cf_ns_per_m": best.dampers[0], "cr_ns_per_m": best.dampers[1],
+                "cost": best.cost, "rms": outputs(&best.rms),
+                "rms_min": OUTPUT_KEYS[..4].iter().zip(s.ranking.minima)
+                    .map(|(k, v)| (k.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            },
+            "theory": {
+                "zeta": s.theory.zeta,
+                "cf_ns_per_m": s.theory.metrics.dampers[0], "cr_ns_per_m": s.theory.metrics.dampers[1],
+                "cost": s.theory.metrics.cost,
+                "difference_cf_ns_per_m": s.theory.difference_ns_per_m[0],
+                "difference_cr_ns_per_m": s.theory.difference_ns_per_m[1],
+            },
+            "travel_check": {
+                "case": s.travel.case, "run": s.travel.run, "pass": s.travel.pass(),
+                "front": axle_travel(&s.travel.front), "rear": axle_travel(&s.travel.rear),
+            },
+        })
+    }
+}
+
+fn solve(inputs: &RideInputs) -> Result<Solution, String> {
+    let car = HalfCar::of(inputs)?;
+    let evaluator = Evaluator::of(inputs, &car)?;
+    let critical = inputs.critical();
+    if critical.iter().any(|c| !(c.is_finite() && *c > 0.0)) {
+        return Err("the critical damping of an axle is not positive".into());
+    }
+    let mut evaluations = 0;
+    let mut eval = |d: [f64; 2]| {
+        evaluations += 1;
+        evaluator.rms(&car, d)
+    };
+    let search = SearchBox::of(critical, inputs.search_zeta);
+    let optima = optimise::optimise(search, &mut eval);
+    let optimal = [0, 1].map(|axle| std::array::from_fn(|m| optima[m].dampers[axle]));
+    let ranking = Ranking::of(optimal, inputs.weights, critical, &mut eval);
+    let best = ranking
+        .best()
+        .cloned()
+        .ok_or("the ranking has no finite cost")?;
+    let metrics = |dampers: [f64; 2], rms: [f64; OUTPUTS]| Metrics {
+        dampers,
+        rms,
+        cost: ranking::cost(
+            std::array::from_fn(|i| rms[i]),
+            ranking.minima,
+            inputs.weights,
+        ),
+    };
+    let baseline = metrics(inputs.dampers(), evaluator.rms(&car, inputs.dampers()));
+    let theory_dampers = critical.map(|c| FIRST_GUESS_ZETA * c);
+    let theory = Theory {
+        zeta: FIRST_GUESS_ZETA,
+        metrics: metrics(theory_dampers, evaluator.rms(&car, theory_dampers)),
+        difference_ns_per_m: [0, 1].map(|j| best.dampers[j] - theory_dampers[j]),
+    };
+
+    let (run, described) = match &evaluator {
+        Evaluator::Frequency(_) => {
+            let RoadInput::Iso8608 { gd_n0_m3, class } = &inputs.road else {
+                return Err("a frequency-domain road that is not ISO 8608".into());
+            };
+            let dx = (0.1 / inputs.band_cycles_per_m[1]).min(0.01);
+            let road = SynthRoad::iso8608(
+                *gd_n0_m3,
+                inputs.band_cycles_per_m,
+                TRAVEL_ROAD_M,
+                dx,
+                ROAD_SEED,
+            );
+            let run = TimeRoad::synthesised(&car, &road, inputs.speed_mps).run(&car, best.dampers);
+            let described = format!(
+                "synthesised ISO 8608 class {} road, {:.0} m, seed {ROAD_SEED}",
+                crate::setup::choice::Choice::word(*class),
+                road.length_m
+            );
+            (run, described)
+        }
+        Evaluator::Time(t) => (t.run(&car, best.dampers), inputs.road.describe()),
+    };
+    let travel = TravelCheck::of(
+        &run,
+        [inputs.front.clearance_m, inputs.rear.clearance_m],
+        best.number,
+        best.dampers,
+        described,
+    );
+
+    let sweeps = [0, 1].map(|axle| {
+        let dampers_ns_per_m: Vec<f64> = (0..SWEEP_POINTS)
+            .map(|k| {
+                let t = k as f64 / (SWEEP_POINTS - 1) as f64;
+                search.lo[axle] + t * (search.hi[axle] - search.lo[axle])
+            })
+            .collect();
+        let rms = dampers_ns_per_m
+            .iter()
+            .map(|&c| {
+                let mut d = best.dampers;
+                d[axle] = c;
+                evaluator.rms(&car, d)
+            })
+            .collect();
+        Sweep {
+            axle,
+            held_ns_per_m: best.dampers[1 - axle],
+            dampers_ns_per_m,
+            rms,
+        }
+    });
+    let f_hz: Vec<f64> = (0..TRANSFER_POINTS)
+        .map(|k| {
+            let t = k as f64 / (TRANSFER_POINTS - 1) as f64;
+            TRANSFER_HZ[0] * (TRANSFER_HZ[1] / TRANSFER_HZ[0]).powf(t)
+        })
+        .collect();
+    let magnitude = f_hz
+        .iter()
+        .map(|&f| frequency::transfer(&car, inputs.speed_mps, best.dampers, f).map(|h| h.norm()))
+        .collect();
+    let modes = modes::modes(&car, inputs.dampers(), critical)?;
+    let best_modes = modes::modes(&car, best.dampers, critical)?;
+    Ok(Solution {
+        method: evaluator.method(),
+        modes,
+        best_modes,
+        baseline,
+        optima,
+        ranking,
+        best,
+        theory,
+        travel,
+        sweeps,
+        transfer: Transfer { f_hz, magnitude },
+        evaluations,
+    })
+}

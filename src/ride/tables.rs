@@ -1,0 +1,435 @@
+//! The ride tables: one model for screen, report and CSV (`ride_metrics`, `ride_optima`,
+//! `ride_ranking`, `ride_cases`, `ride_travel`, `ride_modes`, `ride_winner`, `ride_dampers`).
+
+use super::inputs::RideInputs;
+use super::model::OUTPUTS;
+use super::ranking::Source;
+use super::{OUTPUT_KEYS, OUTPUT_NAMES, OUTPUT_UNITS, Solution};
+use crate::table::{Cell, Column, Table};
+
+const WHY: &str = "not finite for this setup";
+const AXLES: [&str; 2] = ["front", "rear"];
+
+fn num(v: f64) -> Cell {
+    Cell::number(v, WHY)
+}
+
+fn table(id: &str, title: &str, columns: &[(&str, &str, &str)], rows: Vec<Vec<Cell>>) -> Table {
+    Table {
+        id: id.into(),
+        title: title.into(),
+        columns: columns
+            .iter()
+            .map(|(k, l, u)| Column::new(k, l, u))
+            .collect(),
+        rows,
+    }
+}
+
+/// The short name of where a ranking damper comes from.
+pub fn source_name(source: Source) -> String {
+    match source {
+        Source::Optimum(m) => OUTPUT_NAMES[m].to_string(),
+        Source::Between(a, b) => format!("between {} and {}", OUTPUT_NAMES[a], OUTPUT_NAMES[b]),
+    }
+}
+
+/// Every ride table; with no solution each holds one row of missing cells giving the reason.
+pub fn tables(solution: &Result<Solution, String>, inputs: &RideInputs) -> Vec<Table> {
+    let specs = specs();
+    let s = match solution {
+        Ok(s) => s,
+        Err(e) => {
+            return specs
+                .iter()
+                .map(|(id, title, columns)| {
+                    let missing = Cell::Missing { missing: e.clone() };
+                    table(id, title, columns, vec![vec![missing; columns.len()]])
+                })
+                .collect();
+        }
+    };
+    let rows = [
+        metrics_rows(s),
+        optima_rows(s, inputs),
+        Vec::new(),
+        cases_rows(s),
+        travel_rows(s),
+        modes_rows(s),
+        winner_rows(s),
+        dampers_rows(s, inputs),
+    ];
+    let mut out: Vec<Table> = specs
+        .iter()
+        .zip(rows)
+        .map(|((id, title, columns), rows)| table(id, title, columns, rows))
+        .collect();
+    out[2] = matrix(s);
+    out
+}
+
+type Spec = (
+    &'static str,
+    &'static str,
+    Vec<(&'static str, &'static str, &'static str)>,
+);
+
+fn specs() -> Vec<Spec> {
+    vec![
+        (
+            "ride_metrics",
+            "Ride RMS values: setup, theoretical 0.4·Cc and best dampers",
+            vec![
+                ("metric_key", "key", ""),
+                ("metric", "metric", ""),
+                ("unit", "unit", ""),
+                ("rms_setup", "setup dampers", ""),
+                ("rms_theory", "0.4·Cc dampers", ""),
+                ("rms_best", "best case", ""),
+                ("rms_min", "per-metric minimum", ""),
+            ],
+        ),
+        (
+            "ride_optima",
+            "Per-metric damper optima (portfolio §2.3, Table 3)",
+            vec![
+                ("metric", "metric", ""),
+                ("iterations", "iterations", "-"),
+                ("evaluations", "evaluations", "-"),
+                ("rms_min", "min RMS", ""),
+                ("unit", "unit", ""),
+                ("cf_ns_per_m", "Cf", "N·s/m"),
+                ("cr_ns_per_m", "Cr", "N·s/m"),
+                ("zeta_front", "ζ front (c/Cc)", "-"),
+                ("zeta_rear", "ζ rear (c/Cc)", "-"),
+                ("on_edge", "on the box edge", ""),
+            ],
+        ),
+        (
+            "ride_ranking",
+            "Cost (cosh) function J by Cf (rows) and Cr (columns), portfolio §2.4",
+            vec![
+                ("cf_ns_per_m", "Cf", "N·s/m"),
+                ("cf_from", "Cf from", ""),
+                ("marks", "best three / worst three", ""),
+            ],
+        ),
+        (
+            "ride_cases",
+            "Cost (cosh) function ranking, lowest first (portfolio §2.4, Table 9)",
+            vec![
+                ("rank", "rank", "-"),
+                ("case", "case", "-"),
+                ("cf_ns_per_m", "Cf", "N·s/m"),
+                ("cr_ns_per_m", "Cr", "N·s/m"),
+                ("cost", "cost J", "-"),
+                ("mark", "mark", ""),
+                ("cf_from", "Cf from", ""),
+                ("cr_from", "Cr from", ""),
+                ("rear_patch_n", "rear patch RMS", "N"),
+                ("front_patch_n", "front patch RMS", "N"),
+                ("heave_mps2", "heave acc. RMS", "m/s²"),
+                ("pitch_radps2", "pitch acc. RMS", "rad/s²"),
+                ("front_travel_m", "front travel RMS", "m"),
+                ("rear_travel_m", "rear travel RMS", "m"),
+            ],
+        ),
+        (
+            "ride_travel",
+            "Suspension travel of the best case (portfolio §2.5)",
+            vec![
+                ("axle", "axle", ""),
+                ("rms_m", "RMS", "m"),
+                ("three_sigma_m", "3σ", "m"),
+                ("largest_m", "largest", "m"),
+                ("clearance_m", "clearance", "m"),
+                ("margin_m", "clearance − largest", "m"),
+                ("pass", "pass", ""),
+                ("run", "run", ""),
+            ],
+        ),
+        (
+            "ride_modes",
+            "Modes of the half car: setup and best dampers",
+            vec![
+                ("mode", "mode", ""),
+                ("axle", "axle", ""),
+                ("undamped_f_hz", "undamped f", "Hz"),
+                ("f_hz", "f, setup", "Hz"),
+                ("zeta", "modal ζ, setup", "-"),
+                ("nominal_zeta", "nominal ζ, setup (c/Cc)", "-"),
+                ("f_best_hz", "f, best", "Hz"),
+                ("zeta_best", "modal ζ, best", "-"),
+            ],
+        ),
+        (
+            "ride_winner",
+            "Best case: cost (cosh) function terms (portfolio §2.6, Table 11)",
+            vec![
+                ("metric", "metric", ""),
+                ("rms", "RMS", ""),
+                ("rms_min", "RMS min", ""),
+                ("normalised", "RMS/RMS min", "-"),
+                ("weight", "weight", "-"),
+                ("weighted", "weight·RMS/RMS min", "-"),
+                ("unit", "unit", ""),
+            ],
+        ),
+        (
+            "ride_dampers",
+            "Theoretical 0.4·Cc dampers beside the best case (portfolio §2.6)",
+            vec![
+                ("axle", "axle", ""),
+                ("critical_ns_per_m", "Cc", "N·s/m"),
+                ("setup_ns_per_m", "setup", "N·s/m"),
+                ("theory_ns_per_m", "0.4·Cc", "N·s/m"),
+                ("best_ns_per_m", "best case", "N·s/m"),
+                ("difference_ns_per_m", "best − 0.4·Cc", "N·s/m"),
+                ("zeta_best", "ζ best (c/Cc)", "-"),
+            ],
+        ),
+    ]
+}
+
+fn metrics_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    let mut rows: Vec<Vec<Cell>> = (0..OUTPUTS)
+        .map(|i| {
+            vec![
+                Cell::from(OUTPUT_KEYS[i]),
+                Cell::from(OUTPUT_NAMES[i]),
+                Cell::from(OUTPUT_UNITS[i]),
+                num(s.baseline.rms[i]),
+                num(s.theory.metrics.rms[i]),
+                num(s.best.rms[i]),
+                if i < 4 {
+                    num(s.ranking.minima[i])
+                } else {
+                    Cell::Missing {
+                        missing: "not optimised".into(),
+                    }
+                },
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        Cell::from("cost"),
+        Cell::from("cost (cosh) function J"),
+        Cell::from("-"),
+        num(s.baseline.cost),
+        num(s.theory.metrics.cost),
+        num(s.best.cost),
+        num(s.ranking.weights.iter().sum()),
+    ]);
+    rows
+}
+
+fn optima_rows(s: &Solution, inputs: &RideInputs) -> Vec<Vec<Cell>> {
+    let cc = inputs.critical();
+    s.optima
+        .iter()
+        .map(|o| {
+            let edge: Vec<String> = o
+                .bounds
+                .iter()
+                .zip(AXLES)
+                .filter_map(|(b, axle)| {
+                    b.map(|b| {
+                        format!(
+                            "{axle} at ζ {}",
+                            if b == super::optimise::Bound::Min {
+                                "min"
+                            } else {
+                                "max"
+                            }
+                        )
+                    })
+                })
+                .collect();
+            vec![
+                Cell::from(OUTPUT_NAMES[o.metric]),
+                Cell::Count(o.iterations as u64),
+                Cell::Count(o.evaluations as u64),
+                num(o.rms),
+                Cell::from(OUTPUT_UNITS[o.metric]),
+                num(o.dampers[0]),
+                num(o.dampers[1]),
+                num(o.dampers[0] / cc[0]),
+                num(o.dampers[1] / cc[1]),
+                Cell::Text(if edge.is_empty() {
+                    "no".into()
+                } else {
+                    format!("yes: {}", edge.join(", "))
+                }),
+            ]
+        })
+        .collect()
+}
+
+fn matrix(s: &Solution) -> Table {
+    let r = &s.ranking;
+    let mut columns = vec![
+        Column::new("cf_ns_per_m", "Cf", "N·s/m"),
+        Column::new("cf_from", "Cf from", ""),
+    ];
+    for (cr, source) in &r.cr_values {
+        columns.push(Column::new(
+            &format!("cost_cr_{cr:.0}_ns_per_m"),
+            &format!("Cr {cr:.0} ({})", source_name(*source)),
+            "-",
+        ));
+    }
+    columns.push(Column::new("marks", "best three / worst three", ""));
+    let rows = r
+        .cf_values
+        .iter()
+        .map(|(cf, source)| {
+            let mut row = vec![num(*cf), Cell::Text(source_name(*source))];
+            let mut marks = Vec::new();
+            for (cr, _) in &r.cr_values {
+                match r.at(*cf, *cr) {
+                    Some(c) => {
+                        row.push(num(c.cost));
+                        let mark = r.mark(c);
+                        if !mark.is_empty() {
+                            marks.push(format!(
+                                "{mark} #{} (case {}) at Cr {cr:.0}",
+                                c.rank, c.number
+                            ));
+                        }
+                    }
+                    None => row.push(Cell::Missing {
+                        missing: "not a case".into(),
+                    }),
+                }
+            }
+            row.push(Cell::Text(marks.join("; ")));
+            row
+        })
+        .collect();
+    Table {
+        id: "ride_ranking".into(),
+        title: "Cost (cosh) function J by Cf (rows) and Cr (columns), portfolio §2.4".into(),
+        columns,
+        rows,
+    }
+}
+
+fn cases_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    s.ranking
+        .sorted()
+        .into_iter()
+        .map(|c| {
+            let mut row = vec![
+                Cell::Count(c.rank as u64),
+                Cell::Count(c.number as u64),
+                num(c.dampers[0]),
+                num(c.dampers[1]),
+                num(c.cost),
+                Cell::from(s.ranking.mark(c)),
+                Cell::Text(source_name(c.sources[0])),
+                Cell::Text(source_name(c.sources[1])),
+            ];
+            row.extend(c.rms.iter().map(|v| num(*v)));
+            row
+        })
+        .collect()
+}
+
+fn travel_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    [("front", &s.travel.front), ("rear", &s.travel.rear)]
+        .into_iter()
+        .map(|(axle, a)| {
+            vec![
+                Cell::from(axle),
+                num(a.rms_m),
+                num(a.three_sigma_m),
+                num(a.largest_m),
+                num(a.clearance_m),
+                num(a.clearance_m - a.largest_m),
+                Cell::from(if a.pass { "pass" } else { "FAIL" }),
+                Cell::Text(s.travel.run.clone()),
+            ]
+        })
+        .collect()
+}
+
+fn modes_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    s.modes
+        .iter()
+        .map(|m| {
+            let best = s.best_modes.iter().find(|b| b.name == m.name);
+            vec![
+                Cell::from(m.name),
+                Cell::from(AXLES[m.axle]),
+                num(m.undamped_f_hz),
+                num(m.f_hz),
+                num(m.zeta),
+                num(m.nominal_zeta),
+                best.map_or(
+                    Cell::Missing {
+                        missing: "no match".into(),
+                    },
+                    |b| num(b.f_hz),
+                ),
+                best.map_or(
+                    Cell::Missing {
+                        missing: "no match".into(),
+                    },
+                    |b| num(b.zeta),
+                ),
+            ]
+        })
+        .collect()
+}
+
+fn winner_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    let r = &s.ranking;
+    let mut rows: Vec<Vec<Cell>> = (0..4)
+        .map(|i| {
+            let normalised = s.best.rms[i] / r.minima[i];
+            vec![
+                Cell::from(OUTPUT_NAMES[i]),
+                num(s.best.rms[i]),
+                num(r.minima[i]),
+                num(normalised),
+                num(r.weights[i]),
+                num(r.weights[i] * normalised),
+                Cell::from(OUTPUT_UNITS[i]),
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        Cell::Text(format!("case {}: cost J", s.best.number)),
+        Cell::Missing {
+            missing: "a sum".into(),
+        },
+        Cell::Missing {
+            missing: "a sum".into(),
+        },
+        Cell::Missing {
+            missing: "a sum".into(),
+        },
+        num(r.weights.iter().sum()),
+        num(s.best.cost),
+        Cell::from("-"),
+    ]);
+    rows
+}
+
+fn dampers_rows(s: &Solution, inputs: &RideInputs) -> Vec<Vec<Cell>> {
+    let cc = inputs.critical();
+    let setup = inputs.dampers();
+    (0..2)
+        .map(|j| {
+            vec![
+                Cell::from(AXLES[j]),
+                num(cc[j]),
+                num(setup[j]),
+                num(s.theory.metrics.dampers[j]),
+                num(s.best.dampers[j]),
+                num(s.theory.difference_ns_per_m[j]),
+                num(s.best.dampers[j] / cc[j]),
+            ]
+        })
+        .collect()
+}

@@ -1,0 +1,230 @@
+//! Time-domain integration of the half car over a road: profiles, bumps and synthesised ISO roads.
+//!
+//! The road is taken as linear between time steps (first-order hold) and the linear system is
+//! stepped exactly for such an input: with the augmented matrix [[A, B, 0], [0, 0, I], [0, 0, 0]]·dt,
+//! its exponential holds Φ = e^(A·dt), Γ₀ and Γ₁, and x_{k+1} = Φ·x_k + Γ₀·w_k + Γ₁·(w_{k+1} − w_k)/dt.
+//! On a synthesised road (which repeats every L) the run starts in the periodic steady state,
+//! x₀ = (I − Φᴺ)⁻¹·x_N(from rest), so one period's mean square is the RMS with no transient.
+
+use nalgebra::SMatrix;
+
+use super::model::{HalfCar, Mat8, OUTPUTS};
+use super::road::{Profile, SynthRoad, bump_height_at};
+
+/// Steps per period of the highest wheel-hop estimate, at least.
+const STEPS_PER_HOP_PERIOD: f64 = 30.0;
+/// Steps over the bump's length, at least.
+const STEPS_PER_BUMP: f64 = 40.0;
+/// A bump run goes on this long after the rear wheel has left the bump, s.
+pub const BUMP_SETTLE_S: f64 = 3.0;
+
+/// The stepping matrices of one damper pair.
+#[derive(Debug, Clone, PartialEq)]
+struct Stepper {
+    phi: [[f64; 8]; 8],
+    gamma0: [[f64; 2]; 8],
+    gamma1: [[f64; 2]; 8],
+    c: [[f64; 8]; OUTPUTS],
+    d: [[f64; 2]; OUTPUTS],
+    phi_matrix: Mat8,
+}
+
+impl Stepper {
+    fn new(car: &HalfCar, dampers: [f64; 2], dt: f64) -> Stepper {
+        let ss = car.state_space(dampers);
+        let mut aug = SMatrix::<f64, 12, 12>::zeros();
+        aug.fixed_view_mut::<8, 8>(0, 0).copy_from(&(ss.a * dt));
+        aug.fixed_view_mut::<8, 2>(0, 8).copy_from(&(ss.b * dt));
+        aug[(8, 10)] = dt;
+        aug[(9, 11)] = dt;
+        let e = aug.exp();
+        let phi_matrix: Mat8 = e.fixed_view::<8, 8>(0, 0).into_owned();
+        Stepper {
+            phi: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, j)])),
+            gamma0: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, 8 + j)])),
+            // The exponential's ẇ block multiplies (w_{k+1} − w_k)/dt; fold the 1/dt in.
+            gamma1: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, 10 + j)] / dt)),
+            c: std::array::from_fn(|i| std::array::from_fn(|j| ss.c[(i, j)])),
+            d: std::array::from_fn(|i| std::array::from_fn(|j| ss.d[(i, j)])),
+            phi_matrix,
+        }
+    }
+
+    #[inline(always)]
+    fn step(&self, x: &[f64; 8], w: [f64; 2], w_next: [f64; 2]) -> [f64; 8] {
+        let dw = [w_next[0] - w[0], w_next[1] - w[1]];
+        std::array::from_fn(|i| {
+            let mut v = 0.0;
+            for (p, xj) in self.phi[i].iter().zip(x) {
+                v += p * xj;
+            }
+            v + self.gamma0[i][0] * w[0]
+                + self.gamma0[i][1] * w[1]
+                + self.gamma1[i][0] * dw[0]
+                + self.gamma1[i][1] * dw[1]
+        })
+    }
+
+    #[inline(always)]
+    fn outputs(&self, x: &[f64; 8], w: [f64; 2]) -> [f64; OUTPUTS] {
+        std::array::from_fn(|i| {
+            let mut v = self.d[i][0] * w[0] + self.d[i][1] * w[1];
+            for (c, xj) in self.c[i].iter().zip(x) {
+                v += c * xj;
+            }
+            v
+        })
+    }
+}
+
+/// RMS and largest absolute value of the six outputs over a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeRun {
+    pub rms: [f64; OUTPUTS],
+    pub largest: [f64; OUTPUTS],
+    pub duration_s: f64,
+    pub steps: usize,
+}
+
+/// The road under both wheels at every time step, prepared once for any dampers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeRoad {
+    pub dt_s: f64,
+    /// [w_f, w_r] at t = k·dt.
+    inputs: Vec<[f64; 2]>,
+    /// The inputs repeat (a synthesised road): start in the periodic steady state.
+    periodic: bool,
+}
+
+impl TimeRoad {
+    /// One period of a synthesised road at `speed_mps`: the front wheel on the samples, the rear
+    /// wheel l behind it.
+    pub fn synthesised(car: &HalfCar, road: &SynthRoad, speed_mps: f64) -> TimeRoad {
+        let l = car.wheelbase_m();
+        TimeRoad {
+            dt_s: road.dx_m / speed_mps,
+            inputs: (0..road.heights_m.len())
+                .map(|k| {
+                    let x = k as f64 * road.dx_m;
+                    [road.heights_m[k], road.height_at(x - l)]
+                })
+                .collect(),
+            periodic: true,
+        }
+    }
+
+    /// The car driven over the whole profile: the front wheel from its first sample until the
+    /// rear wheel reaches its last; the road is level beyond the ends.
+    pub fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> TimeRoad {
+        let l = car.wheelbase_m();
+        let (_, hop) = car.mode_bounds_rad_s();
+        let dt = (profile.min_spacing_m() / speed_mps)
+            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
+        let x0 = profile.x_m[0];
+        let steps = ((profile.length_m() + l) / (speed_mps * dt)).ceil() as usize;
+        TimeRoad {
+            dt_s: dt,
+            inputs: (0..=steps)
+                .map(|k| {
+                    let x = x0 + k as f64 * dt * speed_mps;
+                    [profile.height_at(x), profile.height_at(x - l)]
+                })
+                .collect(),
+            periodic: false,
+        }
+    }
+
+    /// A (1 − cos) bump: from the front wheel reaching it until [`BUMP_SETTLE_S`] after the rear
+    /// wheel has left it.
+    pub fn bump(car: &HalfCar, height_m: f64, length_m: f64, speed_mps: f64) -> TimeRoad {
+        let l = car.wheelbase_m();
+        let (_, hop) = car.mode_bounds_rad_s();
+        let dt = (length_m / speed_mps / STEPS_PER_BUMP)
+            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
+        let duration = (length_m + l) / speed_mps + BUMP_SETTLE_S;
+        let steps = (duration / dt).ceil() as usize;
+        TimeRoad {
+            dt_s: dt,
+            inputs: (0..=steps)
+                .map(|k| {
+                    let x = k as f64 * dt * speed_mps;
+                    [
+                        bump_height_at(height_m, length_m, x),
+                        bump_height_at(height_m, length_m, x - l),
+                    ]
+                })
+                .collect(),
+            periodic: false,
+        }
+    }
+
+    /// The run with dampers [C_f, C_r].
+    pub fn run(&self, car: &HalfCar, dampers: [f64; 2]) -> TimeRun {
+        let stepper = Stepper::new(car, dampers, self.dt_s);
+        let n = self.inputs.len();
+        let start = if self.periodic {
+            self.periodic_start(&stepper)
+        } else {
+            static_state(car, self.inputs[0])
+        };
+        let mut x = start;
+        let mut sum_sq = [0.0; OUTPUTS];
+        let mut largest = [0.0f64; OUTPUTS];
+        for k in 0..n {
+            let y = stepper.outputs(&x, self.inputs[k]);
+            for i in 0..OUTPUTS {
+                sum_sq[i] += y[i] * y[i];
+                largest[i] = largest[i].max(y[i].abs());
+            }
+            if k + 1 < n {
+                x = stepper.step(&x, self.inputs[k], self.inputs[k + 1]);
+            }
+        }
+        // A period of a repeating road is N steps long; a run's N samples span N − 1 steps.
+        let steps = if self.periodic { n } else { n - 1 };
+        TimeRun {
+            rms: sum_sq.map(|s| (s / n as f64).sqrt()),
+            largest,
+            duration_s: steps as f64 * self.dt_s,
+            steps,
+        }
+    }
+
+    /// x₀ = (I − Φᴺ)⁻¹·x_N with x_N the state after one period from rest.
+    fn periodic_start(&self, stepper: &Stepper) -> [f64; 8] {
+        let n = self.inputs.len();
+        let mut x = [0.0; 8];
+        for k in 0..n {
+            x = stepper.step(&x, self.inputs[k], self.inputs[(k + 1) % n]);
+        }
+        let mut phi_n = stepper.phi_matrix;
+        let mut done = 1;
+        while done < n {
+            phi_n *= phi_n;
+            done *= 2;
+        }
+        let system = Mat8::identity() - phi_n;
+        let rhs = nalgebra::SVector::<f64, 8>::from(x);
+        match system.lu().solve(&rhs) {
+            Some(x0) if x0.iter().all(|v| v.is_finite()) && done == n => {
+                std::array::from_fn(|i| x0[i])
+            }
+            _ => x,
+        }
+    }
+}
+
+/// The static state with the wheels on road heights `w`: K·q = B_q·w, q̇ = 0.
+fn static_state(car: &HalfCar, w: [f64; 2]) -> [f64; 8] {
+    let q = car
+        .stiffness()
+        .lu()
+        .solve(&(car.road_input() * nalgebra::SVector::<f64, 2>::from(w)));
+    let mut x = [0.0; 8];
+    if let Some(q) = q {
+        for i in 0..4 {
+            x[i] = q[i];
+        }
+    }
+    x
+}
