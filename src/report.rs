@@ -104,6 +104,7 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         "derived": key_values(&results.derived.table),
         "accel": accel,
         "ride": results.ride.json(),
+        "handling": results.handling.json(),
         "tables": tables,
     })
 }

@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::accel::{Accel, AccelInputs, AccelStudies, StudyInputs};
 use crate::derived::Derived;
+use crate::handling::{Handling, HandlingInputs};
 use crate::ride::{Ride, RideInputs};
 use crate::setup::Setup;
 use crate::table::Table;
@@ -24,6 +25,7 @@ pub struct Results {
     pub accel: Arc<Accel>,
     pub accel_studies: Arc<AccelStudies>,
     pub ride: Arc<Ride>,
+    pub handling: Arc<Handling>,
 }
 
 impl Results {
@@ -34,6 +36,7 @@ impl Results {
         tables.extend(self.accel.tables.iter());
         tables.extend(self.accel_studies.tables.iter());
         tables.extend(self.ride.tables.iter());
+        tables.extend(self.handling.tables.iter());
         tables
     }
 }
@@ -79,6 +82,7 @@ pub struct Solver {
     pub accel: Cached<AccelInputs, Accel>,
     pub accel_studies: Cached<StudyInputs, AccelStudies>,
     pub ride: Cached<RideInputs, Ride>,
+    pub handling: Cached<HandlingInputs, Handling>,
 }
 
 impl Solver {
@@ -88,10 +92,13 @@ impl Solver {
         let derived = self.derived.get(setup.clone(), Derived::new);
         let tyres = self.tyres.get(TyreInputs::of(setup), TyreAnalysis::new);
         let chosen = [Axle::Front, Axle::Rear].map(|a| tyres.axle(a).chosen());
-        let study = StudyInputs::of(setup, chosen);
+        let study = StudyInputs::of(setup, chosen.clone());
         let accel = self.accel.get(study.run.clone(), Accel::of);
         let accel_studies = self.accel_studies.get(study, AccelStudies::of);
         let ride = self.ride.get(RideInputs::of(setup), Ride::of);
+        let handling = self
+            .handling
+            .get(HandlingInputs::of(setup, chosen), Handling::of);
         Results {
             generation: self.generation,
             derived,
@@ -99,6 +106,7 @@ impl Solver {
             accel,
             accel_studies,
             ride,
+            handling,
         }
     }
 }

@@ -2,6 +2,7 @@
 //! invalid ones are refused with a message naming the key.
 
 use proptest::prelude::*;
+use trackside::handling::tables as reason;
 use trackside::setup::{self, Kind, Override, SetupError, fields};
 use trackside::solve::solve;
 use trackside::table::Cell;
@@ -21,6 +22,20 @@ const STRUCTURAL: &[&str] = &[
     "not a case",
     "no match",
     "a sum",
+    // Handling: what a linear or simulated car may lack by its nature.
+    reason::NOT_SIMULATED,
+    reason::NO_STEADY_STATE,
+    reason::NOT_UNDERSTEER,
+    reason::NOT_OVERSTEER,
+    reason::UNSTABLE,
+    reason::NOT_SETTLED,
+    reason::CG_OUTSIDE,
+    reason::NO_CROSSING,
+    reason::NO_TYRE_CURVE,
+    reason::SPUN,
+    reason::BEYOND_STABLE_TRIM,
+    reason::STABLE_TO_LIMIT,
+    reason::NO_STIFFNESS_LEFT,
 ];
 
 fn numeric_fields() -> Vec<(usize, f64, f64)> {
