@@ -243,3 +243,33 @@ fn the_other_formulation_choices_are_offered_and_differ_by_a_stated_amount() {
         );
     }
 }
+
+/// A quantity computed for one reference row.
+type RowValue<'a> = &'a dyn Fn(&Row) -> f64;
+
+#[test]
+fn relaxation_lengths_and_carcass_stiffnesses_match_mfeval_on_every_row() {
+    let Some((tyre, rows)) = reference() else {
+        return;
+    };
+    let lengths = |row: &Row| {
+        trackside::tyre::relaxation::relaxation_lengths(&tyre, &row.op).expect("an MF 6.1 file")
+    };
+    let stiffness = |row: &Row, k: usize| {
+        trackside::tyre::relaxation::carcass_stiffnesses(&tyre, &row.op)[k].expect("given")
+    };
+    let checks: [(&str, RowValue); 4] = [
+        ("Cx", &|r| stiffness(r, 0)),
+        ("Cy", &|r| stiffness(r, 1)),
+        ("sigmax", &|r| lengths(r).sigma_kappa_m),
+        ("sigmay", &|r| lengths(r).sigma_alpha_m),
+    ];
+    for (column, ours) in checks {
+        let (ratio, place) = worst(&rows, column, 1e-6, 1e-9, ours);
+        eprintln!("{column}: worst {ratio:.2e} of the tolerance, at {place}");
+        assert!(
+            ratio <= 1.0,
+            "{column}: {ratio:.3}× the tolerance at {place}"
+        );
+    }
+}

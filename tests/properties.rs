@@ -16,6 +16,8 @@ const STRUCTURAL: &[&str] = &[
     "model has no My",
     "no property file",
     "not reached",
+    // Tyres: relaxation lengths belong to the transient model only.
+    "steady-state model",
     // Ride: travel is checked, not optimised; a matrix cell off the case list; a mode of the
     // winner's car with no counterpart at the setup's dampers; the J row's sum-only columns.
     "not optimised",

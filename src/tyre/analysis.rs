@@ -7,7 +7,10 @@ use std::time::Instant;
 
 use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
 use super::matched::{ALPHA_RANGE_RAD, pure_slip};
+use super::mf::MagicFormula;
 use super::peak::peak;
+use super::relaxation::{Deflection, RelaxationLengths, relaxation_lengths};
+use super::transient::{StepInput, StepResponse, step_response};
 use super::{Forces, Operating, Tyre, tables};
 use crate::table::Table;
 
@@ -20,6 +23,12 @@ pub const ALPHA_SWEEP_DEG: f64 = 15.0;
 pub const KAPPA_SWEEP: f64 = 0.3;
 pub const CIRCLE_KAPPA_SWEEP: f64 = 0.5;
 const SWEEP_POINTS: usize = 61;
+/// The steps of the transient view: 2° of slip angle and 0.03 of slip ratio, inside the linear
+/// range of an FS slick so the 63 % distance shows the relaxation length.
+pub const TRANSIENT_ALPHA_DEG: f64 = 2.0;
+pub const TRANSIENT_KAPPA: f64 = 0.03;
+/// The comparison's name for the Magic Formula with slip relaxation (issue 7, stage 1).
+pub const RELAXED_MF: &str = "MF + relaxation";
 
 /// What the comparison table says about one model at one load.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,6 +44,17 @@ pub struct Summary {
     pub peak_mz_nm: Option<f64>,
     /// Measured cost of one combined-slip evaluation, ns (measured at the static load).
     pub cost_ns: f64,
+    /// The relaxation lengths of a transient model; `None` for a steady-state one.
+    pub relaxation: Option<RelaxationLengths>,
+}
+
+/// The relaxed Magic Formula's step responses at one load (the transient view).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transient {
+    pub lengths: RelaxationLengths,
+    /// Fy after a step in slip angle, Fx after a step in slip ratio.
+    pub alpha_step: StepResponse,
+    pub kappa_step: StepResponse,
 }
 
 /// One model's curve for a chart: (slip, value) or, for the friction circle, (Fy, Fx) points.
@@ -74,6 +94,9 @@ pub struct LoadCase {
     pub circle: Vec<Curve>,
     /// Every point the curves were drawn from.
     pub points: Vec<CurvePoint>,
+    /// The step responses with slip relaxation, or why there are none (no property file, or
+    /// one without the carcass stiffnesses).
+    pub transient: Result<Transient, String>,
 }
 
 /// The whole analysis.
@@ -81,7 +104,8 @@ pub struct LoadCase {
 pub struct TyreAnalysis {
     pub axles: Vec<AxleTyres>,
     pub cases: Vec<LoadCase>,
-    /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`.
+    /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
+    /// `tyre_transient`.
     pub tables: Vec<Table>,
 }
 
@@ -106,6 +130,7 @@ impl TyreAnalysis {
             tables::curves(&analysis),
             tables::derivation(&analysis),
             tables::property_files(&analysis),
+            tables::transient(&analysis),
         ];
         analysis
     }
@@ -208,10 +233,30 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
     let fx_kappa = curves("kappa", &|p| Some((p.kappa, p.forces.fx_n)));
     let mz_alpha = curves("alpha", &|p| p.forces.mz_nm.map(|mz| (p.alpha_deg, mz)));
     let circle = curves("friction_circle", &|p| Some((p.forces.fy_n, p.forces.fx_n)));
-    let summaries = models
+    let mut summaries: Vec<Summary> = models
         .iter()
         .map(|t| summary(t, &at(0.0, 0.0), load_factor == 1.0))
         .collect();
+    let transient = match &axle.mf {
+        Some(mf) => transient(mf, &at(0.0, 0.0)),
+        None => Err("no property file: the relaxation lengths come from one".into()),
+    };
+    // With a property file the Magic Formula is the first model.
+    if let (Ok(t), Some(mf), Some(steady)) = (&transient, &axle.mf, summaries.first()) {
+        // The relaxed tyre's steady state is the Magic Formula's; its cost is one lag step
+        // and one evaluation.
+        let relaxed = Summary {
+            model: RELAXED_MF,
+            cost_ns: if load_factor == 1.0 {
+                relaxed_cost_ns(mf, &t.lengths, &at(0.0, 0.0))
+            } else {
+                f64::NAN
+            },
+            relaxation: Some(t.lengths),
+            ..steady.clone()
+        };
+        summaries.push(relaxed);
+    }
     LoadCase {
         axle: axle.axle,
         load_factor,
@@ -222,7 +267,45 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
         mz_alpha,
         circle,
         points,
+        transient,
     }
+}
+
+/// The relaxation lengths and both step responses at the free-rolling point `at_rest`.
+fn transient(mf: &MagicFormula, at_rest: &Operating) -> Result<Transient, String> {
+    let lengths = relaxation_lengths(mf, at_rest)?;
+    let alpha_rad = TRANSIENT_ALPHA_DEG.to_radians();
+    Ok(Transient {
+        lengths,
+        alpha_step: step_response(mf, at_rest, &lengths, StepInput::SlipAngle { alpha_rad }),
+        kappa_step: step_response(
+            mf,
+            at_rest,
+            &lengths,
+            StepInput::SlipRatio {
+                kappa: TRANSIENT_KAPPA,
+            },
+        ),
+    })
+}
+
+/// Measured time of one relaxed evaluation (a lag step and the Magic Formula at the lagged
+/// slips), over the same grid as [`cost_ns`].
+fn relaxed_cost_ns(mf: &MagicFormula, lengths: &RelaxationLengths, at_rest: &Operating) -> f64 {
+    let grid = cost_grid(at_rest);
+    let v = at_rest.vx_mps;
+    let start = Instant::now();
+    let mut state = Deflection::default();
+    for op in &grid {
+        state = black_box(state).advance(lengths, 1e-3, v, op.kappa * v, op.alpha_rad.tan() * v);
+        let (kappa, alpha_rad) = state.slips(lengths);
+        black_box(mf.combined_forces(&Operating {
+            kappa,
+            alpha_rad,
+            ..*op
+        }));
+    }
+    start.elapsed().as_nanos() as f64 / grid.len() as f64
 }
 
 /// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point
@@ -253,12 +336,23 @@ fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
         } else {
             f64::NAN
         },
+        relaxation: None,
     }
 }
 
 /// Measured time of one combined-slip evaluation: the mean over a 20 × 25 grid.
 fn cost_ns(tyre: &Tyre, at_rest: &Operating) -> f64 {
-    let grid: Vec<Operating> = sweep(0.2, 20)
+    let grid = cost_grid(at_rest);
+    let start = Instant::now();
+    for op in &grid {
+        black_box(tyre.forces(black_box(op)));
+    }
+    start.elapsed().as_nanos() as f64 / grid.len() as f64
+}
+
+/// The 20 × 25 grid of slips the costs are measured over.
+fn cost_grid(at_rest: &Operating) -> Vec<Operating> {
+    sweep(0.2, 20)
         .flat_map(|k| {
             sweep(0.2, 25).map(move |a| Operating {
                 kappa: k,
@@ -266,10 +360,5 @@ fn cost_ns(tyre: &Tyre, at_rest: &Operating) -> f64 {
                 ..*at_rest
             })
         })
-        .collect();
-    let start = Instant::now();
-    for op in &grid {
-        black_box(tyre.forces(black_box(op)));
-    }
-    start.elapsed().as_nanos() as f64 / grid.len() as f64
+        .collect()
 }

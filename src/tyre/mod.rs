@@ -9,9 +9,11 @@ pub mod fiala;
 pub mod matched;
 pub mod mf;
 mod peak;
+pub mod relaxation;
 pub mod simple;
 pub mod tables;
 pub mod tir;
+pub mod transient;
 
 /// One operating point of a tyre, ISO-W axes, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,14 +1,16 @@
-//! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation` and
-//! `tyre_property_files` (one CSV each).
+//! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation`,
+//! `tyre_property_files` and `tyre_transient` (one CSV each).
 
-use super::analysis::{LoadCase, Summary, TyreAnalysis};
+use super::analysis::{LoadCase, RELAXED_MF, Summary, TyreAnalysis};
 use super::axle::AxleTyres;
+use super::transient::{StepInput, StepResponse};
 use crate::table::{Cell, Column, Table};
 
 /// What the portfolio's comparison (§4.6) says of each model, in a few words, and the model's
 /// capabilities as implemented here.
 pub struct Traits {
     pub outputs: &'static str,
+    pub transient: &'static str,
     pub combined: &'static str,
     pub camber: &'static str,
     pub pressure: &'static str,
@@ -20,6 +22,7 @@ pub fn traits(model: &str) -> Traits {
     match model {
         "Simple MF" => Traits {
             outputs: "Fx Fy",
+            transient: "no",
             combined: "isotropic",
             camber: "no",
             pressure: "no",
@@ -28,6 +31,7 @@ pub fn traits(model: &str) -> Traits {
         },
         "Fiala" => Traits {
             outputs: "Fx Fy Mz My",
+            transient: "no",
             combined: "no (shared μ)",
             camber: "no (Cγ unused)",
             pressure: "no",
@@ -36,14 +40,25 @@ pub fn traits(model: &str) -> Traits {
         },
         "Brush" => Traits {
             outputs: "Fx Fy Mz",
+            transient: "no",
             combined: "yes (elliptic)",
             camber: "no",
             pressure: "no",
             advantages: "physical insight; combined slip; few inputs",
             disadvantages: "rigid carcass, constant μ: rough past the peak",
         },
+        RELAXED_MF => Traits {
+            outputs: "Fx Fy, lagged",
+            transient: "slip relaxation",
+            combined: "yes",
+            camber: "yes",
+            pressure: "yes (MF 6.x)",
+            advantages: "responds to slip changes over σκ, σα; finite at standstill; same file",
+            disadvantages: "MF-Swift stage 1: no belt ring, enveloping, turn slip, 3-D road",
+        },
         _ => Traits {
             outputs: "Fx Fy Mz Mx My",
+            transient: "no",
             combined: "yes",
             camber: "yes",
             pressure: "yes (MF 6.x)",
@@ -55,6 +70,7 @@ pub fn traits(model: &str) -> Traits {
 
 fn inputs(axle: &AxleTyres, model: &str) -> usize {
     match (model, &axle.mf) {
+        (RELAXED_MF, Some(mf)) => mf.read,
         ("Simple MF", _) => super::simple::SimpleMf::INPUTS,
         ("Fiala", _) => super::fiala::Fiala::INPUTS,
         ("Brush", _) => super::brush::Brush::INPUTS,
@@ -90,6 +106,8 @@ pub fn comparison(analysis: &TyreAnalysis) -> Table {
         Column::new("slip_stiffness_n", "slip stiffness", "N"),
         Column::new("peak_mz_nm", "peak |Mz|", "N·m"),
         Column::new("cost_ns_per_call", "cost per call (measured)", "ns"),
+        Column::new("sigma_kappa_m", "relaxation length σκ", "m"),
+        Column::new("sigma_alpha_m", "relaxation length σα", "m"),
         Column::new("advantages", "advantages", ""),
         Column::new("disadvantages", "disadvantages", ""),
     ];
@@ -124,7 +142,7 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
         Cell::from(t.combined),
         Cell::from(t.camber),
         Cell::from(t.pressure),
-        Cell::from("no"),
+        Cell::from(t.transient),
         Cell::number(s.peak_fx_n, "no peak"),
         Cell::number(s.kappa_at_peak_fx, "no peak"),
         Cell::number(s.peak_fx_n / fz, "no load"),
@@ -146,9 +164,84 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
                 missing: "not measured".into(),
             }
         },
+        relaxation(s, |r| r.sigma_kappa_m),
+        relaxation(s, |r| r.sigma_alpha_m),
         Cell::from(t.advantages),
         Cell::from(t.disadvantages),
     ]
+}
+
+fn relaxation(s: &Summary, length: fn(&super::relaxation::RelaxationLengths) -> f64) -> Cell {
+    match &s.relaxation {
+        Some(r) => Cell::number(length(r), "not finite"),
+        None => Cell::Missing {
+            missing: "steady-state model".into(),
+        },
+    }
+}
+
+/// The relaxed Magic Formula's step responses: every sample of Fy after the slip-angle step
+/// and Fx after the slip-ratio step, for each axle and load that has them.
+pub fn transient(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("load_factor", "load × static", "-"),
+        Column::new("fz_n", "Fz", "N"),
+        Column::new("step", "step in", ""),
+        Column::new("step_value", "step (α in deg, κ)", "-"),
+        Column::new("sigma_m", "relaxation length", "m"),
+        Column::new("distance_63_m", "distance to 63 %", "m"),
+        Column::new("s_m", "rolled distance", "m"),
+        Column::new("t_s", "time", "s"),
+        Column::new("steady_n", "steady force", "N"),
+        Column::new("relaxed_n", "relaxed force", "N"),
+    ];
+    let rows = analysis
+        .cases
+        .iter()
+        .filter_map(|case| Some((case, case.transient.as_ref().ok()?)))
+        .flat_map(|(case, t)| {
+            [&t.alpha_step, &t.kappa_step]
+                .into_iter()
+                .flat_map(move |r| transient_rows(case, r))
+        })
+        .collect();
+    Table {
+        id: "tyre_transient".into(),
+        title: "Step responses with slip relaxation".into(),
+        columns,
+        rows,
+    }
+}
+
+fn transient_rows<'a>(
+    case: &'a LoadCase,
+    r: &'a StepResponse,
+) -> impl Iterator<Item = Vec<Cell>> + 'a {
+    let (step, value) = match r.input {
+        StepInput::SlipAngle { alpha_rad } => ("slip angle", alpha_rad.to_degrees()),
+        StepInput::SlipRatio { kappa } => ("slip ratio", kappa),
+    };
+    r.points.iter().map(move |p| {
+        vec![
+            Cell::from(case.axle.name()),
+            Cell::Number(case.load_factor),
+            Cell::Number(case.fz_n),
+            Cell::from(step),
+            Cell::Number(value),
+            Cell::number(r.sigma_m, "not finite"),
+            r.distance_63_m.map_or(
+                Cell::Missing {
+                    missing: "not reached".into(),
+                },
+                Cell::Number,
+            ),
+            Cell::Number(p.s_m),
+            Cell::number(p.t_s, "not finite"),
+            Cell::number(p.steady_n, "not finite"),
+            Cell::number(p.relaxed_n, "not finite"),
+        ]
+    })
 }
 
 /// Every curve point (the α and κ sweeps and the friction-circle sweeps) with every output:

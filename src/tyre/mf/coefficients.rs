@@ -65,6 +65,14 @@ coefficients! {
     FNOMIN fnomin = Required;
     VERTICAL_STIFFNESS vertical_stiffness = Value(0.0);
     VERTICAL_DAMPING vertical_damping = Value(0.0);
+    LONGITUDINAL_STIFFNESS longitudinal_stiffness = Value(0.0);
+    LATERAL_STIFFNESS lateral_stiffness = Value(0.0);
+    PCFX1 pcfx1 = Value(0.0);
+    PCFX2 pcfx2 = Value(0.0);
+    PCFX3 pcfx3 = Value(0.0);
+    PCFY1 pcfy1 = Value(0.0);
+    PCFY2 pcfy2 = Value(0.0);
+    PCFY3 pcfy3 = Value(0.0);
     BREFF breff = Value(0.0);
     DREFF dreff = Value(0.0);
     FREFF freff = Value(0.0);
@@ -105,6 +113,8 @@ coefficients! {
     LVMX lvmx = Value(1.0);
     LMX lmx = Value(1.0);
     LMY lmy = Value(1.0);
+    LSGKP lsgkp = Value(1.0);
+    LSGAL lsgal = Value(1.0);
     PCX1 pcx1 = Required;
     PDX1 pdx1 = Required;
     PDX2 pdx2 = Value(0.0);
@@ -131,6 +141,9 @@ coefficients! {
     REX1 rex1 = Value(0.0);
     REX2 rex2 = Value(0.0);
     RHX1 rhx1 = Value(0.0);
+    PTX1 ptx1 = Value(0.0);
+    PTX2 ptx2 = Value(0.0);
+    PTX3 ptx3 = Value(0.0);
     QSX1 qsx1 = Value(0.0);
     QSX2 qsx2 = Value(0.0);
     QSX3 qsx3 = Value(0.0);
@@ -189,6 +202,8 @@ coefficients! {
     RVY4 rvy4 = Value(0.0);
     RVY5 rvy5 = Value(0.0);
     RVY6 rvy6 = Value(0.0);
+    PTY1 pty1 = Value(0.0);
+    PTY2 pty2 = Value(0.0);
     QSY1 qsy1 = Value(0.0);
     QSY2 qsy2 = Value(0.0);
     QSY3 qsy3 = Value(0.0);

@@ -142,12 +142,50 @@ fn check(file: &PropertyFile, c: &Coefficients) -> Result<(), MfError> {
 
 /// Coefficients MF 6.x added (pressure, camber stiffness, …): a 5.2 file has none of them.
 const MF6_ONLY: &[&str] = &[
-    "INFLPRES", "NOMPRES", "PFZ1", "PRESMIN", "PRESMAX", "PPX1", "PPX2", "PPX3", "PPX4", "PPY1",
-    "PPY2", "PPY3", "PPY4", "PPY5", "PEY5", "PKY4", "PKY5", "PKY6", "PKY7", "PPZ1", "PPZ2",
-    "QDZ10", "QDZ11", "QSY5", "QSY6", "QSY7", "QSY8", "PPMX1", "QSX12", "QSX13", "QSX14",
+    "INFLPRES",
+    "NOMPRES",
+    "PFZ1",
+    "PRESMIN",
+    "PRESMAX",
+    "PPX1",
+    "PPX2",
+    "PPX3",
+    "PPX4",
+    "PPY1",
+    "PPY2",
+    "PPY3",
+    "PPY4",
+    "PPY5",
+    "PEY5",
+    "PKY4",
+    "PKY5",
+    "PKY6",
+    "PKY7",
+    "PPZ1",
+    "PPZ2",
+    "QDZ10",
+    "QDZ11",
+    "QSY5",
+    "QSY6",
+    "QSY7",
+    "QSY8",
+    "PPMX1",
+    "QSX12",
+    "QSX13",
+    "QSX14",
+    "LONGITUDINAL_STIFFNESS",
+    "LATERAL_STIFFNESS",
+    "PCFX1",
+    "PCFX2",
+    "PCFX3",
+    "PCFY1",
+    "PCFY2",
+    "PCFY3",
 ];
 /// Coefficients MF 6.x dropped.
-const MF52_ONLY: &[&str] = &["PHY3"];
+const MF52_ONLY: &[&str] = &[
+    "PHY3", "PTX1", "PTX2", "PTX3", "PTY1", "PTY2", "LSGKP", "LSGAL",
+];
 
 /// Everything one evaluation yields, ISO-W axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
