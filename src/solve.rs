@@ -133,4 +133,27 @@ mod tests {
         solver.solve(&setup);
         assert_eq!(solver.derived.runs, 2);
     }
+
+    #[test]
+    fn an_edit_re_runs_only_the_analyses_that_read_it() {
+        let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+        let mut solver = Solver::default();
+        solver.solve(&setup);
+        // The final drive is read by the acceleration run only.
+        setup.powertrain.final_drive_ratio += 0.5;
+        solver.solve(&setup);
+        assert_eq!(solver.accel.runs, 2);
+        assert_eq!(solver.accel_studies.runs, 2);
+        assert_eq!(
+            (solver.tyres.runs, solver.ride.runs, solver.handling.runs),
+            (1, 1, 1)
+        );
+        // A damper is read by the ride analysis only.
+        setup.suspension.front.damper_ns_per_m += 100.0;
+        solver.solve(&setup);
+        assert_eq!(
+            (solver.ride.runs, solver.accel.runs, solver.handling.runs),
+            (2, 2, 1)
+        );
+    }
 }

@@ -3,76 +3,11 @@
 
 mod common;
 
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
+use common::tui::{builtin_app, go_to, key, press, screen, show, snapshot, typed};
+use crossterm::event::{KeyCode, KeyModifiers};
 use trackside::setup;
-use trackside::tui::app::{App, Mode};
+use trackside::tui::app::{App, Mode, Screen};
 use trackside::tui::keys;
-use trackside::tui::theme::Theme;
-use trackside::tui::ui;
-
-fn press(app: &mut App, code: KeyCode, modifiers: KeyModifiers) {
-    if let Some(action) = keys::action_for(&app.mode, KeyEvent::new(code, modifiers)) {
-        app.update(action);
-    }
-}
-
-fn key(app: &mut App, code: KeyCode) {
-    press(app, code, KeyModifiers::NONE);
-}
-
-fn typed(app: &mut App, text: &str) {
-    text.chars().for_each(|c| key(app, KeyCode::Char(c)));
-}
-
-fn builtin_app() -> App {
-    App::new(setup::builtin(&[]).unwrap())
-}
-
-/// Moves the cursor to a field by pressing ↓ from the top.
-fn go_to(app: &mut App, key_name: &str) {
-    key(app, KeyCode::Home);
-    while app.field().key != key_name {
-        let before = app.selected;
-        key(app, KeyCode::Down);
-        assert_ne!(before, app.selected, "{key_name} not reached");
-    }
-}
-
-fn screen(app: &App, width: u16, height: u16) -> String {
-    let theme = Theme {
-        color: false,
-        ascii: false,
-    };
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|f| ui::render(app, &theme, f)).unwrap();
-    let buffer = terminal.backend().buffer();
-    (0..height)
-        .map(|y| {
-            (0..width)
-                .map(|x| buffer[(x, y)].symbol())
-                .collect::<String>()
-                .trim_end()
-                .to_string()
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-fn snapshot(name: &str, app: &App) {
-    for (w, h) in [(80, 24), (120, 40)] {
-        let text = screen(app, w, h);
-        // Times are measured, so they change from run to run.
-        let filters = vec![
-            (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
-            (r"\s+\d+ns\b", "  [t]ns"),
-        ];
-        insta::with_settings!({filters => filters}, {
-            insta::assert_snapshot!(format!("{name}_{w}x{h}"), text);
-        });
-    }
-}
 
 #[test]
 fn nudges_use_the_field_steps_and_undo_redo_walk_back_and_forth() {
@@ -312,14 +247,14 @@ fn snapshot_broken_rule() {
 #[test]
 fn snapshot_tyres() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('3'));
+    show(&mut app, Screen::Tyres);
     snapshot("tyres_start", &app);
 }
 
 #[test]
 fn snapshot_tyres_rear_heavy_load_derivation() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('3'));
+    show(&mut app, Screen::Tyres);
     for c in ['a', 'f', 'c', 'd'] {
         key(&mut app, KeyCode::Char(c));
     }
@@ -330,7 +265,7 @@ fn snapshot_tyres_rear_heavy_load_derivation() {
 fn a_tyre_edit_re_solves_the_tyres_screen() {
     let mut app = builtin_app();
     go_to(&mut app, "tyres.pressure_bar");
-    key(&mut app, KeyCode::Char('3'));
+    show(&mut app, Screen::Tyres);
     let before = screen(&app, 120, 40);
     key(&mut app, KeyCode::Right);
     let after = screen(&app, 120, 40);
@@ -353,14 +288,14 @@ fn a_tyre_edit_re_solves_the_tyres_screen() {
 #[test]
 fn snapshot_acceleration() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('2'));
+    show(&mut app, Screen::Acceleration);
     snapshot("acceleration_start", &app);
 }
 
 #[test]
 fn snapshot_acceleration_cg_study_and_sensitivity() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('2'));
+    show(&mut app, Screen::Acceleration);
     key(&mut app, KeyCode::Char('d'));
     key(&mut app, KeyCode::Char('c'));
     snapshot("acceleration_cg_study", &app);
@@ -372,7 +307,7 @@ fn snapshot_acceleration_cg_study_and_sensitivity() {
 #[test]
 fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
     let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('2'));
+    show(&mut app, Screen::Acceleration);
     assert_eq!(app.field().key, "vehicle.mass_kg");
     key(&mut app, KeyCode::End);
     assert_eq!(app.field().key, "powertrain.power_cap_kw");
@@ -402,7 +337,7 @@ fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
 #[test]
 fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
     let mut app = builtin_app().with_worker();
-    key(&mut app, KeyCode::Char('2'));
+    show(&mut app, Screen::Acceleration);
     key(&mut app, KeyCode::Down);
     assert_eq!(app.field().key, "vehicle.cg_height_m");
     for _ in 0..5 {
@@ -421,4 +356,12 @@ fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
     let shown = &app.results.as_ref().unwrap().accel.splits;
     assert_eq!(shown.t_75m_event_s, here.accel.splits.t_75m_event_s);
     assert!(screen(&app, 80, 24).contains("solved in"));
+}
+
+#[test]
+fn snapshot_tyres_transient() {
+    let mut app = builtin_app();
+    show(&mut app, Screen::Tyres);
+    key(&mut app, KeyCode::Char('t'));
+    snapshot("tyres_transient", &app);
 }

@@ -37,12 +37,15 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
-    /// Tyres screen: the other axle, the next load.
+    /// Tyres screen: the other axle, the next load, the transient view.
     TyreAxle,
     TyreLoad,
+    TyreTransient,
     /// The screen's next chart, and its next table (or view).
     NextChart,
     NextTable,
+    /// Handling screen: the next analysis speed.
+    NextSpeed,
     Help,
     Quit,
     Yes,
@@ -83,16 +86,26 @@ pub enum Purpose {
 pub enum Screen {
     Setup,
     Acceleration,
+    Ride,
+    Handling,
     Tyres,
 }
 
 impl Screen {
-    pub const ALL: &'static [Screen] = &[Screen::Setup, Screen::Acceleration, Screen::Tyres];
+    pub const ALL: &'static [Screen] = &[
+        Screen::Setup,
+        Screen::Acceleration,
+        Screen::Ride,
+        Screen::Handling,
+        Screen::Tyres,
+    ];
 
     pub fn title(self) -> &'static str {
         match self {
             Screen::Setup => "Setup",
             Screen::Acceleration => "Acceleration",
+            Screen::Ride => "Ride",
+            Screen::Handling => "Handling",
             Screen::Tyres => "Tyres",
         }
     }
@@ -114,9 +127,68 @@ impl Screen {
                 "powertrain.front_torque_fraction",
                 "powertrain.power_cap_kw",
             ],
+            Screen::Ride => &[
+                "suspension.front.damper_ns_per_m",
+                "suspension.rear.damper_ns_per_m",
+                "suspension.front.ride_frequency_hz",
+                "suspension.rear.ride_frequency_hz",
+                "vehicle.pitch_inertia_kgm2",
+                "ride.speed_kmh",
+                "ride.road",
+                "ride.road_class",
+                "ride.weight_rear_patch",
+                "ride.weight_front_patch",
+                "ride.weight_heave",
+                "ride.weight_pitch",
+            ],
+            Screen::Handling => &[
+                "vehicle.mass_kg",
+                "vehicle.front_weight_fraction",
+                "vehicle.wheelbase_m",
+                "vehicle.yaw_inertia_kgm2",
+                "tyres.model",
+                "tyres.pressure_bar",
+                "environment.grip_scale",
+                "handling.cornering_stiffness",
+                "handling.front_cornering_stiffness_n_per_rad",
+                "handling.rear_cornering_stiffness_n_per_rad",
+                "handling.step_steer_rad",
+                "handling.speeds_mps",
+            ],
             Screen::Setup | Screen::Tyres => &[],
         }
     }
+}
+
+/// What the Ride screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RideView {
+    /// Index into [`RideView::CHARTS`].
+    pub chart: usize,
+    /// Index into [`RideView::TABLES`].
+    pub table: usize,
+}
+
+impl RideView {
+    pub const CHARTS: [&'static str; 3] = ["RMS against Cf", "RMS against Cr", "|H(f)|"];
+    pub const TABLES: [&'static str; 4] = ["ranking matrix", "ranking list", "winner", "modes"];
+}
+
+/// What the Handling screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct HandlingView {
+    /// Index into [`HandlingView::CHARTS`].
+    pub chart: usize,
+    /// Index into [`HandlingView::TABLES`].
+    pub table: usize,
+    /// Index into the setup's analysis speeds, for the step-steer chart.
+    pub speed: usize,
+}
+
+impl HandlingView {
+    pub const CHARTS: [&'static str; 3] = ["step steer", "responses against speed", "trim"];
+    pub const TABLES: [&'static str; 3] =
+        ["derivatives", "stability and step steer", "tangent speed"];
 }
 
 /// What the Acceleration screen shows.
@@ -144,6 +216,8 @@ pub struct TyreView {
     pub chart: usize,
     /// The derivation of Fiala and Brush instead of the comparison table.
     pub details: bool,
+    /// The step responses with slip relaxation instead of the steady charts.
+    pub transient: bool,
 }
 
 impl TyreView {
@@ -161,6 +235,7 @@ impl Default for TyreView {
             load: 1,
             chart: 0,
             details: false,
+            transient: false,
         }
     }
 }
@@ -192,6 +267,8 @@ pub struct App {
     pub screen: Screen,
     pub tyre_view: TyreView,
     pub accel_view: AccelView,
+    pub ride_view: RideView,
+    pub handling_view: HandlingView,
     pub mode: Mode,
     pub status: Option<Status>,
     engine: Engine,
@@ -219,6 +296,8 @@ impl App {
             screen: Screen::Setup,
             tyre_view: TyreView::default(),
             accel_view: AccelView::default(),
+            ride_view: RideView::default(),
+            handling_view: HandlingView::default(),
             mode: Mode::Browse,
             status: None,
             engine: Engine::Inline(Box::default()),
@@ -375,8 +454,8 @@ impl App {
                 Some(s) => self.show(*s),
                 None => self.error(format!("there is no screen {}", i + 1)),
             },
-            Action::TyreAxle | Action::TyreLoad => self.tyre_action(action),
-            Action::NextChart | Action::NextTable => self.view_action(action),
+            Action::TyreAxle | Action::TyreLoad | Action::TyreTransient => self.tyre_action(action),
+            Action::NextChart | Action::NextTable | Action::NextSpeed => self.view_action(action),
             Action::Help => self.mode = Mode::Help,
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
             Action::Quit => self.quit = true,
@@ -429,6 +508,21 @@ impl App {
                 next(&mut self.accel_view.chart, AccelView::CHARTS.len())
             }
             (Screen::Acceleration, _) => next(&mut self.accel_view.table, AccelView::TABLES.len()),
+            (Screen::Ride, Action::NextChart) => {
+                next(&mut self.ride_view.chart, RideView::CHARTS.len())
+            }
+            (Screen::Ride, _) => next(&mut self.ride_view.table, RideView::TABLES.len()),
+            (Screen::Handling, Action::NextSpeed) => next(
+                &mut self.handling_view.speed,
+                self.setup.handling.speeds_mps.len().max(1),
+            ),
+            (_, Action::NextSpeed) => self.info("that key works on the Handling screen"),
+            (Screen::Handling, Action::NextChart) => {
+                next(&mut self.handling_view.chart, HandlingView::CHARTS.len())
+            }
+            (Screen::Handling, _) => {
+                next(&mut self.handling_view.table, HandlingView::TABLES.len())
+            }
             (Screen::Setup, _) => self.info("the Setup screen has no charts or views"),
         }
     }
@@ -446,7 +540,8 @@ impl App {
                     Axle::Rear => Axle::Front,
                 }
             }
-            _ => view.load = (view.load + 1) % LOAD_FACTORS.len(),
+            Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
+            _ => view.transient = !view.transient,
         }
     }
 

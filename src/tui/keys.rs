@@ -237,17 +237,31 @@ pub static BINDINGS: &[Binding] = &[
     ),
     bind(
         Browse,
+        &[ch('t')],
+        "t",
+        "Tyres: step responses with slip relaxation",
+        Action::TyreTransient,
+    ),
+    bind(
+        Browse,
         &[ch('c')],
         "c",
-        "next chart (narrow terminal)",
+        "next chart (Tyres: one at a time when narrow)",
         Action::NextChart,
     ),
     bind(
         Browse,
         &[ch('d')],
         "d",
-        "next table (Acceleration), derivation (Tyres)",
+        "next table (Tyres: comparison or derivation)",
         Action::NextTable,
+    ),
+    bind(
+        Browse,
+        &[ch('v')],
+        "v",
+        "Handling: next analysis speed",
+        Action::NextSpeed,
     ),
     bind(Browse, &[ch('?')], "?", "help", Action::Help).in_bar("?", "help"),
     bind(

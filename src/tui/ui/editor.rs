@@ -8,6 +8,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget};
 
 use super::text::{fit, fit_left};
+use crate::setup::Field;
 use crate::setup::fields::field;
 use crate::tui::app::{App, Mode};
 use crate::tui::theme::Theme;
@@ -56,6 +57,19 @@ impl Widget for Editor<'_> {
     }
 }
 
+/// A field's value cut to `width`, or the text being typed into it (cut at its start, so the
+/// cursor shows).
+pub fn value_text(app: &App, theme: &Theme, f: &Field, selected: bool, width: usize) -> String {
+    match (&app.mode, selected) {
+        (Mode::Editing { buffer, .. }, true) => fit_left(
+            &format!("{buffer}{}", theme.cursor()),
+            width,
+            theme.ellipsis(),
+        ),
+        _ => fit(&f.value(&app.setup).display(), width, theme.ellipsis()),
+    }
+}
+
 impl Editor<'_> {
     /// `*label value unit`, the selected field highlighted, a changed one marked.
     fn cell(&self, key: &str, width: usize) -> Line<'static> {
@@ -67,18 +81,7 @@ impl Editor<'_> {
         let dirty = app.is_field_dirty(f);
         let unit = if f.unit == "-" { "" } else { f.unit };
         let unit_width = unit.chars().count().min(5);
-        let value = match (&app.mode, selected) {
-            (Mode::Editing { buffer, .. }, true) => fit_left(
-                &format!("{buffer}{}", theme.cursor()),
-                VALUE_WIDTH,
-                theme.ellipsis(),
-            ),
-            _ => fit(
-                &f.value(&app.setup).display(),
-                VALUE_WIDTH,
-                theme.ellipsis(),
-            ),
-        };
+        let value = value_text(app, theme, f, selected, VALUE_WIDTH);
         let label_width = width.saturating_sub(3 + VALUE_WIDTH + unit_width + 1);
         let label = fit(f.label, label_width, theme.ellipsis());
         let unit = fit(unit, unit_width, theme.ellipsis());

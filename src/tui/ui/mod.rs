@@ -2,8 +2,10 @@
 
 mod accel;
 mod editor;
+mod handling;
 mod help;
 mod plot;
+mod ride;
 mod setup;
 mod text;
 mod tyres;
@@ -46,6 +48,8 @@ pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
     match app.screen {
         Screen::Setup => frame.render_widget(setup::SetupScreen { app, theme }, body),
         Screen::Acceleration => frame.render_widget(accel::AccelScreen { app, theme }, body),
+        Screen::Ride => frame.render_widget(ride::RideScreen { app, theme }, body),
+        Screen::Handling => frame.render_widget(handling::HandlingScreen { app, theme }, body),
         Screen::Tyres => frame.render_widget(tyres::TyresScreen { app, theme }, body),
     }
     frame.render_widget(info_line(app, theme), info);

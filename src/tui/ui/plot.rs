@@ -122,12 +122,14 @@ impl Widget for Plot<'_> {
         if band_rows > 0 {
             self.draw_band(buf, plot, xb);
         }
-        self.draw_marks(buf, plot, xb);
+        self.draw_marks(buf, plot, xb, false);
         // Without colour, Braille dots of overlaid curves cannot be told apart: each series
         // then draws its own glyph, one a cell.
         let glyphs = self.theme.ascii || !self.theme.color;
         let canvas = Canvas::new(plot, xb, yb, glyphs);
         canvas.draw(buf, &self.series, dim);
+        // Labels go over the curves, so they stay readable.
+        self.draw_marks(buf, plot, xb, true);
     }
 }
 
@@ -148,22 +150,28 @@ impl Plot<'_> {
         }
     }
 
-    /// The marks' lines, and their labels on the row above the curves (the legend row), each
-    /// label left out where it would run into the previous one.
-    fn draw_marks(&self, buf: &mut Buffer, plot: Rect, xb: [f64; 2]) {
+    /// The marks' lines (behind the curves), or their labels (over them) on the row above the
+    /// curves (the legend row, or the top row of the curves when there is a legend), each label
+    /// left out where it would run into the previous one.
+    fn draw_marks(&self, buf: &mut Buffer, plot: Rect, xb: [f64; 2], labels: bool) {
         let dim = self.theme.dim();
+        let has_legend = self.series.iter().any(|s| !s.name.is_empty());
+        let label_row = if has_legend { plot.y } else { plot.y - 1 };
         let line = if self.theme.ascii { ':' } else { '┊' };
         let mut free_from = 0;
         for (x, label) in &self.marks {
             let Some(c) = Self::column(plot, xb, *x) else {
                 continue;
             };
-            for r in 0..plot.height {
-                buf[(plot.x + c, plot.y + r)].set_char(line).set_style(dim);
+            if !labels {
+                for r in 0..plot.height {
+                    buf[(plot.x + c, plot.y + r)].set_char(line).set_style(dim);
+                }
+                continue;
             }
             let width = label.chars().count() as u16;
             if c >= free_from && c + width <= plot.width {
-                buf.set_stringn(plot.x + c, plot.y - 1, label, width as usize, dim);
+                buf.set_stringn(plot.x + c, label_row, label, width as usize, dim);
                 free_from = c + width + 1;
             }
         }

@@ -9,10 +9,11 @@ use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 use crate::report::DIGITS;
 use crate::setup::{Kind, fields};
 use crate::table::Cell;
-use crate::tui::app::{App, Mode};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
 
-use super::text::{fit, fit_left};
+use super::editor::value_text;
+use super::text::fit;
 
 pub struct SetupScreen<'a> {
     pub app: &'a App,
@@ -90,18 +91,7 @@ impl SetupScreen<'_> {
         } else {
             (label_width, VALUE_WIDTH)
         };
-        let value = match (&app.mode, selected) {
-            (Mode::Editing { buffer, .. }, true) => fit_left(
-                &format!("{buffer}{}", theme.cursor()),
-                value_width,
-                theme.ellipsis(),
-            ),
-            _ => fit(
-                &f.value(&app.setup).display(),
-                value_width,
-                theme.ellipsis(),
-            ),
-        };
+        let value = value_text(app, theme, f, selected, value_width);
         let label = fit(f.label, label_width, theme.ellipsis());
         let unit = if f.unit == "-" { "" } else { f.unit };
         let body = if is_text {

@@ -10,7 +10,9 @@ use super::plot::{Plot, Series};
 use crate::table::format_significant;
 use crate::tui::app::{App, TyreView};
 use crate::tui::theme::Theme;
-use crate::tyre::analysis::{Curve, LoadCase, TyreAnalysis};
+use crate::tyre::analysis::{
+    Curve, LoadCase, RELAXED_MF, TRANSIENT_ALPHA_DEG, TRANSIENT_KAPPA, TyreAnalysis,
+};
 use crate::tyre::axle::AxleTyres;
 
 pub struct TyresScreen<'a> {
@@ -63,7 +65,9 @@ impl Widget for TyresScreen<'_> {
         ])
         .areas(area);
         self.header(analysis, case, view).render(header, buf);
-        if is_wide(area) {
+        if view.transient {
+            self.transient(case, charts, buf);
+        } else if is_wide(area) {
             let [top, bottom] = Layout::vertical([Constraint::Fill(1); 2]).areas(charts);
             let [a, b] = Layout::horizontal([Constraint::Fill(1); 2]).areas(top);
             let [c, d] = Layout::horizontal([Constraint::Fill(1); 2]).areas(bottom);
@@ -103,7 +107,7 @@ impl TyresScreen<'_> {
             spans.push(Span::styled(format!("{clipped}   "), self.theme.error()));
         }
         spans.push(Span::styled(
-            "a axle · f load · c chart · d derivation",
+            "a axle · f load · c chart · d derivation · t transient",
             self.theme.dim(),
         ));
         Line::from(spans)
@@ -156,6 +160,67 @@ impl TyresScreen<'_> {
             marks: Vec::new(),
             band: Vec::new(),
             theme: self.theme,
+        }
+    }
+
+    /// Fy after the slip-angle step and Fx after the slip-ratio step, steady against relaxed,
+    /// side by side, with the relaxation length and the 63 % distance marked.
+    fn transient(&self, case: &LoadCase, area: Rect, buf: &mut Buffer) {
+        let t = match &case.transient {
+            Ok(t) => t,
+            Err(why) => {
+                Paragraph::new(format!("No transient view: {why}."))
+                    .style(self.theme.error())
+                    .wrap(Wrap { trim: true })
+                    .render(area, buf);
+                return;
+            }
+        };
+        let [left, right] = Layout::horizontal([Constraint::Fill(1); 2]).areas(area);
+        let steps = [
+            (
+                &t.alpha_step,
+                format!("Fy, N, α stepped {TRANSIENT_ALPHA_DEG}°"),
+            ),
+            (&t.kappa_step, format!("Fx, N, κ stepped {TRANSIENT_KAPPA}")),
+        ];
+        for ((response, title), place) in steps.into_iter().zip([left, right]) {
+            let steady: Vec<(f64, f64)> = response
+                .points
+                .iter()
+                .map(|p| (p.s_m, p.steady_n))
+                .collect();
+            let relaxed: Vec<(f64, f64)> = response
+                .points
+                .iter()
+                .map(|p| (p.s_m, p.relaxed_n))
+                .collect();
+            let mut marks = vec![(response.sigma_m, "σ".to_string())];
+            if let Some(d) = response.distance_63_m {
+                marks.push((d, "63%".into()));
+            }
+            Plot {
+                title: format!("{title}: σ {} m", format_significant(response.sigma_m, 3)),
+                x_label: "rolled distance, m",
+                series: vec![
+                    Series {
+                        name: RELAXED_MF,
+                        points: &relaxed,
+                        style: self.theme.series(0),
+                        glyph: GLYPHS[0],
+                    },
+                    Series {
+                        name: "steady MF",
+                        points: &steady,
+                        style: self.theme.series(1),
+                        glyph: GLYPHS[1],
+                    },
+                ],
+                marks,
+                band: Vec::new(),
+                theme: self.theme,
+            }
+            .render(place, buf);
         }
     }
 

@@ -1,0 +1,93 @@
+//! Driving the workbench in tests: key events into `App::update`, frames drawn into a
+//! TestBackend, insta snapshots at 80x24 and 120x40.
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use trackside::setup;
+use trackside::tui::app::{App, Screen};
+use trackside::tui::keys;
+use trackside::tui::theme::Theme;
+use trackside::tui::ui;
+
+pub fn press(app: &mut App, code: KeyCode, modifiers: KeyModifiers) {
+    if let Some(action) = keys::action_for(&app.mode, KeyEvent::new(code, modifiers)) {
+        app.update(action);
+    }
+}
+
+pub fn key(app: &mut App, code: KeyCode) {
+    press(app, code, KeyModifiers::NONE);
+}
+
+pub fn typed(app: &mut App, text: &str) {
+    text.chars().for_each(|c| key(app, KeyCode::Char(c)));
+}
+
+pub fn builtin_app() -> App {
+    App::new(setup::builtin(&[]).unwrap())
+}
+
+/// Moves the cursor to a field by pressing ↓ from the top.
+pub fn go_to(app: &mut App, key_name: &str) {
+    key(app, KeyCode::Home);
+    while app.field().key != key_name {
+        let before = app.selected;
+        key(app, KeyCode::Down);
+        assert_ne!(before, app.selected, "{key_name} not reached");
+    }
+}
+
+pub fn screen(app: &App, width: u16, height: u16) -> String {
+    let theme = Theme {
+        color: false,
+        ascii: false,
+    };
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| ui::render(app, &theme, f)).unwrap();
+    let buffer = terminal.backend().buffer();
+    (0..height)
+        .map(|y| {
+            (0..width)
+                .map(|x| buffer[(x, y)].symbol())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+pub fn snapshot(name: &str, app: &App) {
+    for (w, h) in [(80, 24), (120, 40)] {
+        let text = screen(app, w, h);
+        // Times are measured, so they change from run to run.
+        let filters = vec![
+            (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
+            (r"\s+\d+ns\b", "  [t]ns"),
+        ];
+        // Files are named `<test crate>__<name>_<size>.snap` in `tests/snapshots`, whichever
+        // test crate calls this.
+        insta::with_settings!({
+            filters => filters,
+            snapshot_path => "../snapshots",
+            prepend_module_to_snapshot => false,
+        }, {
+            insta::assert_snapshot!(
+                format!("{}__{name}_{w}x{h}", env!("CARGO_CRATE_NAME")),
+                text
+            );
+        });
+    }
+}
+
+/// Switches to `screen` with its digit key, as a user would.
+pub fn show(app: &mut App, screen: Screen) {
+    let index = Screen::ALL
+        .iter()
+        .position(|s| *s == screen)
+        .expect("a listed screen");
+    let digit = char::from_digit(index as u32 + 1, 10).expect("screens 1..9");
+    key(app, KeyCode::Char(digit));
+    assert_eq!(app.screen, screen);
+}
