@@ -114,6 +114,8 @@ pub struct Sweep {
     pub held_ns_per_m: f64,
     pub dampers_ns_per_m: Vec<f64>,
     pub rms: Vec<[f64; OUTPUTS]>,
+    /// The cost J at each point, with the ranking's minima and the setup's weights.
+    pub cost: Vec<f64>,
 }
 
 /// |H(f)| of the six outputs at the winner's dampers, road height under the front wheel as input.
@@ -358,7 +360,7 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
                 search.lo[axle] + t * (search.hi[axle] - search.lo[axle])
             })
             .collect();
-        let rms = dampers_ns_per_m
+        let rms: Vec<[f64; OUTPUTS]> = dampers_ns_per_m
             .iter()
             .map(|&c| {
                 let mut d = best.dampers;
@@ -366,11 +368,13 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
                 evaluator.rms(&car, d)
             })
             .collect();
+        let cost = rms.iter().map(|r| metrics(best.dampers, *r).cost).collect();
         Sweep {
             axle,
             held_ns_per_m: best.dampers[1 - axle],
             dampers_ns_per_m,
             rms,
+            cost,
         }
     });
     let f_hz: Vec<f64> = (0..TRANSFER_POINTS)

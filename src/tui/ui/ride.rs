@@ -15,7 +15,7 @@ use super::editor::Editor;
 use super::plot::{Plot, Series};
 use super::text::fit;
 use crate::ride::optimise::Bound;
-use crate::ride::ranking::{self, Case, Ranking, Source};
+use crate::ride::ranking::{Case, Ranking, Source};
 use crate::ride::{Method, OUTPUT_UNITS, Ride, Solution};
 use crate::setup::fields::format_number;
 use crate::table::format_significant;
@@ -230,9 +230,7 @@ impl RideScreen<'_> {
             glyph: 'J',
             names: ["J cost".into(), "J".into()],
             style: Style::new().add_modifier(Modifier::BOLD),
-            points: along(&|rms| {
-                ranking::cost(std::array::from_fn(|i| rms[i]), r.minima, r.weights)
-            }),
+            points: x.iter().copied().zip(sweep.cost.iter().copied()).collect(),
         });
         let (name, held) = (DAMPER_NAMES[axle], DAMPER_NAMES[1 - axle]);
         let held_at = damper(sweep.held_ns_per_m);
