@@ -7,7 +7,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::editor::Editor;
+use super::editor::{analysis_layout, unsolved};
 use super::plot::{Plot, Series};
 use super::text::fit;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
@@ -41,20 +41,9 @@ fn limit_glyph(limit: Limit) -> (char, usize) {
 impl Widget for AccelScreen<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let keys = Screen::Acceleration.editor();
-        let [header, editor, rest] = Layout::vertical([
-            Constraint::Length(1),
-            Constraint::Length(Editor::height(keys, area.width)),
-            Constraint::Min(0),
-        ])
-        .areas(area);
-        Editor { app, theme, keys }.render(editor, buf);
+        let [header, rest] = analysis_layout(app, theme, Screen::Acceleration, area, buf);
         let Some(results) = &app.results else {
-            let text = format!(
-                "No acceleration run: the setup breaks {} rule(s); they are listed on the Setup screen.",
-                app.problems.len()
-            );
-            Paragraph::new(text)
+            Paragraph::new(unsolved(app, "acceleration run"))
                 .style(theme.error())
                 .wrap(Wrap { trim: true })
                 .render(rest, buf);

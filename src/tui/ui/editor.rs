@@ -2,7 +2,7 @@
 //! same keys and checks as the Setup screen.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget};
@@ -10,7 +10,7 @@ use ratatui::widgets::{Block, Paragraph, Widget};
 use super::text::{fit, fit_left};
 use crate::setup::Field;
 use crate::setup::fields::field;
-use crate::tui::app::{App, Mode};
+use crate::tui::app::{App, Mode, Screen};
 use crate::tui::theme::Theme;
 
 pub struct Editor<'a> {
@@ -22,6 +22,34 @@ pub struct Editor<'a> {
 /// The narrowest column a field is drawn in.
 const COLUMN_WIDTH: u16 = 26;
 const VALUE_WIDTH: usize = 9;
+
+/// The frame of an analysis screen: a header line, the screen's compact editor (drawn here)
+/// and the rest; returns the header and the rest.
+pub fn analysis_layout(
+    app: &App,
+    theme: &Theme,
+    screen: Screen,
+    area: Rect,
+    buf: &mut Buffer,
+) -> [Rect; 2] {
+    let keys = screen.editor();
+    let [header, editor, rest] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(Editor::height(keys, area.width)),
+        Constraint::Min(0),
+    ])
+    .areas(area);
+    Editor { app, theme, keys }.render(editor, buf);
+    [header, rest]
+}
+
+/// Why an analysis screen has no results: the setup breaks rules between keys.
+pub fn unsolved(app: &App, analysis: &str) -> String {
+    format!(
+        "No {analysis}: the setup breaks {} rule(s); they are listed on the Setup screen.",
+        app.problems.len()
+    )
+}
 
 impl Editor<'_> {
     /// Rows the editor needs at `width`, its border included.

@@ -11,7 +11,7 @@ use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::editor::Editor;
+use super::editor::{analysis_layout, unsolved};
 use super::plot::{Plot, Series};
 use super::text::fit;
 use crate::handling::derivatives::DESCRIBE;
@@ -49,20 +49,10 @@ const NO_SPEED: &str = "no analysis speed";
 impl Widget for HandlingScreen<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let keys = Screen::Handling.editor();
-        let [header, editor, rest] = Layout::vertical([
-            Constraint::Length(1),
-            Constraint::Length(Editor::height(keys, area.width)),
-            Constraint::Min(0),
-        ])
-        .areas(area);
-        Editor { app, theme, keys }.render(editor, buf);
+        let [header, rest] = analysis_layout(app, theme, Screen::Handling, area, buf);
         let Some(results) = &app.results else {
-            let text = format!(
-                "No handling analysis: the setup breaks {} rule(s); they are listed on the Setup screen.",
-                app.problems.len()
-            );
-            self.message(text).render(rest, buf);
+            self.message(unsolved(app, "handling analysis"))
+                .render(rest, buf);
             return;
         };
         let h = &*results.handling;

@@ -11,7 +11,7 @@ use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::editor::Editor;
+use super::editor::{analysis_layout, unsolved};
 use super::plot::{Plot, Series};
 use super::text::fit;
 use crate::ride::optimise::Bound;
@@ -124,20 +124,10 @@ fn first_fitting(options: &[String], width: usize, ellipsis: &str) -> String {
 impl Widget for RideScreen<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let keys = Screen::Ride.editor();
-        let [header, editor, rest] = Layout::vertical([
-            Constraint::Length(1),
-            Constraint::Length(Editor::height(keys, area.width)),
-            Constraint::Min(0),
-        ])
-        .areas(area);
-        Editor { app, theme, keys }.render(editor, buf);
+        let [header, rest] = analysis_layout(app, theme, Screen::Ride, area, buf);
         let Some(results) = &app.results else {
-            self.error(&format!(
-                "No ride analysis: the setup breaks {} rule(s); they are listed on the Setup screen.",
-                app.problems.len()
-            ))
-            .render(rest, buf);
+            self.error(&unsolved(app, "ride analysis"))
+                .render(rest, buf);
             return;
         };
         let ride = &results.ride;
