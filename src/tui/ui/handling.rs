@@ -71,11 +71,18 @@ impl Widget for HandlingScreen<'_> {
         ])
         .areas(rest);
         match app.handling_view.chart % HandlingView::CHARTS.len() {
-            0 => step_chart(h, v),
-            1 => gain_chart(h),
-            _ => trim_chart(h, v),
+            // A wide terminal has room for the step steer at every analysis speed (up to 3).
+            0 if wide && h.speeds_mps.len() > 1 => {
+                let speeds = &h.speeds_mps[..h.speeds_mps.len().min(3)];
+                let places = Layout::vertical(vec![Constraint::Fill(1); speeds.len()]).split(chart);
+                for (place, &speed) in places.iter().zip(speeds) {
+                    step_chart(h, Some(speed)).render(theme, *place, buf);
+                }
+            }
+            0 => step_chart(h, v).render(theme, chart, buf),
+            1 => gain_chart(h).render(theme, chart, buf),
+            _ => trim_chart(h, v).render(theme, chart, buf),
         }
-        .render(theme, chart, buf);
         let which = app.handling_view.table % HandlingView::TABLES.len();
         let layout = Columns::new(table.width, wide, which);
         let lines = match which {
