@@ -65,6 +65,8 @@ pub fn snapshot(name: &str, app: &App) {
         let filters = vec![
             (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
             (r"\s+\d+ns\b", "  [t]ns"),
+            // A setup loaded by path shows it: keep only the part inside the project.
+            (r" /\S*/setups/", " setups/"),
         ];
         // Files are named `<test crate>__<name>_<size>.snap` in `tests/snapshots`, whichever
         // test crate calls this.
