@@ -1,0 +1,384 @@
+//! The Handling screen's tables, one column per case of the trio.
+
+use ratatui::text::Line;
+
+use super::super::text::fit;
+use super::{DIGITS, number};
+use crate::handling::derivatives::DESCRIBE;
+use crate::handling::tables::NOT_FINITE;
+use crate::handling::{Case, Handling};
+use crate::table::{Cell, Table};
+use crate::tui::theme::Theme;
+
+/// Significant figures of the tangent speeds, which differ in the fourth.
+const TANGENT_DIGITS: usize = 4;
+
+/// The widths of a table whose columns are the trio: a label, then one value per case.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Columns {
+    label: usize,
+    value: usize,
+    wide: bool,
+}
+
+impl Columns {
+    /// The derivatives have short labels and values, so narrower columns; a wide terminal gets
+    /// the tables' own long labels.
+    pub(super) fn new(panel_width: u16, wide: bool, which: usize) -> Columns {
+        let inner = panel_width.saturating_sub(2) as usize;
+        let value = match (which, wide) {
+            (0, _) => 9,
+            (_, true) => 11,
+            (_, false) => 10,
+        };
+        Columns {
+            label: inner.saturating_sub(3 * value),
+            value,
+            wide,
+        }
+    }
+}
+
+/// Lines of a table with a column per case, collecting why cells are missing for notes at its
+/// foot when "n/a (reason)" does not fit the cell.
+pub(super) struct CaseTable<'a> {
+    theme: &'a Theme,
+    columns: Columns,
+    lines: Vec<Line<'static>>,
+    /// (label, case, reason) of each cell shown as a bare "n/a".
+    missing: Vec<(String, &'static str, String)>,
+}
+
+impl<'a> CaseTable<'a> {
+    /// Starts with the heading: `head` over the labels, then the trio's names.
+    fn new(theme: &'a Theme, columns: Columns, head: &str, trio: &[Case]) -> CaseTable<'a> {
+        let value = columns.value;
+        let mut text = format!(
+            "{:<w$}",
+            fit(head, columns.label, theme.ellipsis()),
+            w = columns.label
+        );
+        for case in trio {
+            text += &format!("{:>value$}", case.kind.name());
+        }
+        CaseTable {
+            theme,
+            columns,
+            lines: vec![Line::styled(text, theme.section())],
+            missing: Vec::new(),
+        }
+    }
+
+    /// A section heading, on a wide terminal only.
+    fn section(&mut self, text: &str) {
+        if self.columns.wide {
+            self.lines
+                .push(Line::styled(text.to_string(), self.theme.section()));
+        }
+    }
+
+    /// A dim note under a row, on a wide terminal only.
+    fn note(&mut self, text: &str) {
+        if self.columns.wide {
+            self.dim(text);
+        }
+    }
+
+    /// Dim text wrapped to the table's width, its lines indented.
+    fn dim(&mut self, text: &str) {
+        let width = self.columns.label + 3 * self.columns.value;
+        let mut line = String::new();
+        for word in text.split(' ') {
+            if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+                self.lines
+                    .push(Line::styled(std::mem::take(&mut line), self.theme.dim()));
+            }
+            line += if line.is_empty() { "  " } else { " " };
+            line += word;
+        }
+        self.lines.push(Line::styled(line, self.theme.dim()));
+    }
+
+    fn row(&mut self, label: &str, cells: &[(&'static str, Cell)], digits: usize) {
+        let (width, ellipsis) = (self.columns.label, self.theme.ellipsis());
+        let mut text = format!("{:<width$}", fit(label, width.saturating_sub(1), ellipsis));
+        for (case, cell) in cells {
+            let shown = self.show(label, case, cell, digits);
+            text += &format!("{shown:>w$}", w = self.columns.value);
+        }
+        self.lines.push(Line::raw(text));
+    }
+
+    /// A cell cut to its column, keeping one space before it.
+    fn show(&mut self, label: &str, case: &'static str, cell: &Cell, digits: usize) -> String {
+        let room = self.columns.value - 1;
+        let text = cell.display(digits);
+        match cell {
+            Cell::Missing { missing } if text.chars().count() > room => {
+                self.missing
+                    .push((label.trim().to_string(), case, missing.clone()));
+                "n/a".into()
+            }
+            _ => fit(&text, room, self.theme.ellipsis()),
+        }
+    }
+
+    /// The lines, with a note for each missing reason and label (its cases listed).
+    fn finish(mut self) -> Vec<Line<'static>> {
+        let mut notes: Vec<(String, String, Vec<&str>)> = Vec::new();
+        for (label, case, reason) in std::mem::take(&mut self.missing) {
+            match notes
+                .iter_mut()
+                .find(|(l, r, _)| *l == label && *r == reason)
+            {
+                Some((_, _, cases)) => cases.push(case),
+                None => notes.push((label, reason, vec![case])),
+            }
+        }
+        for (label, reason, cases) in notes {
+            self.dim(&format!("n/a {label} ({}): {reason}", cases.join(", ")));
+        }
+        self.lines
+    }
+}
+
+pub(super) fn table<'h>(h: &'h Handling, id: &str) -> Option<&'h Table> {
+    h.tables.iter().find(|t| t.id == id)
+}
+
+/// One handling table's row per case (at speed `v` when the table has speeds).
+pub(super) struct CaseRows<'h> {
+    table: Option<&'h Table>,
+    rows: Vec<(&'static str, Option<&'h Vec<Cell>>)>,
+}
+
+impl<'h> CaseRows<'h> {
+    fn of(h: &'h Handling, id: &str, v: Option<f64>) -> CaseRows<'h> {
+        let table = table(h, id);
+        let column = |key: &str| table.and_then(|t| t.columns.iter().position(|c| c.key == key));
+        let (case_column, speed_column) = (column("case"), column("v_mps"));
+        let rows = h
+            .trio
+            .iter()
+            .map(|c| {
+                let name = c.kind.name();
+                let row = table.and_then(|t| {
+                    t.rows.iter().find(|row| {
+                        let case = case_column.and_then(|i| row.get(i));
+                        let speed = speed_column.map(|i| row.get(i));
+                        case == Some(&Cell::from(name))
+                            && speed.is_none_or(|s| v.is_some_and(|v| s == Some(&Cell::Number(v))))
+                    })
+                });
+                (name, row)
+            })
+            .collect();
+        CaseRows { table, rows }
+    }
+
+    /// Each case's cell of column `key`.
+    fn cells(&self, key: &str) -> Vec<(&'static str, Cell)> {
+        let index = self
+            .table
+            .and_then(|t| t.columns.iter().position(|c| c.key == key));
+        self.rows
+            .iter()
+            .map(|(case, row)| {
+                let cell = row
+                    .zip(index)
+                    .and_then(|(row, i)| row.get(i).cloned())
+                    .unwrap_or(Cell::Missing {
+                        missing: NOT_FINITE.into(),
+                    });
+                (*case, cell)
+            })
+            .collect()
+    }
+
+    /// The column's own label and unit on a wide terminal, else `short`.
+    fn label(&self, key: &str, short: &str, columns: Columns) -> String {
+        let column = self
+            .table
+            .and_then(|t| t.columns.iter().find(|c| c.key == key));
+        match column {
+            Some(c) if columns.wide => match c.unit.as_str() {
+                "" | "-" => c.label.clone(),
+                unit => format!("{}, {unit}", c.label),
+            },
+            _ => short.to_string(),
+        }
+    }
+
+    /// A row per `(key, short label)`.
+    fn rows(&self, out: &mut CaseTable, keys: &[(&str, &str)], digits: usize) {
+        for (key, short) in keys {
+            out.row(
+                &self.label(key, short, out.columns),
+                &self.cells(key),
+                digits,
+            );
+        }
+    }
+}
+
+pub(super) fn speed_head(v: Option<f64>) -> String {
+    v.map_or_else(|| "no speed".into(), |v| format!("at {} m/s", number(v)))
+}
+
+/// The six derivatives with their units (and names and signs when wide), then the axle
+/// stiffnesses and the CG position of each car.
+pub(super) fn derivatives_table(
+    h: &Handling,
+    v: Option<f64>,
+    columns: Columns,
+    theme: &Theme,
+) -> Vec<Line<'static>> {
+    let rows = CaseRows::of(h, "handling_derivatives", v);
+    let mut out = CaseTable::new(theme, columns, &speed_head(v), &h.trio);
+    for d in &DESCRIBE {
+        out.row(
+            &format!("{} {}", d.symbol, d.unit),
+            &rows.cells(d.key),
+            DIGITS,
+        );
+        out.note(&format!("{}; {}", d.name, d.sign));
+    }
+    out.section("axles and CG");
+    for (key, label) in [
+        ("cf_n_per_rad", "C_f N/rad"),
+        ("cr_n_per_rad", "C_r N/rad"),
+        ("a_m", "a m"),
+    ] {
+        out.row(label, &rows.cells(key), DIGITS);
+    }
+    out.finish()
+}
+
+/// K, understeer gradient, V_char or V_crit, NSP and static margin, then the linear step
+/// steer's figures; when wide, V_char and V_crit apart, the step steer on the tyre curves and
+/// the nonlinear limit.
+pub(super) fn stability_table(
+    h: &Handling,
+    v: Option<f64>,
+    columns: Columns,
+    theme: &Theme,
+) -> Vec<Line<'static>> {
+    let rows = CaseRows::of(h, "handling_derivatives", v);
+    let mut out = CaseTable::new(theme, columns, &speed_head(v), &h.trio);
+    out.section("stability");
+    rows.rows(
+        &mut out,
+        &[
+            ("k_s2_per_m2", "K s²/m²"),
+            ("understeer_gradient_deg_per_g", "US deg/g"),
+        ],
+        DIGITS,
+    );
+    if columns.wide {
+        rows.rows(
+            &mut out,
+            &[("v_char_mps", "V_char m/s"), ("v_crit_mps", "V_crit m/s")],
+            DIGITS,
+        );
+    } else {
+        let either: Vec<_> = rows
+            .cells("v_char_mps")
+            .into_iter()
+            .zip(rows.cells("v_crit_mps"))
+            .map(|((case, v_char), (_, v_crit))| (case, either(v_char, v_crit)))
+            .collect();
+        out.row("V_ch/cr m/s", &either, DIGITS);
+    }
+    rows.rows(
+        &mut out,
+        &[("nsp_fraction", "NSP /l"), ("static_margin", "stat margin")],
+        DIGITS,
+    );
+    out.section("step steer");
+    if columns.wide {
+        rows.rows(&mut out, &[("form", "form")], DIGITS);
+    }
+    rows.rows(
+        &mut out,
+        &[
+            ("wn_rad_per_s", "ω_n rad/s"),
+            ("zeta", "ζ"),
+            ("overshoot_fraction", "overshoot"),
+            ("rise_time_s", "rise s"),
+            ("settling_time_s", "settling s"),
+        ],
+        DIGITS,
+    );
+    if columns.wide {
+        rows.rows(
+            &mut out,
+            &[
+                ("r_ss_rad_per_s", "r_ss rad/s"),
+                ("nonlinear_r_ss_rad_per_s", ""),
+                ("nonlinear_overshoot_fraction", ""),
+                ("nonlinear_rise_time_s", ""),
+                ("nonlinear_settling_time_s", ""),
+            ],
+            DIGITS,
+        );
+        out.section("tyre curves");
+        rows.rows(
+            &mut out,
+            &[
+                ("ay_limit_mps2", ""),
+                ("limited_by", ""),
+                ("stability_lost_mps2", ""),
+            ],
+            DIGITS,
+        );
+    }
+    out.finish()
+}
+
+/// V_char where it exists, else V_crit, else both reasons.
+pub(super) fn either(v_char: Cell, v_crit: Cell) -> Cell {
+    match (&v_char, &v_crit) {
+        (Cell::Number(_), _) => v_char,
+        (_, Cell::Number(_)) => v_crit,
+        (Cell::Missing { missing: a }, Cell::Missing { missing: b }) => Cell::Missing {
+            missing: format!("{a}, {b}"),
+        },
+        _ => v_char,
+    }
+}
+
+/// Tangent speed per case: the formula, the simulated linear and tyre-curve cars and their
+/// differences from the formula (portfolio §3.5, Table 1).
+pub(super) fn tangent_table(h: &Handling, columns: Columns, theme: &Theme) -> Vec<Line<'static>> {
+    let rows = CaseRows::of(h, "handling_tangent_speed", None);
+    let mut out = CaseTable::new(theme, columns, "case", &h.trio);
+    rows.rows(&mut out, &[("a_m", "a m")], DIGITS);
+    rows.rows(
+        &mut out,
+        &[
+            ("v_formula_mps", "formula m/s"),
+            ("v_sim_linear_mps", "linear m/s"),
+        ],
+        TANGENT_DIGITS,
+    );
+    rows.rows(&mut out, &[("linear_difference_pct", "Δ linear %")], DIGITS);
+    rows.rows(
+        &mut out,
+        &[("v_sim_nonlinear_mps", "tyre m/s")],
+        TANGENT_DIGITS,
+    );
+    rows.rows(
+        &mut out,
+        &[
+            ("nonlinear_difference_pct", "Δ tyre %"),
+            ("radius_m", "radius m"),
+            ("ramp_mps2", "ramp m/s²"),
+        ],
+        DIGITS,
+    );
+    out.note(
+        "the speed where the CG sideslip β is zero; simulated: a slow speed ramp on a \
+         constant radius",
+    );
+    out.finish()
+}
