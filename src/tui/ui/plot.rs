@@ -31,7 +31,7 @@ pub struct Plot<'a> {
 }
 
 /// Width of the y tick labels.
-const Y_LABELS: u16 = 7;
+pub const Y_LABELS: u16 = 7;
 
 impl Plot<'_> {
     fn bounds(&self) -> Option<([f64; 2], [f64; 2])> {

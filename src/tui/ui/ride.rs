@@ -12,7 +12,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use super::editor::{analysis_layout, unsolved};
-use super::plot::{Plot, Series};
+use super::plot::{Plot, Series, Y_LABELS};
 use super::text::fit;
 use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
@@ -37,8 +37,6 @@ const METRICS: [(&str, &str, char); 4] = [
 ];
 const AXLES: [&str; 2] = ["front", "rear"];
 const DAMPER_NAMES: [&str; 2] = ["Cf", "Cr"];
-/// Columns the plot's y labels take (`plot.rs`), to place the marks' labels.
-const PLOT_Y_LABELS: u16 = 7;
 
 /// Wide enough for the ranking list's sources beside a roomy chart.
 fn is_wide(area: Rect) -> bool {
@@ -627,7 +625,7 @@ impl Chart {
         } else {
             title
         };
-        self.join_close_marks(area.width.saturating_sub(2 + PLOT_Y_LABELS) as f64);
+        self.join_close_marks(area.width.saturating_sub(2 + Y_LABELS) as f64);
         Plot {
             title,
             x_label: self.x_label,
