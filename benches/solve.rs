@@ -49,7 +49,7 @@ fn bench_render(c: &mut Criterion) {
         color: true,
         ascii: false,
     };
-    for screen in [Screen::Setup, Screen::Acceleration, Screen::Tyres] {
+    for screen in Screen::ALL.iter().copied() {
         app.screen = screen;
         for (w, h) in [(80, 24), (120, 40)] {
             let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
