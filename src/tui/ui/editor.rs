@@ -106,33 +106,48 @@ impl Editor<'_> {
             return Line::styled(format!("unknown key {key}"), theme.error());
         };
         let selected = app.field().key == f.key;
-        let dirty = app.is_field_dirty(f);
         let unit = if f.unit == "-" { "" } else { f.unit };
         let unit_width = unit.chars().count().min(5);
         let value = value_text(app, theme, f, selected, VALUE_WIDTH);
         let label_width = width.saturating_sub(3 + VALUE_WIDTH + unit_width + 1);
         let label = fit(f.label, label_width, theme.ellipsis());
         let unit = fit(unit, unit_width, theme.ellipsis());
-        let mut style = if dirty {
-            theme.changed()
-        } else {
-            Style::default()
-        };
-        if selected {
-            style = style.patch(theme.selected());
-        }
-        let flag = if app.problem_for(f.key).is_some() {
-            "!"
-        } else {
-            " "
-        };
-        Line::from(vec![
-            Span::styled(flag, theme.error()),
-            Span::styled(if dirty { "*" } else { " " }, theme.changed()),
-            Span::styled(
-                format!("{label:<label_width$}{value:>VALUE_WIDTH$} {unit:<unit_width$}"),
-                style,
-            ),
-        ])
+        field_line(
+            app,
+            theme,
+            f,
+            selected,
+            format!("{label:<label_width$}{value:>VALUE_WIDTH$} {unit:<unit_width$}"),
+        )
     }
+}
+
+/// A field's line: `!` when it breaks a rule, `*` when it differs from the file, then `body`,
+/// highlighted when selected and coloured when changed.
+pub fn field_line(
+    app: &App,
+    theme: &Theme,
+    f: &Field,
+    selected: bool,
+    body: String,
+) -> Line<'static> {
+    let dirty = app.is_field_dirty(f);
+    let mut style = if dirty {
+        theme.changed()
+    } else {
+        Style::default()
+    };
+    if selected {
+        style = style.patch(theme.selected());
+    }
+    let flag = if app.problem_for(f.key).is_some() {
+        "!"
+    } else {
+        " "
+    };
+    Line::from(vec![
+        Span::styled(flag, theme.error()),
+        Span::styled(if dirty { "*" } else { " " }, theme.changed()),
+        Span::styled(body, style),
+    ])
 }

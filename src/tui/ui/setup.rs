@@ -2,8 +2,7 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::Style;
-use ratatui::text::{Line, Span};
+use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
 
 use crate::report::DIGITS;
@@ -12,7 +11,7 @@ use crate::table::Cell;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 
-use super::editor::value_text;
+use super::editor::{field_line, value_text};
 use super::text::fit;
 
 pub struct SetupScreen<'a> {
@@ -83,7 +82,6 @@ impl SetupScreen<'_> {
         let (app, theme) = (self.app, self.theme);
         let f = &fields()[index];
         let selected = index == app.selected;
-        let dirty = app.is_field_dirty(f);
         let is_text = matches!(f.kind, Kind::Text { .. } | Kind::Path { .. });
         let (label_width, value_width) = if is_text {
             let used = f.label.chars().count().min(label_width);
@@ -99,26 +97,7 @@ impl SetupScreen<'_> {
         } else {
             format!(" {label:<label_width$}{value:>value_width$} {unit:<UNIT_WIDTH$}")
         };
-        let mut style = if dirty {
-            theme.changed()
-        } else {
-            Style::default()
-        };
-        if selected {
-            style = style.patch(theme.selected());
-        }
-        Line::from(vec![
-            Span::styled(
-                if app.problem_for(f.key).is_some() {
-                    "!"
-                } else {
-                    " "
-                },
-                theme.error(),
-            ),
-            Span::styled(if dirty { "*" } else { " " }, theme.changed()),
-            Span::styled(body, style),
-        ])
+        field_line(app, theme, f, selected, body)
     }
 
     /// Derived quantities; a front/rear pair shares one line.
