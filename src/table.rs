@@ -56,6 +56,17 @@ impl Cell {
         }
     }
 
+    /// A value that may not exist: the number (checked as [`Cell::number`]), or `why` it is
+    /// missing.
+    pub fn optional(v: Option<f64>, why: &str) -> Cell {
+        match v {
+            Some(x) => Cell::number(x, "not finite"),
+            None => Cell::Missing {
+                missing: why.into(),
+            },
+        }
+    }
+
     /// The cell for people: numbers to `digits` significant figures.
     pub fn display(&self, digits: usize) -> String {
         match self {

@@ -146,14 +146,7 @@ fn tyre_limited_time(run: &Run, t: f64) -> f64 {
 }
 
 fn splits_table(s: &Splits, run: &Run) -> Table {
-    let value = |v: Option<f64>| {
-        v.map_or(
-            Cell::Missing {
-                missing: "not reached".into(),
-            },
-            Cell::Number,
-        )
-    };
+    let value = |v: Option<f64>| Cell::optional(v, "not reached");
     let mut rows = vec![
         row(
             "t_75m_event_s",

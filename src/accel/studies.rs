@@ -62,12 +62,7 @@ impl AccelStudies {
 }
 
 fn reached(v: Option<f64>) -> Cell {
-    v.map_or(
-        Cell::Missing {
-            missing: "not reached".into(),
-        },
-        Cell::Number,
-    )
+    Cell::optional(v, "not reached")
 }
 
 fn cg_table(cg: &CgStudy) -> Table {

@@ -41,6 +41,13 @@ pub struct Case {
     pub nonlinear: Option<Nonlinear>,
 }
 
+impl Case {
+    /// The step steer at analysis speed `v_mps`.
+    pub fn step_at(&self, v_mps: f64) -> Option<&StepCase> {
+        self.step_steer.iter().find(|s| s.linear.v_mps == v_mps)
+    }
+}
+
 /// The handling analysis of a setup.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Handling {

@@ -1,7 +1,7 @@
 //! The handling tables: what the screen, `report` and `export` show. Column keys carry their
 //! units; a value that does not exist is a missing cell with its reason.
 
-use super::analysis::{Case, Handling, StepCase};
+use super::analysis::{Case, Handling};
 use super::derivatives::DESCRIBE;
 use crate::derived::G;
 use crate::table::{Cell, Column, Table};
@@ -39,12 +39,7 @@ fn number(v: f64) -> Cell {
 }
 
 fn opt(v: Option<f64>, why: &str) -> Cell {
-    match v {
-        Some(x) => number(x),
-        None => Cell::Missing {
-            missing: why.into(),
-        },
-    }
+    Cell::optional(v, why)
 }
 
 /// A simulated value: its reason when absent, or "not simulated" before the simulations ran.
@@ -143,12 +138,8 @@ fn derivatives(h: &Handling) -> Table {
     )
 }
 
-fn step_at(case: &Case, v_mps: f64) -> Option<&StepCase> {
-    case.step_steer.iter().find(|s| s.linear.v_mps == v_mps)
-}
-
 fn step_figures(h: &Handling, case: &Case, v_mps: f64) -> Vec<Cell> {
-    let Some(step) = step_at(case, v_mps) else {
+    let Some(step) = case.step_at(v_mps) else {
         return vec![
             Cell::Missing {
                 missing: UNSTABLE.into()

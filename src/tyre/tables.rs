@@ -230,12 +230,7 @@ fn transient_rows<'a>(
             Cell::from(step),
             Cell::Number(value),
             Cell::number(r.sigma_m, "not finite"),
-            r.distance_63_m.map_or(
-                Cell::Missing {
-                    missing: "not reached".into(),
-                },
-                Cell::Number,
-            ),
+            Cell::optional(r.distance_63_m, "not reached"),
             Cell::Number(p.s_m),
             Cell::number(p.t_s, "not finite"),
             Cell::number(p.steady_n, "not finite"),

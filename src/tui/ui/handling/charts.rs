@@ -9,7 +9,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use super::super::plot::{Plot, Series};
 use super::{NO_SPEED, number};
 use crate::handling::tables::{NO_STEADY_STATE, NO_TYRE_CURVE, NOT_FINITE, NOT_SIMULATED};
-use crate::handling::{Case, CaseKind, Handling, StepCase};
+use crate::handling::{CaseKind, Handling, StepCase};
 use crate::tui::theme::Theme;
 
 /// The step-steer chart runs to this many times the slowest settling time of the trio, so the
@@ -132,17 +132,13 @@ impl Chart {
     }
 }
 
-pub(super) fn step_at(case: &Case, v_mps: f64) -> Option<&StepCase> {
-    case.step_steer.iter().find(|s| s.linear.v_mps == v_mps)
-}
-
 /// Yaw rate against time after the step steer, closed form (upper case) and on the tyre curves
 /// (lower case), the setup car's settling time marked.
 pub(super) fn step_chart(h: &Handling, v: Option<f64>) -> Chart {
     let steps: Vec<(usize, &StepCase)> = h
         .trio
         .iter()
-        .filter_map(|c| Some((case_index(c.kind), step_at(c, v?)?)))
+        .filter_map(|c| Some((case_index(c.kind), c.step_at(v?)?)))
         .collect();
     let end = steps
         .iter()
