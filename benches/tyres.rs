@@ -1,5 +1,6 @@
 //! `cargo bench --bench tyres`: one MF 6.1 combined-slip evaluation, and all four models over a
-//! 10 000-point grid (issue 3 budgets: ≤ 200 ns per call, ≤ 5 ms for the grid).
+//! 10 000-point grid (issue 3 budgets: ≤ 200 ns per call, ≤ 5 ms for the grid); the cleat run of
+//! the transient tyre (issue 7: 1 s simulated ≤ 5 ms).
 
 use std::hint::black_box;
 use std::sync::Arc;
@@ -75,6 +76,20 @@ fn bench_tyres(c: &mut Criterion) {
             }
         })
     });
+    // Issue 7 budget: 1 s of simulated cleat run at the model's step ≤ 5 ms. At 10 m/s each of
+    // the two runs (point contact, enveloped) covers the 10 m stretch in 1 s.
+    let rolling = Operating {
+        fz_n: axle.static_load_n,
+        kappa: 0.0,
+        alpha_rad: 0.0,
+        vx_mps: 10.0,
+        ..op
+    };
+    let ring = trackside::tyre::structure::structure(&mf, &rolling).unwrap();
+    c.bench_function(
+        "cleat run, 2 × 1 s simulated (point contact and enveloped, enveloping included)",
+        |b| b.iter(|| trackside::tyre::cleat::cleat_run(&mf, &ring, black_box(&rolling))),
+    );
     c.bench_function(
         "tyre analysis of the default setup (Tyres screen re-solve)",
         |b| {

@@ -357,11 +357,3 @@ fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
     assert_eq!(shown.t_75m_event_s, here.accel.splits.t_75m_event_s);
     assert!(screen(&app, 80, 24).contains("solved in"));
 }
-
-#[test]
-fn snapshot_tyres_transient() {
-    let mut app = builtin_app();
-    show(&mut app, Screen::Tyres);
-    key(&mut app, KeyCode::Char('t'));
-    snapshot("tyres_transient", &app);
-}

@@ -1,6 +1,7 @@
 //! What the ride analysis reads from a setup, as plain numbers (and the road profile's samples,
-//! read relative to the setup's folder).
+//! read relative to the setup's folder, and the tyres' enveloping cams).
 
+use super::contact::Contact;
 use super::road::{Profile, RoadInput, iso8608_gd_n0_m3};
 use crate::derived::Derived;
 use crate::setup::Setup;
@@ -32,6 +33,8 @@ pub struct RideInputs {
     pub rear: AxleInputs,
     pub speed_mps: f64,
     pub road: RoadInput,
+    /// Point contact or each axle's enveloped road, for profiles and bumps.
+    pub contact: Contact,
     /// Spatial band of the random road, cycles/m.
     pub band_cycles_per_m: [f64; 2],
     /// Cost weights in the portfolio's order (Table 5): rear patch, front patch, heave, pitch.
@@ -83,6 +86,7 @@ impl RideInputs {
             rear: axle(&derived.rear, &setup.suspension.rear),
             speed_mps: r.speed_kmh / 3.6,
             road,
+            contact: Contact::of(setup, &derived),
             band_cycles_per_m: [r.band_min_cycles_per_m, r.band_max_cycles_per_m],
             weights: [
                 r.weight_rear_patch,

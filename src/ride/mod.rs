@@ -7,11 +7,15 @@
 //! Sources: portfolio §2.1-2.6 as corrected by `reference/NOTES.md` ("Half-car ride
 //! conventions", the cost function); ISO 8608:2016 for the road classes. Random roads are solved
 //! exactly in the frequency domain ([`frequency`]); profiles and bumps, and the travel check, in
-//! the time domain ([`time`]).
+//! the time domain ([`time`]). On profiles and bumps the wheels follow the road at one point or,
+//! with `ride.tyre_contact = "enveloped"`, each axle's road as its tyre envelops it
+//! ([`contact`]); a random road is never enveloped.
 //!
 //! Files: [`inputs`] (what is read from the setup), [`model`] (M, C, K, state space), [`modes`],
-//! [`road`], [`frequency`], [`time`], [`optimise`], [`ranking`], [`travel`], [`tables`].
+//! [`road`], [`contact`], [`frequency`], [`time`], [`optimise`], [`ranking`], [`travel`],
+//! [`tables`].
 
+pub mod contact;
 pub mod frequency;
 pub mod inputs;
 pub mod model;
@@ -144,11 +148,25 @@ pub struct Solution {
     pub transfer: Transfer,
     /// Model evaluations of the optimisation and ranking.
     pub evaluations: usize,
+    /// What the tyres' enveloping found on each axle's road [front, rear] (its cams and the
+    /// steps over their ELLIPS_MAX_STEP); `None` when the wheels follow the road at a point.
+    pub enveloped: Option<[contact::AxleSteps; 2]>,
+}
+
+impl Solution {
+    /// The steps over ELLIPS_MAX_STEP the figures rest on, one line per axle
+    /// ([`contact::notes`]); none for point contact.
+    pub fn road_notes(&self) -> Vec<String> {
+        self.enveloped
+            .as_ref()
+            .map_or_else(Vec::new, contact::notes)
+    }
 }
 
 /// The ride analysis of a setup.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ride {
+    /// The road, and how the tyres meet it ([`RoadInput::describe_met`]).
     pub road: String,
     /// The analysis, or why it could not run (an unreadable profile, an impossible model).
     pub solution: Result<Solution, String>,
@@ -165,7 +183,8 @@ pub enum Evaluator {
 }
 
 impl Evaluator {
-    /// The evaluator of the setup's road.
+    /// The evaluator of the setup's road: for profiles and bumps the road under both wheels at
+    /// every time step, enveloped by the tyres here, once, when the setup asks for it.
     pub fn of(inputs: &RideInputs, car: &HalfCar) -> Result<Evaluator, String> {
         let v = inputs.speed_mps;
         if !(v.is_finite() && v > 0.0) {
@@ -179,13 +198,19 @@ impl Evaluator {
                 inputs.band_cycles_per_m,
                 GridSpec::DEFAULT,
             )),
-            RoadInput::Profile { profile, .. } => Evaluator::Time(TimeRoad::profile(
-                car,
-                profile.as_ref().map_err(Clone::clone)?,
-                v,
-            )),
+            RoadInput::Profile { profile, .. } => {
+                let profile = profile.as_ref().map_err(Clone::clone)?;
+                Evaluator::Time(match inputs.contact.cams()? {
+                    None => TimeRoad::profile(car, profile, v),
+                    Some(cams) => TimeRoad::enveloped_profile(car, profile, &cams, v)?,
+                })
+            }
             RoadInput::Bump { height_m, length_m } => {
-                Evaluator::Time(TimeRoad::bump(car, *height_m, *length_m, v))
+                let (h, l) = (*height_m, *length_m);
+                Evaluator::Time(match inputs.contact.cams()? {
+                    None => TimeRoad::bump(car, h, l, v),
+                    Some(cams) => TimeRoad::enveloped_bump(car, h, l, &cams, v)?,
+                })
             }
         })
     }
@@ -208,7 +233,7 @@ impl Evaluator {
 impl Ride {
     pub fn of(inputs: &RideInputs) -> Ride {
         let solution = solve(inputs);
-        let road = inputs.road.describe();
+        let road = road_line(inputs);
         let tables = tables::tables(&solution, inputs);
         Ride {
             road,
@@ -252,6 +277,7 @@ impl Ride {
         let best = &s.best;
         json!({
             "road": self.road,
+            "road_notes": s.road_notes(),
             "method": s.method.describe(),
             "modes": s.modes.iter().map(|m| json!({
                 "mode": m.name, "f_hz": m.f_hz, "zeta": m.zeta,
@@ -283,6 +309,13 @@ impl Ride {
             },
         })
     }
+}
+
+/// The road and how the tyres meet it, in one line.
+fn road_line(inputs: &RideInputs) -> String {
+    inputs
+        .road
+        .describe_met(inputs.contact.phrase(&inputs.road))
 }
 
 fn solve(inputs: &RideInputs) -> Result<Solution, String> {
@@ -322,6 +355,10 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         difference_ns_per_m: [0, 1].map(|j| best.dampers[j] - theory_dampers[j]),
     };
 
+    let enveloped = match &evaluator {
+        Evaluator::Time(t) => t.enveloped.clone(),
+        Evaluator::Frequency(_) => None,
+    };
     let (run, described) = match &evaluator {
         Evaluator::Frequency(_) => {
             let RoadInput::Iso8608 { gd_n0_m3, class } = &inputs.road else {
@@ -343,7 +380,12 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
             );
             (run, described)
         }
-        Evaluator::Time(t) => (t.run(&car, best.dampers), inputs.road.describe()),
+        Evaluator::Time(t) => {
+            let notes = enveloped.iter().flat_map(contact::notes);
+            let notes = notes.map(|n| format!("; {n}"));
+            let described = std::iter::once(road_line(inputs)).chain(notes).collect();
+            (t.run(&car, best.dampers), described)
+        }
     };
     let travel = TravelCheck::of(
         &run,
@@ -402,5 +444,6 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         sweeps,
         transfer: Transfer { f_hz, magnitude },
         evaluations,
+        enveloped,
     })
 }

@@ -43,25 +43,41 @@ pub enum RoadInput {
 impl RoadInput {
     /// One line for tables and the screen.
     pub fn describe(&self) -> String {
-        match self {
-            RoadInput::Iso8608 { class, gd_n0_m3 } => format!(
-                "ISO 8608 class {}, G_d(n0) = {:.0}e-6 m³",
-                class.word(),
-                gd_n0_m3 * 1e6
+        self.describe_met(None)
+    }
+
+    /// [`RoadInput::describe`] with how the tyres meet the road in brackets after its name and
+    /// before its details (`contact`, see [`super::contact::Contact::phrase`]), so that the name
+    /// and the contact stay together when the line is cut at its first comma.
+    pub fn describe_met(&self, contact: Option<&str>) -> String {
+        let (name, details) = match self {
+            RoadInput::Iso8608 { class, gd_n0_m3 } => (
+                format!("ISO 8608 class {}", class.word()),
+                Some(format!("G_d(n0) = {:.0}e-6 m³", gd_n0_m3 * 1e6)),
             ),
             RoadInput::Profile { file, profile } => match profile {
-                Ok(p) => format!(
-                    "profile {file}, {} samples over {:.1} m",
-                    p.x_m.len(),
-                    p.length_m()
+                Ok(p) => (
+                    format!("profile {file}"),
+                    Some(format!(
+                        "{} samples over {:.1} m",
+                        p.x_m.len(),
+                        p.length_m()
+                    )),
                 ),
-                Err(_) => format!("profile {file} (unreadable)"),
+                Err(_) => (format!("profile {file} (unreadable)"), None),
             },
-            RoadInput::Bump { height_m, length_m } => format!(
-                "1-cos bump {:.0} mm high, {:.2} m long",
-                height_m * 1e3,
-                length_m
+            RoadInput::Bump { height_m, length_m } => (
+                format!("1-cos bump {:.0} mm high", height_m * 1e3),
+                Some(format!("{length_m:.2} m long")),
             ),
+        };
+        let name = match contact {
+            Some(contact) => format!("{name} ({contact})"),
+            None => name,
+        };
+        match details {
+            Some(details) => format!("{name}, {details}"),
+            None => name,
         }
     }
 }

@@ -1,4 +1,6 @@
-//! Time-domain integration of the half car over a road: profiles, bumps and synthesised ISO roads.
+//! Time-domain integration of the half car over a road: profiles, bumps and synthesised ISO roads,
+//! each wheel on the raw road (point contact) or, for profiles and bumps, on its axle's road as
+//! the tyre envelops it ([`super::contact`]), found once when the road is prepared.
 //!
 //! The road is taken as linear between time steps (first-order hold) and the linear system is
 //! stepped exactly for such an input: with the augmented matrix [[A, B, 0], [0, 0, I], [0, 0, 0]]·dt,
@@ -8,8 +10,10 @@
 
 use nalgebra::SMatrix;
 
+use super::contact::{AxleSteps, bump_profile, envelop_road, reach_m};
 use super::model::{HalfCar, Mat8, OUTPUTS};
 use super::road::{Profile, SynthRoad, bump_height_at};
+use crate::tyre::envelope::{Cams, EffectiveRoad};
 
 /// Steps per period of the highest wheel-hop estimate, at least.
 const STEPS_PER_HOP_PERIOD: f64 = 30.0;
@@ -94,11 +98,14 @@ pub struct TimeRoad {
     inputs: Vec<[f64; 2]>,
     /// The inputs repeat (a synthesised road): start in the periodic steady state.
     periodic: bool,
+    /// What the tyres' enveloping found on each axle's road [front, rear]; `None` for point
+    /// contact.
+    pub enveloped: Option<[AxleSteps; 2]>,
 }
 
 impl TimeRoad {
     /// One period of a synthesised road at `speed_mps`: the front wheel on the samples, the rear
-    /// wheel l behind it.
+    /// wheel l behind it (point contact: a random road is not enveloped).
     pub fn synthesised(car: &HalfCar, road: &SynthRoad, speed_mps: f64) -> TimeRoad {
         let l = car.wheelbase_m();
         TimeRoad {
@@ -110,52 +117,47 @@ impl TimeRoad {
                 })
                 .collect(),
             periodic: true,
+            enveloped: None,
         }
     }
 
     /// The car driven over the whole profile: the front wheel from its first sample until the
     /// rear wheel reaches its last; the road is level beyond the ends.
     pub fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> TimeRoad {
-        let l = car.wheelbase_m();
-        let (_, hop) = car.mode_bounds_rad_s();
-        let dt = (profile.min_spacing_m() / speed_mps)
-            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
-        let x0 = profile.x_m[0];
-        let steps = ((profile.length_m() + l) / (speed_mps * dt)).ceil() as usize;
-        TimeRoad {
-            dt_s: dt,
-            inputs: (0..=steps)
-                .map(|k| {
-                    let x = x0 + k as f64 * dt * speed_mps;
-                    [profile.height_at(x), profile.height_at(x - l)]
-                })
-                .collect(),
-            periodic: false,
-        }
+        let height = |x| profile.height_at(x);
+        Run::profile(car, profile, speed_mps).roll(height, height)
+    }
+
+    /// [`TimeRoad::profile`] with each wheel on its axle's enveloped road, `cams` [front, rear]:
+    /// the same time steps, so its RMS values compare with point contact's one for one.
+    pub fn enveloped_profile(
+        car: &HalfCar,
+        profile: &Profile,
+        cams: &[Cams; 2],
+        speed_mps: f64,
+    ) -> Result<TimeRoad, String> {
+        Run::profile(car, profile, speed_mps).enveloped(profile, cams)
     }
 
     /// A (1 − cos) bump: from the front wheel reaching it until [`BUMP_SETTLE_S`] after the rear
     /// wheel has left it.
     pub fn bump(car: &HalfCar, height_m: f64, length_m: f64, speed_mps: f64) -> TimeRoad {
-        let l = car.wheelbase_m();
-        let (_, hop) = car.mode_bounds_rad_s();
-        let dt = (length_m / speed_mps / STEPS_PER_BUMP)
-            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
-        let duration = (length_m + l) / speed_mps + BUMP_SETTLE_S;
-        let steps = (duration / dt).ceil() as usize;
-        TimeRoad {
-            dt_s: dt,
-            inputs: (0..=steps)
-                .map(|k| {
-                    let x = k as f64 * dt * speed_mps;
-                    [
-                        bump_height_at(height_m, length_m, x),
-                        bump_height_at(height_m, length_m, x - l),
-                    ]
-                })
-                .collect(),
-            periodic: false,
-        }
+        let height = |x| bump_height_at(height_m, length_m, x);
+        Run::bump(car, length_m, speed_mps, [0.0, 0.0]).roll(height, height)
+    }
+
+    /// A (1 − cos) bump felt through the tyres: the bump sampled ([`bump_profile`]) and enveloped
+    /// for each axle, `cams` [front, rear]. The run starts as the front cams reach the bump and
+    /// ends [`BUMP_SETTLE_S`] after the rear cams have left it.
+    pub fn enveloped_bump(
+        car: &HalfCar,
+        height_m: f64,
+        length_m: f64,
+        cams: &[Cams; 2],
+        speed_mps: f64,
+    ) -> Result<TimeRoad, String> {
+        Run::bump(car, length_m, speed_mps, cams.map(|c| reach_m(&c)))
+            .enveloped(&bump_profile(height_m, length_m), cams)
     }
 
     /// The run with dampers [C_f, C_r].
@@ -211,6 +213,81 @@ impl TimeRoad {
             }
             _ => x,
         }
+    }
+}
+
+/// The front wheel's positions of a run over a profile or bump, x₀ + k·v·dt for k = 0..=steps,
+/// the rear wheel l behind it.
+struct Run {
+    dt_s: f64,
+    x0_m: f64,
+    steps: usize,
+    speed_mps: f64,
+    wheelbase_m: f64,
+}
+
+impl Run {
+    /// Over the whole profile: steps no longer than its closest samples nor 1/30 of the fastest
+    /// wheel-hop period, from the front wheel on the first sample to the rear wheel on the last.
+    fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> Run {
+        let l = car.wheelbase_m();
+        let (_, hop) = car.mode_bounds_rad_s();
+        let dt = (profile.min_spacing_m() / speed_mps)
+            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
+        Run {
+            dt_s: dt,
+            x0_m: profile.x_m[0],
+            steps: ((profile.length_m() + l) / (speed_mps * dt)).ceil() as usize,
+            speed_mps,
+            wheelbase_m: l,
+        }
+    }
+
+    /// Over a bump of `length_m` starting at x = 0, with [`STEPS_PER_BUMP`] steps over it at
+    /// least: from `reach_m[0]` before it (the front tyre's first touch) until [`BUMP_SETTLE_S`]
+    /// after the rear wheel is `reach_m[1]` past it.
+    fn bump(car: &HalfCar, length_m: f64, speed_mps: f64, reach_m: [f64; 2]) -> Run {
+        let l = car.wheelbase_m();
+        let (_, hop) = car.mode_bounds_rad_s();
+        let dt = (length_m / speed_mps / STEPS_PER_BUMP)
+            .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
+        let duration = (reach_m[0] + length_m + reach_m[1] + l) / speed_mps + BUMP_SETTLE_S;
+        Run {
+            dt_s: dt,
+            x0_m: -reach_m[0],
+            steps: (duration / dt).ceil() as usize,
+            speed_mps,
+            wheelbase_m: l,
+        }
+    }
+
+    /// The road heights under the front and rear wheel at every step.
+    fn roll(&self, front: impl Fn(f64) -> f64, rear: impl Fn(f64) -> f64) -> TimeRoad {
+        TimeRoad {
+            dt_s: self.dt_s,
+            inputs: (0..=self.steps)
+                .map(|k| {
+                    let x = self.x0_m + k as f64 * self.dt_s * self.speed_mps;
+                    [front(x), rear(x - self.wheelbase_m)]
+                })
+                .collect(),
+            periodic: false,
+            enveloped: None,
+        }
+    }
+
+    /// Each axle's wheel on its enveloped `road`, found once at the run's spacing v·dt.
+    fn enveloped(&self, road: &Profile, cams: &[Cams; 2]) -> Result<TimeRoad, String> {
+        let spacing = self.dt_s * self.speed_mps;
+        let front = envelop_road(road, &cams[0], spacing)?;
+        let rear = envelop_road(road, &cams[1], spacing)?;
+        let mut time_road = self.roll(|x| front.at(x).0, |x| rear.at(x).0);
+        let found = |road: EffectiveRoad, cams: Cams| AxleSteps {
+            cams,
+            steps: road.steps_over_max,
+        };
+        time_road.enveloped = Some([found(front, cams[0]), found(rear, cams[1])]);
+        Ok(time_road)
     }
 }
 

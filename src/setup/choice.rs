@@ -70,6 +70,19 @@ choice_enum! {
 }
 
 choice_enum! {
+    /// How a profile or bump reaches the half car: under one point of each tyre, or through
+    /// the MF-Swift-style enveloping of the axle's tyre (`tyre::envelope`).
+    TyreContact { Point = "point", Enveloped = "enveloped" }
+}
+
+impl Default for TyreContact {
+    /// Setups written before the switch existed keep point contact.
+    fn default() -> Self {
+        TyreContact::Point
+    }
+}
+
+choice_enum! {
     /// ISO 8608 road class.
     RoadClass { A = "A", B = "B", C = "C", D = "D", E = "E", F = "F", G = "G", H = "H" }
 }

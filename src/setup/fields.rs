@@ -6,7 +6,8 @@
 use std::sync::LazyLock;
 
 use super::choice::{
-    Choice, FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreModel,
+    Choice, FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreContact,
+    TyreModel,
 };
 use super::model::Setup;
 
@@ -39,8 +40,11 @@ pub enum Kind {
         get: fn(&Setup) -> Option<f64>,
         set: fn(&mut Setup, Option<f64>),
     },
+    /// One of `words`; a choice that is not `required` takes its type's default when a setup
+    /// leaves it out (setups written before the key existed).
     Choice {
         words: &'static [&'static str],
+        required: bool,
         get: fn(&Setup) -> usize,
         set: fn(&mut Setup, usize),
     },
@@ -88,8 +92,8 @@ impl Field {
 
     pub fn is_required(&self) -> bool {
         match self.kind {
-            Kind::Real { .. } | Kind::Choice { .. } | Kind::List { .. } => true,
-            Kind::Text { required, .. } => required,
+            Kind::Real { .. } | Kind::List { .. } => true,
+            Kind::Text { required, .. } | Kind::Choice { required, .. } => required,
             Kind::OptionalReal { .. } | Kind::Path { .. } => false,
         }
     }
@@ -385,12 +389,16 @@ macro_rules! optional_real {
 
 macro_rules! choice {
     ($key:expr, $label:expr, $ty:ty, $($p:ident).+) => {
+        choice!($key, $label, $ty, required: true, $($p).+)
+    };
+    ($key:expr, $label:expr, $ty:ty, required: $required:expr, $($p:ident).+) => {
         Field {
             key: $key,
             label: $label,
             unit: "-",
             kind: Kind::Choice {
                 words: <$ty as Choice>::WORDS,
+                required: $required,
                 get: |s| s.$($p).+.index(),
                 set: |s, i| s.$($p).+ = <$ty as Choice>::from_index(i),
             },
@@ -560,6 +568,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         path!("ride.road_profile", "road profile (x_m,z_m)", ride.road_profile),
         real!("ride.bump_height_m", "bump height", "m", 0.0, 0.5, 0.001, 0.01, ride.bump_height_m),
         real!("ride.bump_length_m", "bump length", "m", 0.01, 20.0, 0.01, 0.1, ride.bump_length_m),
+        choice!("ride.tyre_contact", "tyre contact (profile, bump)", TyreContact, required: false, ride.tyre_contact),
         real!("ride.speed_kmh", "ride speed", "km/h", 1.0, 400.0, 1.0, 10.0, ride.speed_kmh),
         real!("ride.band_min_cycles_per_m", "road band, lowest", "cycles/m", 0.001, 10.0, 0.001, 0.01, ride.band_min_cycles_per_m),
         real!("ride.band_max_cycles_per_m", "road band, highest", "cycles/m", 0.01, 100.0, 0.1, 1.0, ride.band_max_cycles_per_m),

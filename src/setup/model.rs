@@ -5,7 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::choice::{FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreModel};
+use super::choice::{
+    FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreContact, TyreModel,
+};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -285,6 +287,9 @@ pub struct Ride {
     pub profile: Option<std::sync::Arc<crate::ride::road::Profile>>,
     pub bump_height_m: f64,
     pub bump_length_m: f64,
+    /// Point contact or the tyres' enveloped road, for profile and bump inputs.
+    #[serde(default)]
+    pub tyre_contact: TyreContact,
     pub speed_kmh: f64,
     pub band_min_cycles_per_m: f64,
     pub band_max_cycles_per_m: f64,

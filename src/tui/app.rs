@@ -37,7 +37,7 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
-    /// Tyres screen: the other axle, the next load, the transient view.
+    /// Tyres screen: the other axle, the next load, the next transient view.
     TyreAxle,
     TyreLoad,
     TyreTransient,
@@ -206,22 +206,60 @@ impl AccelView {
     pub const TABLES: [&'static str; 3] = ["splits", "CG height study", "sensitivity"];
 }
 
+/// Which charts the Tyres screen shows: the steady curves, or one of the MF-Swift-style tyre's
+/// transient views (`t` steps through them in this order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TyreTransient {
+    /// Fy(α), Fx(κ), Mz(α) and the friction circle of every model.
+    #[default]
+    Off,
+    /// Fy after a slip-angle step and Fx after a slip-ratio step: steady, slip relaxation and
+    /// the rigid ring.
+    StepResponses,
+    /// The ring rolling over the shipped test road, point contact against enveloped.
+    CleatRun,
+}
+
+impl TyreTransient {
+    /// The view `t` goes to from this one.
+    pub fn next(self) -> TyreTransient {
+        match self {
+            TyreTransient::Off => TyreTransient::StepResponses,
+            TyreTransient::StepResponses => TyreTransient::CleatRun,
+            TyreTransient::CleatRun => TyreTransient::Off,
+        }
+    }
+
+    /// What the view is called in the key hints.
+    pub fn name(self) -> &'static str {
+        match self {
+            TyreTransient::Off => "curves",
+            TyreTransient::StepResponses => "steps",
+            TyreTransient::CleatRun => "cleat",
+        }
+    }
+}
+
 /// What the Tyres screen shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TyreView {
     pub axle: Axle,
     /// Index into [`LOAD_FACTORS`].
     pub load: usize,
-    /// Which chart the narrow layout shows: index into [`TyreView::CHARTS`].
+    /// Which steady chart the narrow layout shows: index into [`TyreView::CHARTS`].
     pub chart: usize,
-    /// The derivation of Fiala and Brush instead of the comparison table.
+    /// Which chart of the cleat run a small terminal shows: index into
+    /// [`TyreView::CLEAT_CHARTS`].
+    pub cleat_chart: usize,
+    /// The details instead of the comparison table: the derivation of Fiala and Brush, or in
+    /// the transient views the rigid ring's parameters.
     pub details: bool,
-    /// The step responses with slip relaxation instead of the steady charts.
-    pub transient: bool,
+    pub transient: TyreTransient,
 }
 
 impl TyreView {
     pub const CHARTS: [&'static str; 4] = ["Fy(α)", "Fx(κ)", "Mz(α)", "friction circle"];
+    pub const CLEAT_CHARTS: [&'static str; 3] = ["road", "Fz on the axle", "Fx on the axle"];
 
     pub fn load_factor(&self) -> f64 {
         LOAD_FACTORS[self.load]
@@ -234,8 +272,9 @@ impl Default for TyreView {
             axle: Axle::Front,
             load: 1,
             chart: 0,
+            cleat_chart: 0,
             details: false,
-            transient: false,
+            transient: TyreTransient::Off,
         }
     }
 }
@@ -500,6 +539,14 @@ impl App {
     fn view_action(&mut self, action: Action) {
         let next = |i: &mut usize, n: usize| *i = (*i + 1) % n;
         match (self.screen, action) {
+            (Screen::Tyres, Action::NextChart)
+                if self.tyre_view.transient == TyreTransient::CleatRun =>
+            {
+                next(
+                    &mut self.tyre_view.cleat_chart,
+                    TyreView::CLEAT_CHARTS.len(),
+                )
+            }
             (Screen::Tyres, Action::NextChart) => {
                 next(&mut self.tyre_view.chart, TyreView::CHARTS.len())
             }
@@ -541,7 +588,7 @@ impl App {
                 }
             }
             Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
-            _ => view.transient = !view.transient,
+            _ => view.transient = view.transient.next(),
         }
     }
 

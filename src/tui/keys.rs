@@ -239,7 +239,7 @@ pub static BINDINGS: &[Binding] = &[
         Browse,
         &[ch('t')],
         "t",
-        "Tyres: step responses with slip relaxation",
+        "Tyres: step responses, cleat run, curves",
         Action::TyreTransient,
     ),
     bind(
@@ -253,7 +253,7 @@ pub static BINDINGS: &[Binding] = &[
         Browse,
         &[ch('d')],
         "d",
-        "next table (Tyres: comparison or derivation)",
+        "next table (Tyres: derivation or ring)",
         Action::NextTable,
     ),
     bind(

@@ -6,11 +6,13 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
+use super::cleat::{CleatRun, cleat_run};
 use super::matched::{ALPHA_RANGE_RAD, pure_slip};
 use super::mf::MagicFormula;
 use super::peak::peak;
 use super::relaxation::{Deflection, RelaxationLengths, relaxation_lengths};
-use super::transient::{StepInput, StepResponse, step_response};
+use super::structure::{Structure, structure};
+use super::transient::{StepInput, StepResponse, contact_force, ring_kappa_step, step_response};
 use super::{Forces, Operating, Tyre, tables};
 use crate::table::Table;
 
@@ -27,8 +29,9 @@ const SWEEP_POINTS: usize = 61;
 /// range of an FS slick so the 63 % distance shows the relaxation length.
 pub const TRANSIENT_ALPHA_DEG: f64 = 2.0;
 pub const TRANSIENT_KAPPA: f64 = 0.03;
-/// The comparison's name for the Magic Formula with slip relaxation (issue 7, stage 1).
-pub const RELAXED_MF: &str = "MF + relaxation";
+/// The comparison's name for the MF-Swift-style transient tyre (issue 7): the Magic Formula
+/// with slip relaxation, the in-plane rigid ring and the enveloping cams.
+pub const SWIFT_STYLE: &str = "MF-Swift-style";
 
 /// What the comparison table says about one model at one load.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,6 +58,18 @@ pub struct Transient {
     /// Fy after a step in slip angle, Fx after a step in slip ratio.
     pub alpha_step: StepResponse,
     pub kappa_step: StepResponse,
+    /// The rigid ring and the enveloping (stages 2 and 3), or why the file's structure makes
+    /// no ring.
+    pub ring: Result<RingTransient, String>,
+}
+
+/// The rigid ring at one load: its parameters, Fx after the slip-ratio step, the cleat run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingTransient {
+    pub structure: Structure,
+    pub kappa_step: StepResponse,
+    /// The cleat run, at the static load only (it costs a few ms), else why not.
+    pub cleat: Result<CleatRun, String>,
 }
 
 /// One model's curve for a chart: (slip, value) or, for the friction circle, (Fy, Fx) points.
@@ -105,7 +120,7 @@ pub struct TyreAnalysis {
     pub axles: Vec<AxleTyres>,
     pub cases: Vec<LoadCase>,
     /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
-    /// `tyre_transient`.
+    /// `tyre_transient`, `tyre_cleat`, `tyre_ring`.
     pub tables: Vec<Table>,
 }
 
@@ -131,6 +146,8 @@ impl TyreAnalysis {
             tables::derivation(&analysis),
             tables::property_files(&analysis),
             tables::transient(&analysis),
+            tables::cleat(&analysis),
+            tables::ring(&analysis),
         ];
         analysis
     }
@@ -237,18 +254,25 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
         .iter()
         .map(|t| summary(t, &at(0.0, 0.0), load_factor == 1.0))
         .collect();
+    let rolling = Operating {
+        vx_mps: axle.transient_speed_mps,
+        ..at(0.0, 0.0)
+    };
     let transient = match &axle.mf {
-        Some(mf) => transient(mf, &at(0.0, 0.0)),
+        Some(mf) => transient(mf, &rolling, load_factor == 1.0),
         None => Err("no property file: the relaxation lengths come from one".into()),
     };
     // With a property file the Magic Formula is the first model.
     if let (Ok(t), Some(mf), Some(steady)) = (&transient, &axle.mf, summaries.first()) {
-        // The relaxed tyre's steady state is the Magic Formula's; its cost is one lag step
-        // and one evaluation.
+        // The transient tyre's steady state is the Magic Formula's; its cost is one lag step
+        // and one evaluation, plus one step of the ring when the file makes one.
         let relaxed = Summary {
-            model: RELAXED_MF,
+            model: SWIFT_STYLE,
             cost_ns: if load_factor == 1.0 {
                 relaxed_cost_ns(mf, &t.lengths, &at(0.0, 0.0))
+                    + t.ring
+                        .as_ref()
+                        .map_or(0.0, |r| ring_step_cost_ns(mf, r, &rolling))
             } else {
                 f64::NAN
             },
@@ -271,12 +295,27 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
     }
 }
 
-/// The relaxation lengths and both step responses at the free-rolling point `at_rest`.
-fn transient(mf: &MagicFormula, at_rest: &Operating) -> Result<Transient, String> {
+/// The relaxation lengths and both step responses at the free-rolling point `at_rest`, the
+/// ring's step, and (when `with_cleat`) the cleat run.
+fn transient(
+    mf: &MagicFormula,
+    at_rest: &Operating,
+    with_cleat: bool,
+) -> Result<Transient, String> {
     let lengths = relaxation_lengths(mf, at_rest)?;
     let alpha_rad = TRANSIENT_ALPHA_DEG.to_radians();
+    let ring = structure(mf, at_rest).map(|structure| RingTransient {
+        kappa_step: ring_kappa_step(mf, at_rest, &structure, TRANSIENT_KAPPA),
+        cleat: if with_cleat {
+            cleat_run(mf, &structure, at_rest)
+        } else {
+            Err("the cleat run is at the static load (f)".into())
+        },
+        structure,
+    });
     Ok(Transient {
         lengths,
+        ring,
         alpha_step: step_response(mf, at_rest, &lengths, StepInput::SlipAngle { alpha_rad }),
         kappa_step: step_response(
             mf,
@@ -306,6 +345,22 @@ fn relaxed_cost_ns(mf: &MagicFormula, lengths: &RelaxationLengths, at_rest: &Ope
         }));
     }
     start.elapsed().as_nanos() as f64 / grid.len() as f64
+}
+
+/// Measured time of one step of the rigid ring (four Magic Formula Fx evaluations of RK4 and
+/// the ring's own arithmetic), over 0.1 s of rolling on a flat road.
+fn ring_step_cost_ns(mf: &MagicFormula, ring: &RingTransient, rolling: &Operating) -> f64 {
+    let r = &ring.structure.ring;
+    let speed = rolling.vx_mps.abs().max(1.0);
+    let start = Instant::now();
+    let samples = r.roll(
+        speed,
+        speed / r.rolling_radius_m,
+        0.1,
+        |_| (0.0, 0.0),
+        contact_force(mf, rolling),
+    );
+    start.elapsed().as_nanos() as f64 / black_box(samples).len().max(1) as f64
 }
 
 /// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point

@@ -44,6 +44,8 @@ pub struct AxleTyres {
     pub static_load_n: f64,
     /// Inflation pressure from the setup, Pa.
     pub pressure_pa: f64,
+    /// Speed of the transient views and the cleat run, m/s.
+    pub transient_speed_mps: f64,
     pub mf: Option<Arc<MagicFormula>>,
     pub simple: SimpleMf,
     /// The tyre Fiala and Brush were matched to, and what was measured on it.
@@ -63,6 +65,8 @@ pub struct TyreInputs {
     pub wheels: PerAxle<Wheel>,
     /// Both tyres of the front and of the rear axle, N/m.
     pub axle_tyre_stiffness_n_per_m: [f64; 2],
+    /// The speed of the transient views and the cleat run: the setup's ride speed, m/s.
+    pub transient_speed_mps: f64,
 }
 
 impl TyreInputs {
@@ -76,6 +80,7 @@ impl TyreInputs {
                 setup.suspension.front.tyre_stiffness_n_per_m,
                 setup.suspension.rear.tyre_stiffness_n_per_m,
             ],
+            transient_speed_mps: setup.ride.speed_kmh / 3.6,
         }
     }
 }
@@ -154,6 +159,7 @@ impl AxleTyres {
             axle,
             static_load_n,
             pressure_pa,
+            transient_speed_mps: inputs.transient_speed_mps,
             mf: tyre.property.clone(),
             simple,
             reference,

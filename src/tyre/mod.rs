@@ -5,12 +5,16 @@
 pub mod analysis;
 pub mod axle;
 pub mod brush;
+pub mod cleat;
+pub mod envelope;
 pub mod fiala;
 pub mod matched;
 pub mod mf;
 mod peak;
 pub mod relaxation;
+pub mod ring;
 pub mod simple;
+pub mod structure;
 pub mod tables;
 pub mod tir;
 pub mod transient;

@@ -41,7 +41,7 @@ pub fn carcass_stiffnesses(mf: &MagicFormula, op: &Operating) -> [Option<f64>; 2
 }
 
 /// Normalised load and pressure increments dfz, dpi at `op`, the load clipped as the MF does.
-fn increments(mf: &MagicFormula, op: &Operating) -> (f64, f64) {
+pub(super) fn increments(mf: &MagicFormula, op: &Operating) -> (f64, f64) {
     let c = &mf.coefficients;
     let fz0 = c.fnomin * c.lfzo;
     let fz = op.fz_n.max(0.0).min(c.fzmax);

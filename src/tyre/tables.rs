@@ -1,8 +1,10 @@
 //! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation`,
-//! `tyre_property_files` and `tyre_transient` (one CSV each).
+//! `tyre_property_files`, `tyre_transient`, `tyre_cleat` and `tyre_ring` (one CSV each).
 
-use super::analysis::{LoadCase, RELAXED_MF, Summary, TyreAnalysis};
+use super::analysis::{LoadCase, RingTransient, SWIFT_STYLE, Summary, TyreAnalysis};
 use super::axle::AxleTyres;
+use super::cleat::{CLEAT_ROAD, RUN_FROM_M};
+use super::structure::Source;
 use super::transient::{StepInput, StepResponse};
 use crate::table::{Cell, Column, Table};
 
@@ -47,14 +49,14 @@ pub fn traits(model: &str) -> Traits {
             advantages: "physical insight; combined slip; few inputs",
             disadvantages: "rigid carcass, constant μ: rough past the peak",
         },
-        RELAXED_MF => Traits {
-            outputs: "Fx Fy, lagged",
-            transient: "slip relaxation",
+        SWIFT_STYLE => Traits {
+            outputs: "Fx Fy lagged; Fx Fz My on the axle",
+            transient: "relaxation, in-plane ring, enveloping",
             combined: "yes",
             camber: "yes",
             pressure: "yes (MF 6.x)",
-            advantages: "responds to slip changes over σκ, σα; finite at standstill; same file",
-            disadvantages: "MF-Swift stage 1: no belt ring, enveloping, turn slip, 3-D road",
+            advantages: "slip lag over σκ, σα, finite at standstill; belt modes to about 100 Hz; envelops short obstacles; the same file",
+            disadvantages: "not MF-Swift: no out-of-plane ring (lateral, yaw, camber modes), no turn slip, 2-D road, rim held by a rig; estimates for missing keys",
         },
         _ => Traits {
             outputs: "Fx Fy Mz Mx My",
@@ -70,7 +72,7 @@ pub fn traits(model: &str) -> Traits {
 
 fn inputs(axle: &AxleTyres, model: &str) -> usize {
     match (model, &axle.mf) {
-        (RELAXED_MF, Some(mf)) => mf.read,
+        (SWIFT_STYLE, Some(mf)) => mf.read + mf.structure.count(),
         ("Simple MF", _) => super::simple::SimpleMf::INPUTS,
         ("Fiala", _) => super::fiala::Fiala::INPUTS,
         ("Brush", _) => super::brush::Brush::INPUTS,
@@ -180,8 +182,10 @@ fn relaxation(s: &Summary, length: fn(&super::relaxation::RelaxationLengths) -> 
     }
 }
 
-/// The relaxed Magic Formula's step responses: every sample of Fy after the slip-angle step
-/// and Fx after the slip-ratio step, for each axle and load that has them.
+/// The transient tyre's step responses: every sample of Fy after the slip-angle step and Fx
+/// after the slip-ratio step with slip relaxation (`model` "slip relaxation"), and of Fx on the
+/// axle after the slip-ratio step with the rigid ring ("rigid ring"), for each axle and load
+/// that has them.
 pub fn transient(analysis: &TyreAnalysis) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
@@ -195,28 +199,36 @@ pub fn transient(analysis: &TyreAnalysis) -> Table {
         Column::new("t_s", "time", "s"),
         Column::new("steady_n", "steady force", "N"),
         Column::new("relaxed_n", "relaxed force", "N"),
+        Column::new("model", "model", ""),
     ];
     let rows = analysis
         .cases
         .iter()
         .filter_map(|case| Some((case, case.transient.as_ref().ok()?)))
         .flat_map(|(case, t)| {
-            [&t.alpha_step, &t.kappa_step]
+            let ring = t.ring.as_ref().ok().map(|r| (&r.kappa_step, RING));
+            [(&t.alpha_step, RELAXATION), (&t.kappa_step, RELAXATION)]
                 .into_iter()
-                .flat_map(move |r| transient_rows(case, r))
+                .chain(ring)
+                .flat_map(move |(r, model)| transient_rows(case, r, model))
         })
         .collect();
     Table {
         id: "tyre_transient".into(),
-        title: "Step responses with slip relaxation".into(),
+        title: "Step responses with slip relaxation and the rigid ring".into(),
         columns,
         rows,
     }
 }
 
+/// The `model` column's words.
+const RELAXATION: &str = "slip relaxation";
+const RING: &str = "rigid ring";
+
 fn transient_rows<'a>(
     case: &'a LoadCase,
     r: &'a StepResponse,
+    model: &'static str,
 ) -> impl Iterator<Item = Vec<Cell>> + 'a {
     let (step, value) = match r.input {
         StepInput::SlipAngle { alpha_rad } => ("slip angle", alpha_rad.to_degrees()),
@@ -235,8 +247,118 @@ fn transient_rows<'a>(
             Cell::number(p.t_s, "not finite"),
             Cell::number(p.steady_n, "not finite"),
             Cell::number(p.relaxed_n, "not finite"),
+            Cell::from(model),
         ]
     })
+}
+
+/// The cleat runs at each axle's static load: every sample of the point-contact and the
+/// enveloped run, with the road the ring felt there.
+pub fn cleat(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("fz_n", "static load", "N"),
+        Column::new("speed_mps", "speed", "m/s"),
+        Column::new("contact", "contact", ""),
+        Column::new("x_m", "road distance", "m"),
+        Column::new("t_s", "time", "s"),
+        Column::new("road_z_m", "road height", "m"),
+        Column::new("effective_z_m", "effective height", "m"),
+        Column::new("effective_slope_rad", "effective slope", "rad"),
+        Column::new("effective_curvature_per_m", "effective curvature", "1/m"),
+        Column::new("fx_axle_n", "Fx on the axle", "N"),
+        Column::new("fz_axle_n", "Fz on the axle", "N"),
+        Column::new("windup_nm", "wind-up torque", "N·m"),
+        Column::new("fx_contact_n", "Fx at the road", "N"),
+        Column::new("fz_contact_n", "Fz at the road", "N"),
+        Column::new("kappa_contact", "contact slip κc", "-"),
+    ];
+    let mut rows = Vec::new();
+    for case in &analysis.cases {
+        let Some(run) = ring_of(case).and_then(|r| r.cleat.as_ref().ok()) else {
+            continue;
+        };
+        for (contact, c) in [("point", &run.point), ("enveloped", &run.enveloped)] {
+            for p in &c.samples {
+                let x = RUN_FROM_M + p.s_m;
+                let (z, slope, curvature) = c.road.at(x);
+                rows.push(vec![
+                    Cell::from(case.axle.name()),
+                    Cell::Number(run.fz_n),
+                    Cell::Number(run.speed_mps),
+                    Cell::from(contact),
+                    Cell::Number(x),
+                    Cell::Number(p.t_s),
+                    Cell::Number(run.profile.height_at(x)),
+                    Cell::Number(z),
+                    Cell::Number(slope),
+                    Cell::Number(curvature),
+                    Cell::number(p.fx_axle_n, "not finite"),
+                    Cell::number(p.fz_axle_n, "not finite"),
+                    Cell::number(p.windup_nm, "not finite"),
+                    Cell::number(p.fx_contact_n, "not finite"),
+                    Cell::number(p.fz_contact_n, "not finite"),
+                    Cell::number(p.kappa_contact, "not finite"),
+                ]);
+            }
+        }
+    }
+    Table {
+        id: "tyre_cleat".into(),
+        title: format!("Cleat run over {CLEAT_ROAD}, point contact and enveloped"),
+        columns,
+        rows,
+    }
+}
+
+/// The rigid ring of each axle at each load: every structural parameter with its source, and
+/// the numbers derived from them.
+pub fn ring(analysis: &TyreAnalysis) -> Table {
+    let columns = vec![
+        Column::new("axle", "axle", ""),
+        Column::new("load_factor", "load × static", "-"),
+        Column::new("fz_n", "Fz", "N"),
+        Column::new("key", "parameter", ""),
+        Column::new("value", "value", ""),
+        Column::new("unit", "unit", ""),
+        Column::new("source", "source", ""),
+    ];
+    let mut rows = Vec::new();
+    for case in &analysis.cases {
+        let Some(ring) = ring_of(case) else { continue };
+        let s = &ring.structure;
+        let row = |key: &str, value: f64, unit: &str, source: String| {
+            vec![
+                Cell::from(case.axle.name()),
+                Cell::Number(case.load_factor),
+                Cell::Number(case.fz_n),
+                Cell::from(key),
+                Cell::number(value, "not finite"),
+                Cell::from(unit),
+                Cell::Text(source),
+            ]
+        };
+        for p in &s.parameters {
+            let source = match p.source {
+                Source::File => "file".to_string(),
+                Source::Estimated(how) => format!("estimated: {how}"),
+            };
+            rows.push(row(p.key, p.value, p.unit, source));
+        }
+        for d in s.derived() {
+            rows.push(row(d.name, d.value, d.unit, "derived".into()));
+        }
+    }
+    Table {
+        id: "tyre_ring".into(),
+        title: "Rigid ring and enveloping: parameters and derived numbers".into(),
+        columns,
+        rows,
+    }
+}
+
+fn ring_of(case: &LoadCase) -> Option<&RingTransient> {
+    case.transient.as_ref().ok()?.ring.as_ref().ok()
 }
 
 /// Every curve point (the α and κ sweeps and the friction-circle sweeps) with every output:

@@ -5,6 +5,7 @@
 use super::Operating;
 use super::mf::MagicFormula;
 use super::relaxation::{Deflection, RelaxationLengths};
+use super::structure::Structure;
 
 /// The slip that steps from zero at distance 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,6 +94,59 @@ pub fn step_response(
         sigma_m,
         distance_63_m: crossing(&points, SHARE_63 * steady_n),
         points,
+    }
+}
+
+/// Fx on the axle after a step in slip ratio to `kappa` with the rigid ring (stage 2): the rim
+/// spin steps to Vx·(1 + κ)/Re at distance 0 on a flat road. `sigma_m` is the chain's own
+/// relaxation length Kxκ/c_x (sidewall, wind-up, residual and contact patch in series), which
+/// the slip relaxation of stage 1 uses as σκ.
+pub fn ring_kappa_step(
+    mf: &MagicFormula,
+    op: &Operating,
+    structure: &Structure,
+    kappa: f64,
+) -> StepResponse {
+    let ring = &structure.ring;
+    let speed = op.vx_mps.abs().max(1e-3);
+    let sigma_m = structure.slip_stiffness_n / structure.overall_x_n_per_m;
+    let stepped = Operating { kappa, ..*op };
+    let steady_n = mf.combined_forces(&stepped).0;
+    let omega = speed * (1.0 + kappa) / ring.rolling_radius_m;
+    let samples = ring.roll(
+        speed,
+        omega,
+        LENGTHS * sigma_m / speed,
+        |_| (0.0, 0.0),
+        contact_force(mf, op),
+    );
+    let points: Vec<TransientPoint> = samples
+        .iter()
+        .map(|p| TransientPoint {
+            s_m: p.s_m,
+            t_s: p.t_s,
+            steady_n,
+            relaxed_n: p.fx_axle_n,
+        })
+        .collect();
+    StepResponse {
+        input: StepInput::SlipRatio { kappa },
+        sigma_m,
+        distance_63_m: crossing(&points, SHARE_63 * steady_n),
+        points,
+    }
+}
+
+/// The Magic Formula's longitudinal force at a contact slip κ and load Fz (N), the rest of
+/// `op` held, as the rigid ring's contact patch takes it.
+pub fn contact_force(mf: &MagicFormula, op: &Operating) -> impl Fn(f64, f64) -> f64 {
+    move |kappa, fz_n| {
+        mf.pure_longitudinal_force(&Operating {
+            fz_n,
+            kappa,
+            alpha_rad: 0.0,
+            ..*op
+        })
     }
 }
 

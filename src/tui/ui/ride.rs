@@ -164,9 +164,10 @@ impl RideScreen<'_> {
         let speed = format!("{} km/h", format_number(self.app.setup.ride.speed_kmh));
         let (middle, verdict) = match s {
             Some(s) => {
-                let method = match s.method {
-                    Method::FrequencyDomain => "frequency domain",
-                    Method::TimeDomain => "time domain",
+                let method = match (s.method, &s.enveloped) {
+                    (Method::FrequencyDomain, _) => "frequency domain",
+                    (Method::TimeDomain, None) => "time domain",
+                    (Method::TimeDomain, Some(_)) => "time domain, enveloped",
                 };
                 let best = format!("case {} J {}", s.best.number, fixed(s.best.cost, 4));
                 let verdict = if s.travel.pass() {
@@ -184,7 +185,18 @@ impl RideScreen<'_> {
         let room = (width as usize)
             .saturating_sub(1 + middle.chars().count() + verdict.content.chars().count());
         let short = ride.road.split(',').next().unwrap_or_default().to_string();
-        let road = first_fitting(&[ride.road.clone(), short], room, theme.ellipsis());
+        // Steps over the tyres' ELLIPS_MAX_STEP are kept longer than the road's details.
+        let notes: String = s
+            .iter()
+            .flat_map(|s| s.road_notes())
+            .map(|n| format!("; {n}"))
+            .collect();
+        let options = [
+            format!("{}{notes}", ride.road),
+            format!("{short}{notes}"),
+            short,
+        ];
+        let road = first_fitting(&options, room, theme.ellipsis());
         Line::from(vec![
             Span::styled(format!(" {road}{middle}"), theme.title()),
             verdict,

@@ -22,6 +22,7 @@ mod moments;
 
 pub use coefficients::{Coefficients, Default, TABLE};
 
+use super::structure::Given;
 use super::tir::{Format, PropertyFile};
 use super::{Forces, Operating};
 
@@ -72,6 +73,8 @@ pub struct MagicFormula {
     pub defaulted: Vec<&'static str>,
     /// How many of the coefficients trackside evaluates the file gives.
     pub read: usize,
+    /// The MF-Swift structural keys the file gives (the transient tyre's ring and cams).
+    pub structure: Given,
 }
 
 /// Refuses values the equations cannot use: divisors that are not positive, inverted ranges,
@@ -223,6 +226,13 @@ pub enum MfError {
         key: &'static str,
         value: f64,
     },
+    #[error("{file}:{line}: {key}: {value} is out of range; it must be 0 or more")]
+    Negative {
+        file: String,
+        line: usize,
+        key: &'static str,
+        value: f64,
+    },
     #[error("{file}:{line}: {low_key}: {low} is above {high_key} {high}; a range needs min ≤ max")]
     BadRange {
         file: String,
@@ -252,6 +262,7 @@ impl MagicFormula {
             })?;
         let mut coefficients = coefficients;
         check(file, &coefficients)?;
+        let structure = Given::from_file(file)?;
         // A file with one of the two pressures is evaluated at it (dpi = 0): the standard's
         // INFLPRES defaults to NOMPRES, and NOMPRES to INFLPRES.
         match (
@@ -283,6 +294,7 @@ impl MagicFormula {
             options: Options::default(),
             defaulted,
             read,
+            structure,
         })
     }
 
