@@ -130,10 +130,16 @@ impl TyreAnalysis {
             .iter()
             .map(|&a| AxleTyres::from_inputs(inputs, a))
             .collect();
-        let mut cases: Vec<LoadCase> = axles
-            .iter()
-            .flat_map(|axle| LOAD_FACTORS.iter().map(move |&f| load_case(axle, f)))
-            .collect();
+        // The rear axle's cases (their cleat run and ring steps are most of the cost) on a
+        // second thread.
+        let axle_cases = |axle: &AxleTyres| LOAD_FACTORS.map(|f| load_case(axle, f));
+        let (front, rear) = std::thread::scope(|scope| {
+            let rear = scope.spawn(|| axle_cases(&axles[1]));
+            (axle_cases(&axles[0]), rear.join())
+        });
+        // A panic inside the analysis is a bug; surface it rather than hide it.
+        let rear = rear.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        let mut cases: Vec<LoadCase> = front.into_iter().chain(rear).collect();
         share_costs(&mut cases);
         let mut analysis = TyreAnalysis {
             axles,
