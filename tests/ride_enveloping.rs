@@ -14,7 +14,7 @@ use trackside::ride::road::{Profile, RoadInput, read_profile};
 use trackside::ride::time::{TimeRoad, TimeRun};
 use trackside::ride::{Evaluator, OUTPUT_KEYS, Ride, RideInputs, Solution};
 use trackside::setup;
-use trackside::setup::choice::RoadKind;
+use trackside::setup::choice::{RoadKind, TyreContact};
 use trackside::tui::app::{App, Screen};
 use trackside::tyre::envelope::Cams;
 
@@ -67,9 +67,8 @@ fn peak_and_span(x_m: &[f64], height_m: &[f64], level_m: f64) -> (f64, f64) {
 
 #[test]
 fn point_contact_is_the_raw_road_as_before_the_key() {
-    // The setup as it was written before `tyre_contact` existed, read the way setups were read
-    // then (serde, then the files attached). The key checker of today asks for every choice
-    // key, so `setup::parse` would refuse it.
+    // The setup as it was written before `tyre_contact` existed: the loader accepts it (the
+    // key is optional) and it gets point contact.
     let path = common::setup_path("fs-ev.toml");
     let text = std::fs::read_to_string(&path).unwrap();
     let without: String = text
@@ -91,10 +90,12 @@ fn point_contact_is_the_raw_road_as_before_the_key() {
         (RoadKind::Bump, &["ride.road=bump"]),
     ];
     for (kind, sets) in roads {
-        let mut old: setup::Setup = toml::from_str(&without).unwrap();
-        old.ride.road = kind;
+        let base = setup::base_dir_of(Some(&path));
+        let (mut old, _) = setup::parse("old.toml", &without, &base, &overrides(sets))
+            .unwrap_or_else(|p| panic!("{p}"));
+        assert_eq!(old.ride.tyre_contact, TyreContact::Point);
         old.ride.road_profile = Some(CLEAT.into());
-        let problems = setup::files::attach(&mut old, &setup::base_dir_of(Some(&path)));
+        let problems = setup::files::attach(&mut old, &base);
         assert!(problems.is_empty(), "{problems:?}");
         let old = RideInputs::of(&old);
         let point = with_contact("fs-ev.toml", "point", sets);
