@@ -4,6 +4,8 @@
 
 mod common;
 
+use common::tir_number as key;
+
 use trackside::tyre::Operating;
 use trackside::tyre::mf::MagicFormula;
 use trackside::tyre::relaxation::{Deflection, RelaxationLengths, relaxation_lengths};
@@ -24,16 +26,6 @@ fn rolling(fz_n: f64, vx_mps: f64) -> Operating {
         vx_mps,
         pressure_pa: None,
     }
-}
-
-/// A number from a property file's text, read here apart from trackside's reader.
-fn key(text: &str, name: &str) -> f64 {
-    text.lines()
-        .find_map(|l| {
-            let (k, v) = l.split_once('=')?;
-            (k.trim() == name).then(|| v.split('$').next().unwrap().trim().parse().unwrap())
-        })
-        .unwrap_or_else(|| panic!("{name} in the file"))
 }
 
 #[test]

@@ -5,6 +5,8 @@
 
 mod common;
 
+use common::tir_number as key;
+
 use std::f64::consts::PI;
 
 use trackside::tyre::Operating;
@@ -13,7 +15,7 @@ use trackside::tyre::structure::{Source, Structure, structure};
 use trackside::tyre::tir::PropertyFile;
 
 fn shared(path: &str) -> Option<String> {
-    std::fs::read_to_string(common::root().join("../shared").join(path)).ok()
+    common::shared(path).map(|p| std::fs::read_to_string(p).unwrap())
 }
 
 fn car_text() -> Option<String> {
@@ -26,16 +28,6 @@ fn team_text() -> String {
 
 fn tyre(text: &str) -> MagicFormula {
     MagicFormula::from_file(&PropertyFile::parse(text, "test.tir").unwrap()).unwrap()
-}
-
-/// A number from a property file's text, read here apart from trackside's reader.
-fn key(text: &str, name: &str) -> f64 {
-    text.lines()
-        .find_map(|l| {
-            let (k, v) = l.split_once('=')?;
-            (k.trim() == name).then(|| v.split('$').next().unwrap().trim().parse().unwrap())
-        })
-        .unwrap_or_else(|| panic!("{name} in the file"))
 }
 
 /// The file without the lines of `keys`.

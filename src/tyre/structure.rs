@@ -214,18 +214,8 @@ struct Taken<'a> {
 }
 
 impl Taken<'_> {
-    /// The file's value of `key`, else `estimate()` with `how`.
-    fn key(
-        &mut self,
-        key: &'static str,
-        unit: &'static str,
-        how: &'static str,
-        estimate: impl FnOnce() -> f64,
-    ) -> f64 {
-        let (value, source) = match self.given.get(key) {
-            Some(v) => (v, Source::File),
-            None => (estimate(), Source::Estimated(how)),
-        };
+    /// Lists a parameter and gives its value.
+    fn record(&mut self, key: &'static str, value: f64, unit: &'static str, source: Source) -> f64 {
         self.parameters.push(Parameter {
             key,
             value,
@@ -233,6 +223,33 @@ impl Taken<'_> {
             source,
         });
         value
+    }
+
+    /// `given`, else `estimate()` with `how`.
+    fn given_or(
+        &mut self,
+        key: &'static str,
+        unit: &'static str,
+        given: Option<f64>,
+        how: &'static str,
+        estimate: impl FnOnce() -> f64,
+    ) -> f64 {
+        match given {
+            Some(v) => self.record(key, v, unit, Source::File),
+            None => self.record(key, estimate(), unit, Source::Estimated(how)),
+        }
+    }
+
+    /// The file's value of structural `key`, else `estimate()` with `how`.
+    fn key(
+        &mut self,
+        key: &'static str,
+        unit: &'static str,
+        how: &'static str,
+        estimate: impl FnOnce() -> f64,
+    ) -> f64 {
+        let given = self.given.get(key);
+        self.given_or(key, unit, given, how, estimate)
     }
 
     /// A coefficient the Magic Formula reads (0 when the file leaves it out).
@@ -244,22 +261,9 @@ impl Taken<'_> {
         how: &'static str,
         estimate: impl FnOnce() -> f64,
     ) -> f64 {
-        let (value, source) = if value > 0.0 {
-            (value, Source::File)
-        } else {
-            (estimate(), Source::Estimated(how))
-        };
-        self.parameters.push(Parameter {
-            key,
-            value,
-            unit,
-            source,
-        });
-        value
+        self.given_or(key, unit, (value > 0.0).then_some(value), how, estimate)
     }
-}
 
-impl Taken<'_> {
     /// Half the contact length a at the deflection ρ, m, from Q_RA1, Q_RA2 or estimated.
     fn half_contact_length(&mut self, r0: f64, deflection: f64) -> Result<f64, String> {
         let (ra1, ra2) = (self.given.get("Q_RA1"), self.given.get("Q_RA2"));
@@ -268,14 +272,7 @@ impl Taken<'_> {
                 + ra1.unwrap_or(0.0) * (deflection / r0).sqrt());
         if from_file > 0.0 {
             for (key, value) in [("Q_RA1", ra1), ("Q_RA2", ra2)] {
-                self.parameters.push(Parameter {
-                    key,
-                    value: value.unwrap_or(0.0),
-                    unit: "-",
-                    source: value.map_or(Source::Estimated("0 (the file gives the other)"), |_| {
-                        Source::File
-                    }),
-                });
+                self.given_or(key, "-", value, "0 (the file gives the other)", || 0.0);
             }
             return Ok(from_file);
         }
@@ -285,12 +282,7 @@ impl Taken<'_> {
         } else {
             "half contact length a = 0.55·√(2·R0·ρ)"
         };
-        self.parameters.push(Parameter {
-            key: "Q_RA1, Q_RA2",
-            value: a,
-            unit: "m (a)",
-            source: Source::Estimated(how),
-        });
+        self.record("Q_RA1, Q_RA2", a, "m (a)", Source::Estimated(how));
         if a.is_nan() || a <= 0.0 {
             return Err(format!(
                 "no contact length at a deflection of {deflection} m"
@@ -376,16 +368,9 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
     if kxk.is_nan() || kxk <= 0.0 {
         return Err(format!("no positive slip stiffness at {fz:.0} N"));
     }
+    let (key, unit) = ("LONGITUDINAL_STIFFNESS", "N/m");
     let cx = match carcass_stiffnesses(mf, op)[0] {
-        Some(cx) => {
-            taken.parameters.push(Parameter {
-                key: "LONGITUDINAL_STIFFNESS",
-                value: cx,
-                unit: "N/m",
-                source: Source::File,
-            });
-            cx
-        }
+        Some(cx) => taken.record(key, cx, unit, Source::File),
         None => {
             let (value, how) = match (mf.format, relaxation_lengths(mf, op)) {
                 (Format::Mf52 | Format::Pac2002, Ok(l)) => {
@@ -393,13 +378,7 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
                 }
                 _ => (1.5 * cz, "1.5 × the vertical stiffness"),
             };
-            taken.parameters.push(Parameter {
-                key: "LONGITUDINAL_STIFFNESS",
-                value,
-                unit: "N/m",
-                source: Source::Estimated(how),
-            });
-            value
+            taken.record(key, value, unit, Source::Estimated(how))
         }
     };
     let deflection = fz / cz;

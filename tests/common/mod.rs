@@ -55,3 +55,14 @@ pub fn stdout(o: &Output) -> String {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// A number from a property file's text, read here apart from trackside's reader: the first
+/// `NAME = value $comment` line of `name`.
+pub fn tir_number(text: &str, name: &str) -> f64 {
+    text.lines()
+        .find_map(|l| {
+            let (k, v) = l.split_once('=')?;
+            (k.trim() == name).then(|| v.split('$').next().unwrap().trim().parse().unwrap())
+        })
+        .unwrap_or_else(|| panic!("{name} in the file"))
+}
