@@ -213,3 +213,22 @@ fn no_view_shows_nan_or_inf_at_any_axle_load_or_size() {
         }
     }
 }
+
+#[test]
+fn z_zooms_the_cleat_run_onto_each_obstacle_and_back_to_the_whole_run() {
+    let mut app = tyres_app();
+    press(&mut app, "tt");
+    assert!(screen(&app, 120, 40).contains("4.00") && screen(&app, 120, 40).contains("14.0"));
+    press(&mut app, "z");
+    let cleat = screen(&app, 120, 40);
+    // The test road's cleat is at 5 m: the view spans 0.5 m before it to 1.5 m after.
+    assert!(cleat.contains("around the 15 mm cleat (z)"), "{cleat}");
+    assert!(cleat.contains("4.50") && cleat.contains("6.50"), "{cleat}");
+    snapshot("tyres_cleat_zoomed", &app);
+    press(&mut app, "z");
+    let step = screen(&app, 120, 40);
+    assert!(step.contains("around the 10 mm step (z)"), "{step}");
+    assert!(step.contains("11.5") && step.contains("13.5"), "{step}");
+    press(&mut app, "z");
+    assert!(screen(&app, 120, 40).contains("the whole run (z)"));
+}

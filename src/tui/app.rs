@@ -37,10 +37,12 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
-    /// Tyres screen: the other axle, the next load, the next transient view.
+    /// Tyres screen: the other axle, the next load, the next transient view, the cleat run's
+    /// next stretch of road.
     TyreAxle,
     TyreLoad,
     TyreTransient,
+    TyreZoom,
     /// The screen's next chart, and its next table (or view).
     NextChart,
     NextTable,
@@ -251,6 +253,9 @@ pub struct TyreView {
     /// Which chart of the cleat run a small terminal shows: index into
     /// [`TyreView::CLEAT_CHARTS`].
     pub cleat_chart: usize,
+    /// Which stretch of the cleat run the charts show: 0 the whole run, k the k-th obstacle
+    /// (counted round the obstacles the test road has).
+    pub cleat_zoom: usize,
     /// The details instead of the comparison table: the derivation of Fiala and Brush, or in
     /// the transient views the rigid ring's parameters.
     pub details: bool,
@@ -273,6 +278,7 @@ impl Default for TyreView {
             load: 1,
             chart: 0,
             cleat_chart: 0,
+            cleat_zoom: 0,
             details: false,
             transient: TyreTransient::Off,
         }
@@ -493,7 +499,9 @@ impl App {
                 Some(s) => self.show(*s),
                 None => self.error(format!("there is no screen {}", i + 1)),
             },
-            Action::TyreAxle | Action::TyreLoad | Action::TyreTransient => self.tyre_action(action),
+            Action::TyreAxle | Action::TyreLoad | Action::TyreTransient | Action::TyreZoom => {
+                self.tyre_action(action)
+            }
             Action::NextChart | Action::NextTable | Action::NextSpeed => self.view_action(action),
             Action::Help => self.mode = Mode::Help,
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
@@ -588,6 +596,7 @@ impl App {
                 }
             }
             Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
+            Action::TyreZoom => view.cleat_zoom += 1,
             _ => view.transient = view.transient.next(),
         }
     }

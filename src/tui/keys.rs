@@ -244,6 +244,13 @@ pub static BINDINGS: &[Binding] = &[
     ),
     bind(
         Browse,
+        &[ch('z')],
+        "z",
+        "Tyres cleat run: whole run, cleat, step",
+        Action::TyreZoom,
+    ),
+    bind(
+        Browse,
         &[ch('c')],
         "c",
         "next chart (Tyres: one at a time when narrow)",

@@ -31,7 +31,11 @@ const X_LABEL: &str = "road distance, m";
 const POINT: &str = "point contact";
 const ENVELOPED: &str = "enveloped";
 
-pub(super) fn render(theme: &Theme, t: &Transient, chart: usize, area: Rect, buf: &mut Buffer) {
+/// How far before and after an obstacle a zoomed view reaches, m.
+const ZOOM_BEFORE_M: f64 = 0.5;
+const ZOOM_AFTER_M: f64 = 1.5;
+
+pub(super) fn render(theme: &Theme, t: &Transient, view: &TyreView, area: Rect, buf: &mut Buffer) {
     let (structure, run) = match &t.ring {
         Err(why) => {
             let text = format!("No cleat run: the file makes no rigid ring: {why}.");
@@ -53,19 +57,36 @@ pub(super) fn render(theme: &Theme, t: &Transient, chart: usize, area: Rect, buf
     let rows = wrapped_rows(&note, area.width);
     let [charts, below] =
         Layout::vertical([Constraint::Min(0), Constraint::Length(rows)]).areas(area);
-    let curves = Curves::new(run);
-    let marks = obstacles(&run.profile);
+    let obstacles = obstacles(&run.profile);
+    let zoom = view.cleat_zoom % (obstacles.len() + 1);
+    let (window, stretch) = match zoom.checked_sub(1).map(|k| &obstacles[k]) {
+        None => ((RUN_FROM_M, RUN_TO_M), "the whole run".to_string()),
+        Some((x, what)) => (
+            (x - ZOOM_BEFORE_M, x + ZOOM_AFTER_M),
+            format!("around the {what}"),
+        ),
+    };
+    let curves = Curves::new(run, window);
+    let marks: Vec<(f64, String)> = obstacles
+        .into_iter()
+        .filter(|(x, _)| inside(window, *x))
+        .collect();
+    let stretch = format!("{stretch} (z)");
+    let chart = view.cleat_chart;
     if shows_all(area) {
         let [top, bottom] = Layout::vertical([Constraint::Fill(1); 2]).areas(charts);
         let [left, right] = Layout::horizontal([Constraint::Fill(1); 2]).areas(bottom);
         for (which, place) in [top, left, right].into_iter().enumerate() {
-            curves.plot(theme, which, &marks, None).render(place, buf);
+            let stretch = (which == 0).then_some(stretch.as_str());
+            curves
+                .plot(theme, which, &marks, stretch, None)
+                .render(place, buf);
         }
     } else {
         let which = chart % TyreView::CLEAT_CHARTS.len();
         let next = TyreView::CLEAT_CHARTS[(which + 1) % TyreView::CLEAT_CHARTS.len()];
         curves
-            .plot(theme, which, &marks, Some(next))
+            .plot(theme, which, &marks, Some(&stretch), Some(next))
             .render(charts, buf);
     }
     Paragraph::new(note)
@@ -88,17 +109,19 @@ struct Curves {
 }
 
 impl Curves {
-    fn new(run: &CleatRun) -> Curves {
+    /// The points at road distances inside `window` (from, to), m.
+    fn new(run: &CleatRun, window: (f64, f64)) -> Curves {
         let force = |samples: &[RingSample], f: fn(&RingSample) -> f64| {
             samples
                 .iter()
                 .map(|p| (RUN_FROM_M + p.s_m, f(p)))
+                .filter(|(x, _)| inside(window, *x))
                 .collect::<Vec<_>>()
         };
         let (point, enveloped) = (&run.point.samples, &run.enveloped.samples);
         Curves {
-            road: raw_road(&run.profile),
-            enveloped_road: road_mm(&run.enveloped.road),
+            road: raw_road(&run.profile, window),
+            enveloped_road: road_mm(&run.enveloped.road, window),
             fz: [
                 force(enveloped, |p| p.fz_axle_n),
                 force(point, |p| p.fz_axle_n),
@@ -110,13 +133,15 @@ impl Curves {
         }
     }
 
-    /// Chart `which` (an index into [`TyreView::CLEAT_CHARTS`]); `next`, when the charts show
-    /// one at a time, names the one `c` shows next.
+    /// Chart `which` (an index into [`TyreView::CLEAT_CHARTS`]); `stretch`, when given, says
+    /// which stretch of road it shows; `next`, when the charts show one at a time, names the
+    /// one `c` shows next.
     fn plot<'a>(
         &'a self,
         theme: &'a Theme,
         which: usize,
         marks: &[(f64, String)],
+        stretch: Option<&str>,
         next: Option<&str>,
     ) -> Plot<'a> {
         let series = |name: &'a str, points: &'a [(f64, f64)], i: usize| Series {
@@ -125,34 +150,45 @@ impl Curves {
             style: theme.series(i),
             glyph: GLYPHS[i],
         };
-        let (title, series) = match which {
+        // (title, what it shows when there is room to say it)
+        let (title, detail, series) = match which {
             0 => (
-                "Road height, mm: the test road and as the cams envelop it",
+                "Road height, mm",
+                ": the test road and as the cams envelop it",
                 vec![
                     series(ENVELOPED, &self.enveloped_road, 0),
                     series("test road", &self.road, 1),
                 ],
             ),
             1 => (
-                "Fz on the axle, N: rim held at the static height",
+                "Fz on the axle, N",
+                ": rim held at the static height",
                 vec![
                     series(ENVELOPED, &self.fz[0], 0),
                     series(POINT, &self.fz[1], 1),
                 ],
             ),
             _ => (
-                "Fx on the axle, N: free rolling",
+                "Fx on the axle, N",
+                ": free rolling",
                 vec![
                     series(ENVELOPED, &self.fx[0], 0),
                     series(POINT, &self.fx[1], 1),
                 ],
             ),
         };
+        let mut title = title.to_string();
+        if next.is_none() {
+            title.push_str(detail);
+        }
+        if let Some(stretch) = stretch {
+            title.push_str(&format!(", {stretch}"));
+        }
+        if let Some(next) = next {
+            title.push_str(&format!(" (c: {next})"));
+        }
         Plot {
-            title: match next {
-                Some(next) => format!("{title} (c: {next})"),
-                None => title.into(),
-            },
+            title,
             x_label: X_LABEL,
             series,
             marks: marks.to_vec(),
@@ -162,26 +198,33 @@ impl Curves {
     }
 }
 
-/// The test road over the run, mm: its vertices inside, and its heights at both ends.
-fn raw_road(profile: &Profile) -> Vec<(f64, f64)> {
-    let inside = profile
+/// Whether `x` lies in `window` (from, to), m.
+fn inside(window: (f64, f64), x: f64) -> bool {
+    (window.0..=window.1).contains(&x)
+}
+
+/// The test road over `window` (from, to), mm: its vertices inside, and its heights at both
+/// ends.
+fn raw_road(profile: &Profile, window: (f64, f64)) -> Vec<(f64, f64)> {
+    let vertices = profile
         .x_m
         .iter()
         .zip(&profile.z_m)
-        .filter(|(x, _)| (RUN_FROM_M..=RUN_TO_M).contains(*x))
+        .filter(|(x, _)| inside(window, **x))
         .map(|(&x, &z)| (x, z * 1e3));
     let end = |x: f64| (x, profile.height_at(x) * 1e3);
-    std::iter::once(end(RUN_FROM_M))
-        .chain(inside)
-        .chain(std::iter::once(end(RUN_TO_M)))
+    std::iter::once(end(window.0))
+        .chain(vertices)
+        .chain(std::iter::once(end(window.1)))
         .collect()
 }
 
-/// The effective height of an enveloped road, mm.
-fn road_mm(road: &EffectiveRoad) -> Vec<(f64, f64)> {
+/// The effective height of an enveloped road over `window` (from, to), mm.
+fn road_mm(road: &EffectiveRoad, window: (f64, f64)) -> Vec<(f64, f64)> {
     road.x_m
         .iter()
         .zip(&road.height_m)
+        .filter(|(x, _)| inside(window, **x))
         .map(|(&x, &w)| (x, w * 1e3))
         .collect()
 }

@@ -132,9 +132,7 @@ impl Widget for TyresScreen<'_> {
                     message(theme, format!("No transient view: {why}.")).render(charts, buf)
                 }
                 (TyreTransient::StepResponses, Ok(t)) => steps::render(theme, t, charts, buf),
-                (TyreTransient::CleatRun, Ok(t)) => {
-                    cleat::render(theme, t, view.cleat_chart, charts, buf)
-                }
+                (TyreTransient::CleatRun, Ok(t)) => cleat::render(theme, t, &view, charts, buf),
             }
         }
         match (view.details, transient) {
@@ -226,7 +224,7 @@ fn join_to_fit(mut parts: Vec<(u8, String)>, room: usize) -> String {
 }
 
 /// The keys of the Tyres screen, each with what it shows next; `c` only when `one_chart` is
-/// shown at a time.
+/// shown at a time, `z` only in the cleat run.
 fn hints(view: TyreView, one_chart: bool) -> String {
     let details = match (view.details, view.transient) {
         (true, _) => "comparison",
@@ -234,8 +232,13 @@ fn hints(view: TyreView, one_chart: bool) -> String {
         (false, _) => "ring",
     };
     let chart = if one_chart { "c chart · " } else { "" };
+    let zoom = if view.transient == TyreTransient::CleatRun {
+        "z zoom · "
+    } else {
+        ""
+    };
     format!(
-        "a axle · f load · {chart}d {details} · t {}",
+        "a axle · f load · {chart}{zoom}d {details} · t {}",
         view.transient.next().name()
     )
 }
