@@ -36,6 +36,7 @@ fn fs_slick(zeta: f64) -> Ring {
         residual_z_n_per_m: crz,
         residual_damping_z_ns_per_m: if zeta > 0.0 { 0.5e-3 * crz } else { 0.0 },
         contact_lag_m: 0.03,
+        slip_stiffness_n: 23_800.0,
         static_load_n: 700.0,
         loaded_radius_m: 0.198,
         rolling_radius_m: 0.201,
@@ -64,6 +65,7 @@ fn car_tyre(zeta: f64) -> Ring {
         residual_z_n_per_m: crz,
         residual_damping_z_ns_per_m: if zeta > 0.0 { 0.5e-3 * crz } else { 0.0 },
         contact_lag_m: 0.05,
+        slip_stiffness_n: 80_000.0,
         static_load_n: 4000.0,
         loaded_radius_m: 0.29,
         rolling_radius_m: 0.30,
@@ -409,8 +411,10 @@ fn a_dip_deeper_than_the_static_deflection_lifts_the_belt_off() {
 #[test]
 fn the_step_resolves_the_fastest_mode_and_the_contact_lag() {
     let ring = fs_slick(ZETA);
-    // The FS slick's fastest mode is the wind-up, √(27 000/0.066)/2π = 101.8 Hz.
-    let windup_hz = (27e3_f64 / 0.066).sqrt() / TAU;
+    // The FS slick's fastest mode is the wind-up held by the sticking patch as well:
+    // √((27 000 + r_l·r_e·Kxκ/σ_c)/0.066)/2π = 150 Hz.
+    let patch = 23_800.0 / 0.03;
+    let windup_hz = ((27e3 + 0.198 * 0.201 * patch) / 0.066_f64).sqrt() / TAU;
     let at_rest = ring.step_s(0.0);
     assert!(
         (at_rest * 40.0 * windup_hz - 1.0).abs() < 1e-12,
@@ -424,6 +428,7 @@ fn the_step_resolves_the_fastest_mode_and_the_contact_lag() {
         sidewall_z_n_per_m: 1e3,
         sidewall_windup_nm_per_rad: 1e2,
         residual_z_n_per_m: 1e3,
+        slip_stiffness_n: 1.0,
         ..ring
     };
     assert_eq!(soft.step_s(0.0), 0.5e-3);

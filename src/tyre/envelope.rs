@@ -512,17 +512,21 @@ impl SlidingMax {
 }
 
 /// The edges where the road changes by more than `limit_m` within `base_m`, on the road between
-/// `from_m` and `to_m`, in x order.
+/// `from_m` and `to_m`, in x order: D(x) = road(x + base) − road(x) for x in
+/// [from, to − base], so D reads the road between `from_m` and `to_m` only.
 fn steps_over(road: &Profile, base_m: f64, limit_m: f64, from_m: f64, to_m: f64) -> Vec<Step> {
-    let start = from_m - base_m;
+    let (start, end) = (from_m, to_m - base_m);
+    if end <= start {
+        return Vec::new();
+    }
     let xs = &road.x_m;
-    let near = &xs[xs.partition_point(|&x| x <= start)..xs.partition_point(|&x| x < to_m + base_m)];
-    let inside = |x: &f64| *x > start && *x < to_m;
+    let near = &xs[xs.partition_point(|&x| x <= start)..xs.partition_point(|&x| x < to_m)];
+    let inside = |x: &f64| *x > start && *x < end;
     let shifted = near.iter().map(|x| x - base_m).filter(inside);
     let mut breaks: Vec<f64> = std::iter::once(start)
         .chain(shifted)
         .chain(near.iter().copied().filter(inside))
-        .chain([to_m])
+        .chain([end])
         .collect();
     // Two increasing runs: the sort merges them.
     breaks.sort_by(f64::total_cmp);

@@ -21,16 +21,22 @@
 //!   once the belt has lifted off (ρ_r ≤ 0). The belt obeys
 //!   m_b·z̈_b = F_rz − c_bz·z_b − k_bz·ż_b. No gravity acts on the belt: its weight (m_b·g, about
 //!   24 N for an FS slick) is counted in the static load F0.
-//! * Slip: the belt's contact point slides over the road at V_sx = V·cos β + ẋ_b − r_e·(Ω + θ̇_b)
-//!   (ISO: V_sx = V_cx − Ω·r_e, negative when driving), with the effective rolling radius
-//!   r_e(F_rz) = r_e0 + (dr_e/dF)·(F_rz − F0).
+//! * Slip: the belt's contact point slides along the road's tangent (cos β, sin β) at
+//!   V_sx = (V + ẋ_b)·cos β + ż_b·sin β − r_e·(Ω + θ̇_b) (ISO: V_sx = V_cx − Ω·r_e, negative
+//!   when driving), with the effective rolling radius r_e(F_rz) = r_e0 + (dr_e/dF)·(F_rz − F0).
+//!   The effective road's curvature (the rotation of the effective plane, β̇ = V·dβ/ds), which
+//!   MF-Swift adds to the rolling speed, is left out: the enveloping computes it, the ring does
+//!   not use it.
 //! * Contact-patch lag, in deflection form as in [`super::relaxation`] (which writes its slip
 //!   velocity with the opposite sign, Vsx = κ·|Vx|): du/dt + |V|·u/σ_c = −V_sx, with the
-//!   lagged slip κ_c = u/σ_c and the contact force Fx_c = fx(κ_c, F_rz), taken as 0 while the
-//!   belt is off the road. Nothing divides by the speed: at V = 0 the deflection integrates the
-//!   slip velocity, and the force follows the tyre's own saturation.
-//! * Longitudinal: m_b·ẍ_b = Fx_c − F_rz·tan β − c_bx·x_b − k_bx·ẋ_b (the normal force tilts
-//!   with the effective road).
+//!   lagged slip κ_c = u/σ_c and the contact force Fx_c = fx(κ_c, F_rz). Off the road
+//!   (F_rz = 0) the force is 0 and no slip builds up: du/dt = −|V|·u/σ_c. Nothing divides by
+//!   the speed: at V = 0 the deflection integrates the slip velocity, and the force follows the
+//!   tyre's own saturation.
+//! * Longitudinal and vertical: F_rz is the vertical part of the normal force, which tilts with
+//!   the effective road, and Fx_c acts along its tangent:
+//!   m_b·ẍ_b = Fx_c·cos β − F_rz·tan β − c_bx·x_b − k_bx·ẋ_b and the vertical equation above
+//!   gains Fx_c·sin β.
 //! * Wind-up: I_b·θ̈_b = −Fx_c·r_l − c_bθ·θ_b − k_bθ·θ̇_b, r_l the loaded radius: a driving force
 //!   at the road holds the belt back against the rim.
 //!
@@ -42,10 +48,9 @@
 //! vertical, wind-up and longitudinal modes with at least 40 steps per period (for an overdamped
 //! mode, its fast real root), takes at least 8 steps per contact lag time σ_c/|V|, and is at most
 //! 0.5 ms. RK4 then lowers the fastest mode's frequency by (ωh)⁴/120 ≈ 5·10⁻⁶ of itself and
-//! damps it by (ωh)⁶/144 ≈ 10⁻⁷ per step. The patch's own stiffness Kxκ/σ_c, which ties the belt
-//! to the road at frequencies above the lag rate |V|/σ_c, makes a faster coupled
-//! longitudinal/wind-up mode: about 173 Hz for an FS slick at standstill, still resolved with
-//! about 24 steps per period (frequency error 4·10⁻⁵).
+//! damps it by (ωh)⁶/144 ≈ 10⁻⁷ per step. The modes counted include the patch's own stiffness
+//! Kxκ/σ_c, which ties the belt to the road while the tread sticks (about 173 Hz coupled
+//! longitudinal/wind-up for an FS slick at standstill).
 
 use std::f64::consts::TAU;
 
@@ -75,6 +80,9 @@ pub struct Ring {
     pub residual_damping_z_ns_per_m: f64,
     /// Relaxation length of the contact-patch slip lag, m: half the contact length plus the residual longitudinal compliance as length (a + Kxκ/c_rx).
     pub contact_lag_m: f64,
+    /// Kxκ at the static load, N: with σ_c it sets the contact patch's own stiffness Kxκ/σ_c,
+    /// which the integration step resolves.
+    pub slip_stiffness_n: f64,
     /// Static load, N, the loaded radius there (lever arm of Fx about the belt centre), m, the effective rolling radius there, m, and its slope with load, m/N.
     pub static_load_n: f64,
     pub loaded_radius_m: f64,
@@ -222,6 +230,10 @@ impl Ring {
     /// in-contact vertical, wind-up and longitudinal modes, 8 per contact lag time σ_c/|V|, and
     /// at most 0.5 ms.
     pub fn step_s(&self, speed_mps: f64) -> f64 {
+        // The contact patch's own stiffness Kxκ/σ_c stiffens the longitudinal and wind-up
+        // modes while the tread sticks (at low speed).
+        let patch = self.slip_stiffness_n / self.contact_lag_m;
+        let lever = self.loaded_radius_m * self.rolling_radius_m;
         let fastest = [
             fastest_root(
                 self.sidewall_z_n_per_m + self.residual_z_n_per_m,
@@ -229,12 +241,12 @@ impl Ring {
                 self.belt_mass_kg,
             ),
             fastest_root(
-                self.sidewall_windup_nm_per_rad,
+                self.sidewall_windup_nm_per_rad + lever * patch,
                 self.damping_windup_nms_per_rad,
                 self.belt_inertia_kgm2,
             ),
             fastest_root(
-                self.sidewall_x_n_per_m,
+                self.sidewall_x_n_per_m + patch,
                 self.damping_x_ns_per_m,
                 self.belt_mass_kg,
             ),
@@ -363,19 +375,31 @@ impl Ring {
     fn rate(&self, state: &RingState, rim: Rim, road: &Road, contact: &Contact) -> RingState {
         let rolling_radius =
             self.rolling_radius_m + self.rolling_radius_per_n * (contact.fz_n - self.static_load_n);
-        let slip_velocity = rim.speed_mps * road.cos_slope + state.x_rate_mps
+        let sin_slope = road.tan_slope * road.cos_slope;
+        // The belt's contact point slides along the road's tangent (cos β, sin β).
+        let slip_velocity = (rim.speed_mps + state.x_rate_mps) * road.cos_slope
+            + state.z_rate_mps * sin_slope
             - rolling_radius * (rim.spin_radps + state.windup_rate_radps);
+        // Off the road the tread is free: its deflection relaxes and no slip builds up.
+        let slip_input = if contact.fz_n > 0.0 {
+            -slip_velocity
+        } else {
+            0.0
+        };
         let sidewall = self.sidewall(state);
         RingState {
             x_m: state.x_rate_mps,
             z_m: state.z_rate_mps,
             windup_rad: state.windup_rate_radps,
-            x_rate_mps: (contact.fx_n - contact.fz_n * road.tan_slope - sidewall.fx_n)
+            x_rate_mps: (contact.fx_n * road.cos_slope
+                - contact.fz_n * road.tan_slope
+                - sidewall.fx_n)
                 / self.belt_mass_kg,
-            z_rate_mps: (contact.fz_n - sidewall.fz_n) / self.belt_mass_kg,
+            z_rate_mps: (contact.fz_n + contact.fx_n * sin_slope - sidewall.fz_n)
+                / self.belt_mass_kg,
             windup_rate_radps: (-contact.fx_n * self.loaded_radius_m - sidewall.windup_nm)
                 / self.belt_inertia_kgm2,
-            contact_m: -slip_velocity - rim.speed_mps.abs() * state.contact_m / self.contact_lag_m,
+            contact_m: slip_input - rim.speed_mps.abs() * state.contact_m / self.contact_lag_m,
         }
     }
 

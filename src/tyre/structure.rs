@@ -22,8 +22,9 @@
 //! Estimates when the file is silent (FS teams' fitted files usually are), each calibrated on
 //! the MF 6.1 sample car file of MF-Tyre/MF-Swift (7 kg belt, 80 Hz, 70 Hz, 315 kN/m):
 //! * VERTICAL_STIFFNESS: FNOMIN deflects the tyre by 4 % of R0 (sample 5.4 %, team slick 2.7 %);
-//! * LONGITUDINAL_STIFFNESS: Kxκ/σκ with the file's PTX relaxation length (MF 5.2), else 1.5 ×
-//!   the vertical stiffness (sample 1.24, team slick 1.9);
+//! * LONGITUDINAL_STIFFNESS (MF 5.2, PAC2002): Kxκ/σκ with the file's PTX relaxation length, so
+//!   that the ring relaxes over the same σκ as the slip relaxation; an MF 6.x file without it has
+//!   no transient tyre at all (its slip relaxation needs it);
 //! * BELT_MASS: 10 kg/m² over the tread, 2π·R0·WIDTH (6.3 kg for the sample's 7 kg);
 //! * BELT_IYY: BELT_MASS at the mean of the rim and free radii (0.66 kg·m² for the sample's 0.6);
 //! * FREQ_LONG: the sidewall holds 18 % of the vertical compliance, as in the sample;
@@ -44,7 +45,7 @@ use super::envelope::Cams;
 use super::mf::{MagicFormula, MfError};
 use super::relaxation::{carcass_stiffnesses, increments, relaxation_lengths};
 use super::ring::Ring;
-use super::tir::{Format, PropertyFile};
+use super::tir::PropertyFile;
 
 /// What a structural key must satisfy.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -352,13 +353,22 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
     let r0 = c.unloaded_radius;
     let fz = op.fz_n.max(1.0);
     let (_, dpi) = increments(mf, op);
-    let cz = taken.coefficient(
+    let cz_nominal = taken.coefficient(
         "VERTICAL_STIFFNESS",
         "N/m",
         c.vertical_stiffness,
         "FNOMIN deflects 4 % of R0",
         || c.fnomin / (0.04 * r0),
-    ) * (1.0 + c.pfz1 * dpi);
+    );
+    let cz = cz_nominal * (1.0 + c.pfz1 * dpi);
+    // The effective rolling radius is the MF's, with the estimated stiffness when the file
+    // has none (the MF alone would then take no compression at all).
+    let with_stiffness = (c.vertical_stiffness <= 0.0).then(|| {
+        let mut estimated = mf.clone();
+        estimated.coefficients.vertical_stiffness = cz_nominal;
+        estimated
+    });
+    let radius_mf = with_stiffness.as_ref().unwrap_or(mf);
     let at_rest = Operating {
         kappa: 0.0,
         alpha_rad: 0.0,
@@ -372,13 +382,9 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
     let cx = match carcass_stiffnesses(mf, op)[0] {
         Some(cx) => taken.record(key, cx, unit, Source::File),
         None => {
-            let (value, how) = match (mf.format, relaxation_lengths(mf, op)) {
-                (Format::Mf52 | Format::Pac2002, Ok(l)) => {
-                    (kxk / l.sigma_kappa_m, "Kxκ over the PTX relaxation length")
-                }
-                _ => (1.5 * cz, "1.5 × the vertical stiffness"),
-            };
-            taken.record(key, value, unit, Source::Estimated(how))
+            let sigma_kappa = relaxation_lengths(mf, op)?.sigma_kappa_m;
+            let how = "Kxκ over the PTX relaxation length";
+            taken.record(key, kxk / sigma_kappa, unit, Source::Estimated(how))
         }
     };
     let deflection = fz / cz;
@@ -399,7 +405,7 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
     );
     let c_side = mass * (2.0 * PI * freq_long).powi(2);
     let loaded_radius = r0 - deflection;
-    let (re, _) = mf.rolling_radius(&at_rest);
+    let (re, _) = radius_mf.rolling_radius(&at_rest);
     // Fx acts at the loaded radius; the belt's rotation moves the contact point by Re.
     let windup_lever_m2 = loaded_radius * re;
     let tread = a / kxk;
@@ -439,11 +445,12 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
     let c_rz = 1.0 / residual_z_compliance;
     let c_rx = 1.0 / residual_x_compliance;
     let radius_at = |load: f64| {
-        mf.rolling_radius(&Operating {
-            fz_n: load,
-            ..at_rest
-        })
-        .0
+        radius_mf
+            .rolling_radius(&Operating {
+                fz_n: load,
+                ..at_rest
+            })
+            .0
     };
     let rolling_radius_per_n = (radius_at(1.01 * fz) - radius_at(0.99 * fz)) / (0.02 * fz);
     let ring = Ring {
@@ -458,6 +465,7 @@ pub fn structure(mf: &MagicFormula, op: &Operating) -> Result<Structure, String>
         residual_z_n_per_m: c_rz,
         residual_damping_z_ns_per_m: damp_residual * c_rz,
         contact_lag_m: a + kxk / c_rx,
+        slip_stiffness_n: kxk,
         static_load_n: fz,
         loaded_radius_m: loaded_radius,
         rolling_radius_m: re,
