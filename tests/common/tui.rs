@@ -64,7 +64,7 @@ pub fn snapshot(name: &str, app: &App) {
         // Times are measured, so they change from run to run.
         let filters = vec![
             (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
-            (r"\s+\d+ns\b", "  [t]ns"),
+            (r"\s+\d+(?:ns|µs)", "  [t]ns"),
             // A setup loaded by path shows it: keep only the part inside the project.
             (r" /\S*/setups/", " setups/"),
         ];

@@ -42,11 +42,7 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
         let mz = s
             .peak_mz_nm
             .map_or_else(|| "none".to_string(), |v| number(v, 3));
-        let cost = if s.cost_ns.is_finite() {
-            format!("{:.0}ns", s.cost_ns)
-        } else {
-            "n/a".into()
-        };
+        let cost = cost_text(s.cost_ns);
         let mut row = format!(
             "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>7}",
             s.model,
@@ -125,5 +121,15 @@ fn defaulted_text(axle: &AxleTyres) -> String {
             mf.defaulted.join(" ")
         ),
         None => "no property file: Fiala and Brush are matched to the simple MF".into(),
+    }
+}
+
+/// A measured cost that fits its column: ns below 10 µs, µs above (a loaded machine can take
+/// that long).
+fn cost_text(ns: f64) -> String {
+    match ns {
+        ns if !ns.is_finite() => "n/a".into(),
+        ns if ns < 1e4 => format!("{ns:.0}ns"),
+        ns => format!("{:.0}µs", ns / 1e3),
     }
 }
