@@ -114,6 +114,17 @@ pub struct LoadCase {
     pub transient: Result<Transient, String>,
 }
 
+impl LoadCase {
+    /// The rigid ring at this load, or why there is none (no transient tyre, or a file whose
+    /// structure makes no ring).
+    pub fn ring(&self) -> Result<&RingTransient, &str> {
+        match &self.transient {
+            Err(why) => Err(why),
+            Ok(t) => t.ring.as_ref().map_err(String::as_str),
+        }
+    }
+}
+
 /// The whole analysis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreAnalysis {

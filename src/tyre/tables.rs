@@ -1,7 +1,7 @@
 //! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation`,
 //! `tyre_property_files`, `tyre_transient`, `tyre_cleat` and `tyre_ring` (one CSV each).
 
-use super::analysis::{LoadCase, RingTransient, SWIFT_STYLE, Summary, TyreAnalysis};
+use super::analysis::{LoadCase, SWIFT_STYLE, Summary, TyreAnalysis};
 use super::axle::AxleTyres;
 use super::cleat::{CLEAT_ROAD, RUN_FROM_M};
 use super::structure::Source;
@@ -275,7 +275,7 @@ pub fn cleat(analysis: &TyreAnalysis) -> Table {
     ];
     let mut rows = Vec::new();
     for case in &analysis.cases {
-        let Some(run) = ring_of(case).and_then(|r| r.cleat.as_ref().ok()) else {
+        let Some(run) = case.ring().ok().and_then(|r| r.cleat.as_ref().ok()) else {
             continue;
         };
         for (contact, c) in [("point", &run.point), ("enveloped", &run.enveloped)] {
@@ -325,7 +325,7 @@ pub fn ring(analysis: &TyreAnalysis) -> Table {
     ];
     let mut rows = Vec::new();
     for case in &analysis.cases {
-        let Some(ring) = ring_of(case) else { continue };
+        let Ok(ring) = case.ring() else { continue };
         let s = &ring.structure;
         let row = |key: &str, value: f64, unit: &str, source: String| {
             vec![
@@ -355,10 +355,6 @@ pub fn ring(analysis: &TyreAnalysis) -> Table {
         columns,
         rows,
     }
-}
-
-fn ring_of(case: &LoadCase) -> Option<&RingTransient> {
-    case.transient.as_ref().ok()?.ring.as_ref().ok()
 }
 
 /// Every curve point (the α and κ sweeps and the friction-circle sweeps) with every output:

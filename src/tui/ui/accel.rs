@@ -7,7 +7,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::editor::{analysis_layout, unsolved};
+use super::editor::{analysis_layout, message, unsolved};
 use super::plot::{Plot, Series};
 use super::text::fit;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
@@ -43,10 +43,7 @@ impl Widget for AccelScreen<'_> {
         let (app, theme) = (self.app, self.theme);
         let [header, rest] = analysis_layout(app, theme, Screen::Acceleration, area, buf);
         let Some(results) = &app.results else {
-            Paragraph::new(unsolved(app, "acceleration run"))
-                .style(theme.error())
-                .wrap(Wrap { trim: true })
-                .render(rest, buf);
+            message(theme, unsolved(app, "acceleration run")).render(rest, buf);
             return;
         };
         let (accel, studies) = (&results.accel, &results.accel_studies);

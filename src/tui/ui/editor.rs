@@ -5,7 +5,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Widget};
+use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use super::text::{fit, fit_left};
 use crate::setup::Field;
@@ -44,6 +44,14 @@ pub fn analysis_layout(
 }
 
 /// Why an analysis screen has no results: the setup breaks rules between keys.
+/// An error or a reason (no results, a failed analysis), in the error style, wrapped to its
+/// area.
+pub fn message(theme: &Theme, text: impl Into<String>) -> Paragraph<'static> {
+    Paragraph::new(text.into())
+        .style(theme.error())
+        .wrap(Wrap { trim: true })
+}
+
 pub fn unsolved(app: &App, analysis: &str) -> String {
     format!(
         "No {analysis}: the setup breaks {} rule(s); they are listed on the Setup screen.",

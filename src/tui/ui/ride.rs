@@ -9,9 +9,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Paragraph, Widget};
 
-use super::editor::{analysis_layout, unsolved};
+use super::editor::{analysis_layout, message, unsolved};
 use super::plot::{Plot, Series, Y_LABELS};
 use super::text::fit;
 use crate::ride::optimise::Bound;
@@ -124,8 +124,7 @@ impl Widget for RideScreen<'_> {
         let (app, theme) = (self.app, self.theme);
         let [header, rest] = analysis_layout(app, theme, Screen::Ride, area, buf);
         let Some(results) = &app.results else {
-            self.error(&unsolved(app, "ride analysis"))
-                .render(rest, buf);
+            message(self.theme, unsolved(app, "ride analysis")).render(rest, buf);
             return;
         };
         let ride = &results.ride;
@@ -133,8 +132,7 @@ impl Widget for RideScreen<'_> {
             Ok(s) => s,
             Err(e) => {
                 self.header(ride, None, header.width).render(header, buf);
-                self.error(&format!("No ride analysis: {e}"))
-                    .render(rest, buf);
+                message(self.theme, format!("No ride analysis: {e}")).render(rest, buf);
                 return;
             }
         };
@@ -151,12 +149,6 @@ impl Widget for RideScreen<'_> {
 }
 
 impl RideScreen<'_> {
-    fn error(&self, text: &str) -> Paragraph<'static> {
-        Paragraph::new(text.to_string())
-            .style(self.theme.error())
-            .wrap(Wrap { trim: true })
-    }
-
     /// Road, speed, method, the winner and its cost J, and whether its travel fits; the road's
     /// details are left out when the line is short.
     fn header(&self, ride: &Ride, s: Option<&Solution>, width: u16) -> Line<'static> {

@@ -13,7 +13,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 mod charts;
 mod tables;
 
-use super::editor::{analysis_layout, unsolved};
+use super::editor::{analysis_layout, message, unsolved};
 use super::text::fit;
 use crate::handling::Handling;
 use crate::handling::stability::Stability;
@@ -44,8 +44,7 @@ impl Widget for HandlingScreen<'_> {
         let (app, theme) = (self.app, self.theme);
         let [header, rest] = analysis_layout(app, theme, Screen::Handling, area, buf);
         let Some(results) = &app.results else {
-            self.message(unsolved(app, "handling analysis"))
-                .render(rest, buf);
+            message(self.theme, unsolved(app, "handling analysis")).render(rest, buf);
             return;
         };
         let h = &*results.handling;
@@ -53,8 +52,7 @@ impl Widget for HandlingScreen<'_> {
         self.header(h, v, header.width).render(header, buf);
         if h.trio.is_empty() {
             let why = h.unavailable.as_deref().unwrap_or(NOT_FINITE);
-            self.message(format!("No handling analysis: {why}."))
-                .render(rest, buf);
+            message(self.theme, format!("No handling analysis: {why}.")).render(rest, buf);
             return;
         }
         let wide = is_wide(area);
@@ -91,12 +89,6 @@ impl Widget for HandlingScreen<'_> {
 }
 
 impl HandlingScreen<'_> {
-    fn message(&self, text: String) -> Paragraph<'static> {
-        Paragraph::new(text)
-            .style(self.theme.error())
-            .wrap(Wrap { trim: true })
-    }
-
     /// Balance, K, V_char or V_crit, the axle stiffnesses and the selected speed; the less
     /// important parts are left out when the line is too long.
     fn header(&self, h: &Handling, speed: Option<f64>, width: u16) -> Line<'static> {

@@ -8,8 +8,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
+use super::super::editor::message;
 use super::super::plot::{Plot, Series};
-use super::{GLYPHS, message, number, wrapped_rows};
+use super::{GLYPHS, number, wrapped_rows};
 use crate::ride::road::Profile;
 use crate::tui::app::TyreView;
 use crate::tui::theme::Theme;

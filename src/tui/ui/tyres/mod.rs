@@ -13,8 +13,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Paragraph, Widget, Wrap};
+use ratatui::widgets::Widget;
 
+use super::editor::message;
 use super::text::fit;
 use crate::table::Cell;
 use crate::tui::app::{App, TyreTransient, TyreView};
@@ -40,13 +41,6 @@ fn is_wide(area: Rect) -> bool {
 /// `v` to `digits` significant figures, or why it is missing: no NaN or inf on screen.
 fn number(v: f64, digits: usize) -> String {
     Cell::number(v, NOT_FINITE).display(digits)
-}
-
-/// An error or a reason, wrapped to its area.
-fn message(theme: &Theme, text: String) -> Paragraph<'static> {
-    Paragraph::new(text)
-        .style(theme.error())
-        .wrap(Wrap { trim: true })
 }
 
 /// Rows `text` takes wrapped at word boundaries to `width` columns.

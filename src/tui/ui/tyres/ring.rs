@@ -10,12 +10,13 @@
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Wrap};
+use ratatui::widgets::{Block, Paragraph};
 
+use super::super::editor::message;
 use super::super::text::fit;
 use super::{number, wrapped_rows};
 use crate::tui::theme::Theme;
-use crate::tyre::analysis::{LoadCase, RingTransient};
+use crate::tyre::analysis::LoadCase;
 use crate::tyre::structure::{Parameter, Source, Structure};
 
 /// The narrowest terminal for the one-parameter-a-row form, and the chart rows it keeps.
@@ -50,14 +51,6 @@ enum Form {
     Columns,
 }
 
-/// The ring of `case`, or why there is none.
-fn ring_of(case: &LoadCase) -> Result<&RingTransient, &str> {
-    match &case.transient {
-        Err(why) => Err(why),
-        Ok(t) => t.ring.as_ref().map_err(String::as_str),
-    }
-}
-
 fn reason(why: &str) -> String {
     format!("No rigid ring: {why}.")
 }
@@ -81,7 +74,7 @@ fn form(structure: &Structure, area: Rect) -> (Form, u16) {
 
 /// The panel's height in the screen's `area` (header, charts and panel).
 pub(super) fn height(case: &LoadCase, area: Rect) -> u16 {
-    match ring_of(case) {
+    match case.ring() {
         Ok(ring) => form(&ring.structure, area).1,
         Err(why) => (2 + wrapped_rows(&reason(why), area.width.saturating_sub(2)))
             .min(area.height.saturating_sub(1)),
@@ -90,13 +83,10 @@ pub(super) fn height(case: &LoadCase, area: Rect) -> u16 {
 
 /// The panel, `width` wide, under the charts of the screen's `area`.
 pub(super) fn panel(theme: &Theme, case: &LoadCase, area: Rect, width: u16) -> Paragraph<'static> {
-    let ring = match ring_of(case) {
+    let ring = match case.ring() {
         Ok(ring) => ring,
         Err(why) => {
-            return Paragraph::new(reason(why))
-                .style(theme.error())
-                .wrap(Wrap { trim: true })
-                .block(block(theme).title(" Rigid ring "));
+            return message(theme, reason(why)).block(block(theme).title(" Rigid ring "));
         }
     };
     let s = &ring.structure;

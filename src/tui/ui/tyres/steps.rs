@@ -6,8 +6,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::Widget;
 
+use super::super::editor::message;
 use super::super::plot::{Plot, Series, Y_LABELS};
-use super::{GLYPHS, message, note_on_border, number, wrapped_rows};
+use super::{GLYPHS, note_on_border, number, wrapped_rows};
 use crate::tui::theme::Theme;
 use crate::tyre::analysis::{TRANSIENT_ALPHA_DEG, TRANSIENT_KAPPA, Transient};
 use crate::tyre::transient::{StepResponse, TransientPoint};
