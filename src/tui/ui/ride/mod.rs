@@ -1,0 +1,197 @@
+//! The Ride screen (issue 5 §3): a header with the road and the verdict, the compact editor, a
+//! chart (the cost metrics against Cf or Cr through the winner, or |H(f)|) and one panel of
+//! tables: the per-metric optima with the ranking matrix, the ranking list, the winner's cost
+//! terms with the travel check, or the modes with the theoretical 0.4·Cc dampers.
+//!
+//! Everything drawn comes from `results.ride`; dampers are shown in N·s/mm.
+
+mod charts;
+mod panels;
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+
+use super::editor::{analysis_layout, message, unsolved};
+use super::text::fit;
+use crate::ride::ranking::Source;
+use crate::ride::{Method, Ride, Solution};
+use crate::setup::fields::format_number;
+use crate::table::format_significant;
+use crate::tui::app::{App, Screen};
+use crate::tui::theme::Theme;
+
+pub struct RideScreen<'a> {
+    pub app: &'a App,
+    pub theme: &'a Theme,
+}
+
+/// The four cost metrics in the ranking's order: name, short tag, chart glyph (the name's
+/// first letter, upper case).
+const METRICS: [(&str, &str, char); 4] = [
+    ("rear patch", "rear", 'R'),
+    ("front patch", "front", 'F'),
+    ("heave", "heave", 'H'),
+    ("pitch", "pitch", 'P'),
+];
+const AXLES: [&str; 2] = ["front", "rear"];
+const DAMPER_NAMES: [&str; 2] = ["Cf", "Cr"];
+
+/// Wide enough for the ranking list's sources beside a roomy chart.
+fn is_wide(area: Rect) -> bool {
+    area.width >= 110 && area.height >= 34
+}
+
+/// `v` to `digits` significant figures, or "n/a" when it is not finite: no NaN on screen.
+fn sig(v: f64, digits: usize) -> String {
+    if v.is_finite() {
+        format_significant(v, digits)
+    } else {
+        "n/a".into()
+    }
+}
+
+/// `v` with `decimals` decimals, or "n/a" when it is not finite.
+fn fixed(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.decimals$}")
+    } else {
+        "n/a".into()
+    }
+}
+
+/// A damper given in N·s/m, shown in N·s/mm.
+fn damper(ns_per_m: f64) -> String {
+    sig(ns_per_m / 1e3, 3)
+}
+
+/// A difference to 3 significant figures with its sign.
+fn signed(v: f64) -> String {
+    if v > 0.0 {
+        format!("+{}", sig(v, 3))
+    } else {
+        sig(v, 3)
+    }
+}
+
+/// A length given in m, shown in mm.
+fn mm(m: f64) -> String {
+    fixed(m * 1e3, 1)
+}
+
+/// Where a ranking damper comes from, in a few letters: the metric's tag, or "r–f" for the
+/// value half-way between the rear and front patch optima.
+fn source_tag(source: Source, ascii: bool) -> String {
+    match source {
+        Source::Optimum(m) => METRICS[m].1.into(),
+        Source::Between(a, b) => {
+            let initial = |m: usize| METRICS[m].1.chars().next().unwrap_or('?');
+            let dash = if ascii { '-' } else { '–' };
+            format!("{}{dash}{}", initial(a), initial(b))
+        }
+    }
+}
+
+/// One table row: the first cell left-aligned, the others right-aligned with at least one
+/// space before them, each cut to its column.
+fn row<S: AsRef<str>>(cells: &[S], widths: &[usize], ellipsis: &str) -> String {
+    cells
+        .iter()
+        .zip(widths)
+        .enumerate()
+        .map(|(k, (cell, &w))| {
+            if k == 0 {
+                format!("{:<w$}", fit(cell.as_ref(), w, ellipsis))
+            } else {
+                format!("{:>w$}", fit(cell.as_ref(), w.saturating_sub(1), ellipsis))
+            }
+        })
+        .collect()
+}
+
+/// The first text that fits `width`, else the last one cut to it.
+fn first_fitting(options: &[String], width: usize, ellipsis: &str) -> String {
+    options
+        .iter()
+        .find(|t| t.chars().count() <= width)
+        .cloned()
+        .unwrap_or_else(|| fit(options.last().map_or("", String::as_str), width, ellipsis))
+}
+
+impl Widget for RideScreen<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let (app, theme) = (self.app, self.theme);
+        let [header, rest] = analysis_layout(app, theme, Screen::Ride, area, buf);
+        let Some(results) = &app.results else {
+            message(self.theme, unsolved(app, "ride analysis")).render(rest, buf);
+            return;
+        };
+        let ride = &results.ride;
+        let s = match &ride.solution {
+            Ok(s) => s,
+            Err(e) => {
+                self.header(ride, None, header.width).render(header, buf);
+                message(self.theme, format!("No ride analysis: {e}")).render(rest, buf);
+                return;
+            }
+        };
+        self.header(ride, Some(s), header.width).render(header, buf);
+        let wide = is_wide(area);
+        let [chart, panel] = Layout::horizontal([
+            Constraint::Fill(1),
+            Constraint::Length(if wide { 60 } else { 48 }),
+        ])
+        .areas(rest);
+        self.chart(s).draw(&self, chart, buf);
+        self.panel(s, panel, wide).render(panel, buf);
+    }
+}
+
+impl RideScreen<'_> {
+    /// Road, speed, method, the winner and its cost J, and whether its travel fits; the road's
+    /// details are left out when the line is short.
+    fn header(&self, ride: &Ride, s: Option<&Solution>, width: u16) -> Line<'static> {
+        let theme = self.theme;
+        let speed = format!("{} km/h", format_number(self.app.setup.ride.speed_kmh));
+        let (middle, verdict) = match s {
+            Some(s) => {
+                let method = match (s.method, &s.enveloped) {
+                    (Method::FrequencyDomain, _) => "frequency domain",
+                    (Method::TimeDomain, None) => "time domain",
+                    (Method::TimeDomain, Some(_)) => "time domain, enveloped",
+                };
+                let best = format!("case {} J {}", s.best.number, fixed(s.best.cost, 4));
+                let verdict = if s.travel.pass() {
+                    Span::styled("PASS", theme.title())
+                } else {
+                    Span::styled("FAIL", theme.error())
+                };
+                (format!(" · {speed} · {method} · {best} · travel "), verdict)
+            }
+            None => (
+                format!(" · {speed} · "),
+                Span::styled("no solution", theme.error()),
+            ),
+        };
+        let room = (width as usize)
+            .saturating_sub(1 + middle.chars().count() + verdict.content.chars().count());
+        let short = ride.road.split(',').next().unwrap_or_default().to_string();
+        // Steps over the tyres' ELLIPS_MAX_STEP are kept longer than the road's details.
+        let notes: String = s
+            .iter()
+            .flat_map(|s| s.road_notes())
+            .map(|n| format!("; {n}"))
+            .collect();
+        let options = [
+            format!("{}{notes}", ride.road),
+            format!("{short}{notes}"),
+            short,
+        ];
+        let road = first_fitting(&options, room, theme.ellipsis());
+        Line::from(vec![
+            Span::styled(format!(" {road}{middle}"), theme.title()),
+            verdict,
+        ])
+    }
+}
