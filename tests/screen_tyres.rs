@@ -5,8 +5,7 @@
 
 mod common;
 
-use common::tui::{builtin_app, key, screen, show, snapshot};
-use crossterm::event::KeyCode;
+use common::tui::{builtin_app, screen, show, snapshot, typed};
 use trackside::setup::{self, Override};
 use trackside::tui::app::{App, Screen, TyreTransient, TyreView};
 
@@ -14,11 +13,6 @@ fn tyres_app() -> App {
     let mut app = builtin_app();
     show(&mut app, Screen::Tyres);
     app
-}
-
-/// Presses `keys` one after the other.
-fn press(app: &mut App, keys: &str) {
-    keys.chars().for_each(|c| key(app, KeyCode::Char(c)));
 }
 
 /// The built-in setup with its front tyre's property file given `extra` structural keys.
@@ -46,7 +40,7 @@ fn t_cycles_the_step_responses_the_cleat_run_and_back_to_the_curves() {
         TyreTransient::CleatRun,
         TyreTransient::Off,
     ] {
-        press(&mut app, "t");
+        typed(&mut app, "t");
         assert_eq!(app.tyre_view.transient, expected);
     }
 }
@@ -54,30 +48,30 @@ fn t_cycles_the_step_responses_the_cleat_run_and_back_to_the_curves() {
 #[test]
 fn snapshot_step_responses() {
     let mut app = tyres_app();
-    press(&mut app, "t");
+    typed(&mut app, "t");
     snapshot("tyres_steps", &app);
 }
 
 #[test]
 fn snapshot_cleat_run() {
     let mut app = tyres_app();
-    press(&mut app, "tt");
+    typed(&mut app, "tt");
     snapshot("tyres_cleat", &app);
 }
 
 #[test]
 fn snapshot_ring_panel_under_the_step_responses_and_the_cleat_run() {
     let mut app = tyres_app();
-    press(&mut app, "td");
+    typed(&mut app, "td");
     snapshot("tyres_steps_ring", &app);
-    press(&mut app, "t");
+    typed(&mut app, "t");
     snapshot("tyres_cleat_ring", &app);
 }
 
 #[test]
 fn the_step_responses_show_the_rigid_ring_and_say_the_ring_is_in_plane() {
     let mut app = tyres_app();
-    press(&mut app, "t");
+    typed(&mut app, "t");
     let text = screen(&app, 120, 40);
     assert!(text.contains("rigid ring"), "{text}");
     assert!(text.contains("the ring is in-plane"), "{text}");
@@ -88,7 +82,7 @@ fn the_step_responses_show_the_rigid_ring_and_say_the_ring_is_in_plane() {
 #[test]
 fn a_small_terminal_shows_one_cleat_chart_and_c_steps_through_them() {
     let mut app = tyres_app();
-    press(&mut app, "tt");
+    typed(&mut app, "tt");
     for (i, title) in ["Road height, mm", "Fz on the axle, N", "Fx on the axle, N"]
         .into_iter()
         .enumerate()
@@ -98,7 +92,7 @@ fn a_small_terminal_shows_one_cleat_chart_and_c_steps_through_them() {
         assert!(text.contains(title), "{text}");
         let next = TyreView::CLEAT_CHARTS[(i + 1) % 3];
         assert!(text.contains(&format!("(c: {next})")), "{text}");
-        press(&mut app, "c");
+        typed(&mut app, "c");
     }
     assert_eq!(app.tyre_view.cleat_chart, 0);
     // The steady view keeps its own chart.
@@ -108,7 +102,7 @@ fn a_small_terminal_shows_one_cleat_chart_and_c_steps_through_them() {
 #[test]
 fn the_cleat_run_reports_the_edges_over_the_enveloping_limit() {
     let mut app = tyres_app();
-    press(&mut app, "tt");
+    typed(&mut app, "tt");
     let text = screen(&app, 120, 40);
     // The team's slick has no ELLIPS_MAX_STEP: the sample's 25 mm scaled with R0 is 12.9 mm,
     // under the 15 mm cleat and over the 10 mm step.
@@ -129,7 +123,7 @@ fn the_cleat_run_reports_the_edges_over_the_enveloping_limit() {
 #[test]
 fn the_cleat_run_away_from_the_static_load_says_why_it_is_missing() {
     let mut app = tyres_app();
-    press(&mut app, "ttf");
+    typed(&mut app, "ttf");
     let text = screen(&app, 80, 24);
     assert!(
         text.contains("No cleat run: the cleat run is at the static load (f)."),
@@ -141,19 +135,19 @@ fn the_cleat_run_away_from_the_static_load_says_why_it_is_missing() {
 fn a_file_that_makes_no_ring_says_why_in_every_transient_view() {
     // A 10 Hz sidewall on a 2.4 kg belt is far softer than the whole tyre.
     let (_dir, mut app) = app_with_front_keys("FREQ_LONG = 10");
-    press(&mut app, "t");
+    typed(&mut app, "t");
     let steps = screen(&app, 80, 24);
     assert!(
         steps.contains("No rigid ring on the Fx chart: the sidewall"),
         "{steps}"
     );
-    press(&mut app, "t");
+    typed(&mut app, "t");
     let cleat = screen(&app, 80, 24);
     assert!(
         cleat.contains("No cleat run: the file makes no rigid ring"),
         "{cleat}"
     );
-    press(&mut app, "d");
+    typed(&mut app, "d");
     let panel = screen(&app, 120, 40);
     assert!(panel.contains("No rigid ring: the sidewall"), "{panel}");
 }
@@ -161,7 +155,7 @@ fn a_file_that_makes_no_ring_says_why_in_every_transient_view() {
 #[test]
 fn the_ring_panel_marks_the_estimates_and_shows_the_file_values() {
     let (_dir, mut app) = app_with_front_keys("BELT_MASS = 2.5");
-    press(&mut app, "td");
+    typed(&mut app, "td");
     let text = screen(&app, 120, 40);
     let row = |key: &str| {
         text.lines()
@@ -175,7 +169,7 @@ fn the_ring_panel_marks_the_estimates_and_shows_the_file_values() {
     assert!(text.contains("c_x ring series"), "{text}");
     assert!(!text.contains("Comparison at this load"), "{text}");
     // `d` again brings the comparison back.
-    press(&mut app, "d");
+    typed(&mut app, "d");
     assert!(screen(&app, 120, 40).contains("Comparison at this load"));
 }
 
@@ -203,13 +197,13 @@ fn no_view_shows_nan_or_inf_at_any_axle_load_or_size() {
                                 assert!(!text.contains(bad), "{bad} at {w}x{h}:\n{text}");
                             }
                         }
-                        press(&mut app, "f");
+                        typed(&mut app, "f");
                     }
-                    press(&mut app, "a");
+                    typed(&mut app, "a");
                 }
-                press(&mut app, "d");
+                typed(&mut app, "d");
             }
-            press(&mut app, "t");
+            typed(&mut app, "t");
         }
     }
 }
@@ -217,18 +211,18 @@ fn no_view_shows_nan_or_inf_at_any_axle_load_or_size() {
 #[test]
 fn z_zooms_the_cleat_run_onto_each_obstacle_and_back_to_the_whole_run() {
     let mut app = tyres_app();
-    press(&mut app, "tt");
+    typed(&mut app, "tt");
     assert!(screen(&app, 120, 40).contains("4.00") && screen(&app, 120, 40).contains("14.0"));
-    press(&mut app, "z");
+    typed(&mut app, "z");
     let cleat = screen(&app, 120, 40);
     // The test road's cleat is at 5 m: the view spans 0.5 m before it to 1.5 m after.
     assert!(cleat.contains("around the 15 mm cleat (z)"), "{cleat}");
     assert!(cleat.contains("4.50") && cleat.contains("6.50"), "{cleat}");
     snapshot("tyres_cleat_zoomed", &app);
-    press(&mut app, "z");
+    typed(&mut app, "z");
     let step = screen(&app, 120, 40);
     assert!(step.contains("around the 10 mm step (z)"), "{step}");
     assert!(step.contains("11.5") && step.contains("13.5"), "{step}");
-    press(&mut app, "z");
+    typed(&mut app, "z");
     assert!(screen(&app, 120, 40).contains("the whole run (z)"));
 }
