@@ -4,6 +4,7 @@
 use std::io::Write;
 use std::path::Path;
 
+use crate::file_io;
 use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupFile, fields};
 use crate::solve::solve;
 use crate::{export, report};
@@ -70,11 +71,11 @@ pub fn export(path: Option<&Path>, out: &Path, overrides: &[Override]) -> u8 {
 
 /// `trackside new PATH [--force]`: the default setup, with its comments.
 pub fn new(path: &Path, force: bool) -> u8 {
-    if path.exists() && !force {
+    if file_io::is_taken(path) && !force {
         eprintln!("{}: exists; pass --force to overwrite it", path.display());
         return INVALID;
     }
-    match setup::atomic_write(path, DEFAULT_SETUP_TOML.as_bytes()) {
+    match file_io::atomic_write(path, DEFAULT_SETUP_TOML.as_bytes(), false) {
         Ok(()) => {
             println!("wrote {}", path.display());
             OK

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::setup::atomic_write;
+use crate::file_io::atomic_write;
 use crate::solve::Results;
 use crate::table::{Cell, Table};
 
@@ -34,7 +34,7 @@ pub fn export(results: &Results, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
         .map(|table| {
             let path = dir.join(format!("{}.csv", table.id));
             let text = table_csv(table).map_err(std::io::Error::other)?;
-            atomic_write(&path, text.as_bytes())?;
+            atomic_write(&path, text.as_bytes(), false)?;
             Ok(path)
         })
         .collect()

@@ -9,6 +9,7 @@ pub mod assets;
 pub mod cli;
 pub mod derived;
 pub mod export;
+pub mod file_io;
 pub mod handling;
 pub mod report;
 pub mod ride;

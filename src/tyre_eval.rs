@@ -272,7 +272,7 @@ fn matched_to_file(mf: &Arc<MagicFormula>, path: &Path, model: TyreModel) -> Res
 /// Reads and checks a grid file.
 pub fn read_grid(path: &Path) -> Result<Grid, Failure> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path)
+    let text = crate::file_io::read_text(path)
         .map_err(|e| Failure::invalid(format!("{name}: cannot read the grid: {e}")))?;
     parse_grid(&text, &name).map_err(|lines| Failure {
         code: INVALID,
@@ -510,7 +510,7 @@ pub fn number(v: f64) -> String {
 /// Writes the CSV to `out` atomically, or to stdout (a closed pipe is not an error).
 fn write_output(out: Option<&Path>, csv: &str) -> Result<(), Failure> {
     match out {
-        Some(path) => setup::atomic_write(path, csv.as_bytes())
+        Some(path) => crate::file_io::atomic_write(path, csv.as_bytes(), false)
             .map_err(|e| Failure::invalid(format!("{}: cannot write: {e}", path.display()))),
         None => {
             let mut stdout = std::io::stdout().lock();

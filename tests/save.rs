@@ -3,8 +3,9 @@
 
 mod common;
 
+use trackside::file_io::temp_path;
 use trackside::setup::choice::TyreModel;
-use trackside::setup::{self, SaveError, temp_path};
+use trackside::setup::{self, SaveError};
 
 #[test]
 fn save_round_trip_keeps_comments_and_changes_only_the_edited_value() {

@@ -136,8 +136,8 @@ pub const ROADS: &[(&str, &str)] = &[
 /// to the built-in copy when the file is not there.
 pub fn read_profile(path: &str, base_dir: &Path) -> Result<Profile, String> {
     let full = base_dir.join(path);
-    if full.is_file() {
-        let text = std::fs::read_to_string(&full)
+    if crate::file_io::is_taken(&full) {
+        let text = crate::file_io::read_text(&full)
             .map_err(|e| format!("{}: cannot be read: {e}", full.display()))?;
         return parse_profile(&text, &full.display().to_string());
     }

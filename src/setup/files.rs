@@ -49,7 +49,7 @@ pub fn attach(setup: &mut Setup, base_dir: &Path) -> Vec<(String, String)> {
 /// One property file as a Magic Formula tyre.
 pub fn read(path: &str, base_dir: &Path) -> Result<Arc<MagicFormula>, String> {
     let full = base_dir.join(path);
-    let file = if full.is_file() {
+    let file = if crate::file_io::is_taken(&full) {
         PropertyFile::read(&full)
     } else if let Some(text) = crate::assets::tyre_file(path) {
         PropertyFile::parse(text, &format!("(built-in) {path}"))

@@ -82,7 +82,7 @@ pub fn base_dir_of(path: Option<&Path>) -> PathBuf {
 
 /// Reads and checks a setup file.
 pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SetupError::Read {
+    let text = crate::file_io::read_text(path).map_err(|source| SetupError::Read {
         path: path.display().to_string(),
         source,
     })?;

@@ -17,4 +17,4 @@ pub use load::{
 };
 pub use model::Setup;
 pub use problem::{Location, Problem, Problems, SetupError};
-pub use save::{SaveError, atomic_write, temp_path};
+pub use save::SaveError;

@@ -780,7 +780,9 @@ impl App {
                 }
             }
             Err(SaveError::NoPath) => self.start_prompt(Purpose::SaveAs),
-            Err(e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_))) => {
+            Err(
+                e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_) | SaveError::ReadOnly(_)),
+            ) => {
                 self.status = Some(Status {
                     text: format!("{e}? (y/n)"),
                     error: true,

@@ -233,7 +233,7 @@ impl PropertyFile {
     /// Reads and parses the file at `path`; messages name it as `path` is displayed.
     pub fn read(path: &Path) -> Result<PropertyFile, TirError> {
         let origin = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|source| TirError::Io {
+        let bytes = crate::file_io::read_input(path).map_err(|source| TirError::Io {
             file: origin.clone(),
             source,
         })?;
