@@ -468,6 +468,32 @@ impl App {
         }
     }
 
+    /// Text pasted at once (the terminal's bracketed paste). It goes into the value or file
+    /// name being typed, as if typed, except that it never presses a key: a value is one line,
+    /// so a paste of several lines is refused whole (one trailing line break, as copied with a
+    /// line, is dropped) and control characters are left out.
+    pub fn paste(&mut self, text: &str) {
+        let (buffer, error) = match &mut self.mode {
+            Mode::Editing { buffer, error } | Mode::Prompt { buffer, error, .. } => {
+                (buffer, error)
+            }
+            _ => {
+                self.info("to paste a value, press Enter to edit the field first");
+                return;
+            }
+        };
+        let line = text
+            .strip_suffix('\n')
+            .map(|t| t.strip_suffix('\r').unwrap_or(t))
+            .unwrap_or(text);
+        if line.contains(['\n', '\r']) {
+            *error = Some("a paste of several lines is not taken: a value is one line".into());
+            return;
+        }
+        buffer.extend(line.chars().filter(|c| !c.is_control()));
+        *error = None;
+    }
+
     fn browse(&mut self, action: Action) {
         match action {
             Action::Move(n) => self.move_selection(n),

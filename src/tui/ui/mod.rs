@@ -26,11 +26,22 @@ use crate::setup::fields::format_number;
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
 
+/// Whether the workbench can be drawn in a terminal of this size.
+pub fn fits(width: u16, height: u16) -> bool {
+    width >= MIN_WIDTH && height >= MIN_HEIGHT
+}
+
 pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
     let area = frame.area();
-    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+    if !fits(area.width, area.height) {
+        let question = if app.mode == Mode::ConfirmQuit {
+            "quit and lose the unsaved changes? (y/n)"
+        } else {
+            "no key edits the setup until it is larger; q quits"
+        };
         let text = format!(
-            "terminal too small: {}x{}; trackside needs at least {MIN_WIDTH}x{MIN_HEIGHT}",
+            "terminal too small: {}x{}; trackside needs at least {MIN_WIDTH}x{MIN_HEIGHT}; \
+             {question}",
             area.width, area.height
         );
         frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), area);
