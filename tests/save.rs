@@ -124,3 +124,38 @@ fn clearing_an_optional_key_removes_it_and_setting_it_adds_it() {
     assert!(saved.contains("wheel_rate_n_per_m = 42000"));
     assert_eq!(setup::load(&path, &[]).unwrap().setup, edited);
 }
+
+#[test]
+fn a_save_keeps_crlf_line_endings_and_a_byte_order_mark() {
+    let (_dir, path) = common::copy_to_temp(&common::setup_path("fs-ev.toml"));
+    let original = std::fs::read_to_string(&path).unwrap();
+    let windows = format!("\u{feff}{}", original.replace('\n', "\r\n"));
+    std::fs::write(&path, &windows).unwrap();
+    let mut file = setup::load(&path, &[]).unwrap();
+    let mut edited = file.setup.clone();
+    edited.vehicle.cg_height_m = 0.31;
+    file.save(&edited, false).unwrap();
+    let saved = std::fs::read_to_string(&path).unwrap();
+    assert!(saved.starts_with('\u{feff}'));
+    assert_eq!(saved.matches('\n').count(), saved.matches("\r\n").count());
+    assert_eq!(
+        saved,
+        windows.replace("cg_height_m = 0.27", "cg_height_m = 0.31")
+    );
+}
+
+#[test]
+fn a_save_of_an_lf_file_without_a_mark_stays_so() {
+    let (_dir, path) = common::copy_to_temp(&common::setup_path("fs-ev.toml"));
+    let original = std::fs::read_to_string(&path).unwrap();
+    let mut file = setup::load(&path, &[]).unwrap();
+    let mut edited = file.setup.clone();
+    edited.vehicle.cg_height_m = 0.31;
+    file.save(&edited, false).unwrap();
+    let saved = std::fs::read_to_string(&path).unwrap();
+    assert!(!saved.contains('\r') && !saved.starts_with('\u{feff}'));
+    assert_eq!(
+        saved,
+        original.replace("cg_height_m = 0.27", "cg_height_m = 0.31")
+    );
+}

@@ -30,7 +30,11 @@ fn a_pasted_line_break_does_not_accept_quit_or_answer() {
     let before = buffer(&app).to_string();
     paste(&mut app, "\nqy");
     assert!(!app.quit);
-    assert_eq!(buffer(&app), before, "a paste of several lines is refused whole");
+    assert_eq!(
+        buffer(&app),
+        before,
+        "a paste of several lines is refused whole"
+    );
     assert!(
         matches!(&app.mode, Mode::Editing { error: Some(e), .. } if e.contains("several lines"))
     );
@@ -85,8 +89,16 @@ fn keys_edit_nothing_while_the_terminal_is_too_small() {
     assert_eq!(app.mode, Mode::Browse);
     // q still quits (and asks first when there are unsaved changes, which can be answered).
     key(&mut app, KeyCode::Right);
-    handle(&mut app, Event::Key(KeyEvent::from(KeyCode::Char('q'))), false);
+    handle(
+        &mut app,
+        Event::Key(KeyEvent::from(KeyCode::Char('q'))),
+        false,
+    );
     assert_eq!(app.mode, Mode::ConfirmQuit);
-    handle(&mut app, Event::Key(KeyEvent::from(KeyCode::Char('y'))), false);
+    handle(
+        &mut app,
+        Event::Key(KeyEvent::from(KeyCode::Char('y'))),
+        false,
+    );
     assert!(app.quit);
 }

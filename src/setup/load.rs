@@ -10,6 +10,7 @@ use super::document::Spanned;
 use super::fields::{field, fields};
 use super::model::Setup;
 use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, line_col};
+use super::text_form::TextForm;
 use super::write::write_value;
 use super::{files, rules};
 
@@ -25,6 +26,8 @@ pub struct SetupFile {
     pub doc: DocumentMut,
     /// The file's text as last read or written, to notice changes made by others.
     pub disk_text: Option<String>,
+    /// The file's line ending and byte-order mark, which a save keeps.
+    pub form: TextForm,
 }
 
 /// `--set KEY=VALUE`.
@@ -86,9 +89,10 @@ pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError
         path: path.display().to_string(),
         source,
     })?;
+    let form = TextForm::of(&text);
     let (setup, doc) = parse(
         &path.display().to_string(),
-        &text,
+        text.strip_prefix('\u{feff}').unwrap_or(&text),
         &base_dir_of(Some(path)),
         overrides,
     )
@@ -98,6 +102,7 @@ pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError
         path: Some(path.to_path_buf()),
         doc,
         disk_text: Some(text),
+        form,
     })
 }
 
@@ -115,6 +120,7 @@ pub fn builtin(overrides: &[Override]) -> Result<SetupFile, SetupError> {
         path: None,
         doc,
         disk_text: None,
+        form: TextForm::default(),
     })
 }
 

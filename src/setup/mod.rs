@@ -9,6 +9,7 @@ pub mod model;
 pub mod problem;
 pub mod rules;
 mod save;
+mod text_form;
 mod write;
 
 pub use fields::{Field, Kind, Value, field, fields};
@@ -18,3 +19,4 @@ pub use load::{
 pub use model::Setup;
 pub use problem::{Location, Problem, Problems, SetupError};
 pub use save::SaveError;
+pub use text_form::TextForm;

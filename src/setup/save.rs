@@ -55,7 +55,7 @@ impl SetupFile {
     fn write_to(&mut self, path: &Path, setup: &Setup, force: bool) -> Result<(), SaveError> {
         let mut doc = self.doc.clone();
         write_setup(&mut doc, &self.setup, setup);
-        let text = doc.to_string();
+        let text = self.form.apply(doc.to_string());
         file_io::atomic_write(path, text.as_bytes(), force).map_err(|refusal| match refusal {
             WriteRefusal::ReadOnly => SaveError::ReadOnly(path.display().to_string()),
             other => SaveError::Io {

@@ -474,9 +474,7 @@ impl App {
     /// line, is dropped) and control characters are left out.
     pub fn paste(&mut self, text: &str) {
         let (buffer, error) = match &mut self.mode {
-            Mode::Editing { buffer, error } | Mode::Prompt { buffer, error, .. } => {
-                (buffer, error)
-            }
+            Mode::Editing { buffer, error } | Mode::Prompt { buffer, error, .. } => (buffer, error),
             _ => {
                 self.info("to paste a value, press Enter to edit the field first");
                 return;
