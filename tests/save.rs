@@ -159,3 +159,54 @@ fn a_save_of_an_lf_file_without_a_mark_stays_so() {
         original.replace("cg_height_m = 0.27", "cg_height_m = 0.31")
     );
 }
+
+#[test]
+fn save_as_into_another_folder_rebases_relative_paths_so_the_file_passes_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let tyres = dir.path().join("tyres");
+    std::fs::create_dir(&tyres).unwrap();
+    std::fs::copy(
+        common::root().join("assets/tyres/fs-slick-16x7.5-10.tir"),
+        tyres.join("slick.tir"),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(common::setup_path("fs-ev.toml"))
+        .unwrap()
+        .replace("../assets/tyres/fs-slick-16x7.5-10.tir", "tyres/slick.tir");
+    let path = dir.path().join("car.toml");
+    std::fs::write(&path, text).unwrap();
+    let mut file = setup::load(&path, &[]).unwrap();
+    let setup = file.setup.clone();
+    let deeper = dir.path().join("sub/dir");
+    std::fs::create_dir_all(&deeper).unwrap();
+    let copy = deeper.join("new.toml");
+    file.save_as(&copy, &setup, false).unwrap();
+
+    let saved = std::fs::read_to_string(&copy).unwrap();
+    assert_eq!(
+        saved.matches("tir = \"../../tyres/slick.tir\"").count(),
+        2,
+        "{saved}"
+    );
+    let reloaded = setup::load(&copy, &[]).unwrap();
+    assert_eq!(
+        reloaded.setup.tyres.front.tir.as_deref(),
+        Some("../../tyres/slick.tir")
+    );
+    assert!(reloaded.setup.tyres.front.property.is_some());
+    // Saving back beside the original writes the original words again.
+    let mut file = reloaded;
+    let setup = file.setup.clone();
+    let back = dir.path().join("back.toml");
+    file.save_as(&back, &setup, false).unwrap();
+    assert_eq!(
+        setup::load(&back, &[])
+            .unwrap()
+            .setup
+            .tyres
+            .rear
+            .tir
+            .as_deref(),
+        Some("tyres/slick.tir")
+    );
+}

@@ -7,6 +7,7 @@ pub mod files;
 mod load;
 pub mod model;
 pub mod problem;
+mod rebase;
 pub mod rules;
 mod save;
 mod text_form;
@@ -18,5 +19,6 @@ pub use load::{
 };
 pub use model::Setup;
 pub use problem::{Location, Problem, Problems, SetupError};
+pub use rebase::rebase_paths;
 pub use save::SaveError;
 pub use text_form::TextForm;

@@ -7,8 +7,9 @@ use std::path::Path;
 
 use crate::file_io::{self, WriteRefusal};
 
-use super::load::SetupFile;
+use super::load::{SetupFile, base_dir_of};
 use super::model::Setup;
+use super::rebase::rebase_paths;
 use super::write::write_setup;
 
 #[derive(Debug, thiserror::Error)]
@@ -41,12 +42,16 @@ impl SetupFile {
         self.write_to(&path, setup, force)
     }
 
-    /// Saves under a new name; refuses, unless `force`, to replace an existing file.
+    /// Saves under a new name; refuses, unless `force`, to replace an existing file. Relative
+    /// file paths are rebased to the new folder ([`rebase_paths`]); `self.setup` is then the
+    /// setup as saved, rebased paths included.
     pub fn save_as(&mut self, path: &Path, setup: &Setup, force: bool) -> Result<(), SaveError> {
         if !force && file_io::is_taken(path) {
             return Err(SaveError::Exists(described(path)));
         }
-        self.write_to(path, setup, force)?;
+        let mut rebased = setup.clone();
+        rebase_paths(&mut rebased, &self.base_dir(), &base_dir_of(Some(path)));
+        self.write_to(path, &rebased, force)?;
         self.path = Some(path.to_path_buf());
         Ok(())
     }

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use crate::export;
 use crate::setup::files;
 use crate::setup::rules::{self, Broken};
-use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
+use crate::setup::{self, Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
 use crate::tui::worker::{Answer, Worker};
 use crate::tyre::analysis::LOAD_FACTORS;
@@ -792,6 +792,7 @@ impl App {
             ));
             return;
         }
+        let old_base = self.file.base_dir();
         let result = match &target {
             Some(path) => self.file.save_as(path, &self.setup, force),
             None => self.file.save(&self.setup, force),
@@ -800,6 +801,12 @@ impl App {
             Ok(()) => {
                 self.info(format!("saved {}", self.file.display_name()));
                 if target.is_some() {
+                    // Relative paths now lead from the new folder, in the history too.
+                    let new_base = self.file.base_dir();
+                    for setup in self.undo.iter_mut().chain(self.redo.iter_mut()) {
+                        setup::rebase_paths(setup, &old_base, &new_base);
+                    }
+                    self.setup = self.file.setup.clone();
                     self.resolve();
                 }
             }
