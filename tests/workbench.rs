@@ -151,6 +151,29 @@ fn ctrl_s_saves_and_asks_before_overwriting_a_file_changed_on_disk() {
 }
 
 #[test]
+fn a_file_changed_on_disk_can_be_reloaded_and_the_edits_come_back_with_undo() {
+    let (_dir, path) = common::copy_to_temp(&common::setup_path("fs-ev.toml"));
+    let mut app = App::new(setup::load(&path, &[]).unwrap());
+    go_to(&mut app, "vehicle.mass_kg");
+    key(&mut app, KeyCode::Right);
+    let theirs = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("cg_height_m = 0.27", "cg_height_m = 0.26");
+    std::fs::write(&path, &theirs).unwrap();
+    press(&mut app, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    assert!(screen(&app, 120, 40).contains("r reload"));
+    key(&mut app, KeyCode::Char('r'));
+    assert_eq!(app.mode, Mode::Browse);
+    assert_eq!(app.setup.vehicle.cg_height_m, 0.26);
+    assert_eq!(app.setup.vehicle.mass_kg, 285.0);
+    assert!(!app.is_dirty());
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), theirs);
+    key(&mut app, KeyCode::Char('u'));
+    assert_eq!(app.setup.vehicle.mass_kg, 286.0);
+    assert_eq!(app.setup.vehicle.cg_height_m, 0.27);
+}
+
+#[test]
 fn the_built_in_setup_saves_under_a_typed_name_and_exports_csv() {
     let dir = tempfile::tempdir().unwrap();
     let mut app = builtin_app();

@@ -14,7 +14,7 @@ use super::write::write_setup;
 
 #[derive(Debug, thiserror::Error)]
 pub enum SaveError {
-    #[error("{0} changed on disk since it was loaded; save again to overwrite it")]
+    #[error("{0} changed on disk since it was loaded; overwrite it")]
     ChangedOnDisk(String),
     #[error("{0} exists; save again to overwrite it")]
     Exists(String),

@@ -52,6 +52,8 @@ pub enum Action {
     Quit,
     Yes,
     No,
+    /// Reads the setup file again (offered when it changed on disk).
+    Reload,
 }
 
 /// What the keys are doing now.
@@ -454,6 +456,10 @@ impl App {
                     self.mode = Mode::Browse;
                     self.save(target, true);
                 }
+                Action::Reload if target.is_none() => {
+                    self.mode = Mode::Browse;
+                    self.reload();
+                }
                 Action::No | Action::Cancel => {
                     self.mode = Mode::Browse;
                     self.info("not saved");
@@ -814,13 +820,40 @@ impl App {
             Err(
                 e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_) | SaveError::ReadOnly(_)),
             ) => {
+                let answers = if matches!(e, SaveError::ChangedOnDisk(_)) {
+                    "y overwrite, r reload, n keep editing"
+                } else {
+                    "y/n"
+                };
                 self.status = Some(Status {
-                    text: format!("{e}? (y/n)"),
+                    text: format!("{e}? ({answers})"),
                     error: true,
                 });
                 self.mode = Mode::ConfirmOverwrite { target };
             }
             Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    /// Reads the setup file again, as it is on disk now. The setup being edited becomes an
+    /// undo step, so nothing typed is lost.
+    fn reload(&mut self) {
+        let Some(path) = self.file.path.clone() else {
+            return;
+        };
+        match setup::load(&path, &[]) {
+            Ok(file) => {
+                self.undo
+                    .push(std::mem::replace(&mut self.setup, file.setup.clone()));
+                self.redo.clear();
+                self.file = file;
+                self.info(format!(
+                    "reloaded {}; u brings your edits back",
+                    path.display()
+                ));
+                self.resolve();
+            }
+            Err(e) => self.error(format!("cannot reload: {e}")),
         }
     }
 

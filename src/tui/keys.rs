@@ -300,6 +300,14 @@ pub static BINDINGS: &[Binding] = &[
     bind(Question, &[ch('n')], "n", "no", Action::No).in_bar("n", "no"),
     bind(
         Question,
+        &[ch('r')],
+        "r",
+        "reload from disk",
+        Action::Reload,
+    )
+    .in_bar("r", "reload"),
+    bind(
+        Question,
         &[key(Esc), ctrl('c')],
         "Esc",
         "back to the workbench",
