@@ -102,3 +102,19 @@ fn keys_edit_nothing_while_the_terminal_is_too_small() {
     );
     assert!(app.quit);
 }
+
+#[test]
+fn a_setup_name_with_escape_sequences_draws_no_control_character() {
+    let name = trackside::setup::Override {
+        key: "meta.name".into(),
+        value: "\u{1b}]0;TITLE\u{7}\u{1b}[2J car".into(),
+    };
+    let app = trackside::tui::app::App::new(trackside::setup::builtin(&[name]).unwrap());
+    assert!(app.setup.meta.name.contains('\u{1b}'));
+    let screen = common::tui::screen(&app, 120, 40);
+    assert!(
+        !screen.contains(|c: char| c.is_control() && c != '\n'),
+        "{screen:?}"
+    );
+    assert!(screen.contains("car"));
+}
