@@ -4,6 +4,12 @@
 //! geometric means of NOTES.md. A synthesised ISO road is the sum of sinusoids of NOTES.md,
 //! h(x) = Σ √(2·G_d(nᵢ)·Δn)·cos(2π·nᵢ·x + φᵢ), with nᵢ = i/L so the road repeats every L and
 //! phases from a fixed seed; the sum is taken with a radix-2 FFT.
+//!
+//! A measured profile is refused at parse time, naming its line, when it is not a road a car
+//! drives over: more than [`MAX_PROFILE_ROWS`] samples, samples closer than
+//! [`MIN_PROFILE_SPACING_M`], longer than [`MAX_PROFILE_LENGTH_M`] from its first sample to its
+//! last, or a height beyond ±[`MAX_PROFILE_HEIGHT_M`]. These keep the time-domain run over it
+//! (one step per sample spacing at most) and its enveloping to a size that fits in memory.
 
 use std::f64::consts::PI;
 use std::path::Path;
@@ -116,6 +122,15 @@ impl Profile {
     }
 }
 
+/// Most samples a profile may hold: 20 km at 0.1 m, or 200 m of laser profile at 1 mm.
+pub const MAX_PROFILE_ROWS: usize = 200_000;
+/// Closest two samples may be, m: finer than a tyre's contact patch resolves many times over.
+pub const MIN_PROFILE_SPACING_M: f64 = 1e-3;
+/// Longest a profile may be from its first sample to its last, m: a long endurance lap.
+pub const MAX_PROFILE_LENGTH_M: f64 = 20_000.0;
+/// Highest |z| of a sample, m: a road, not a cliff (a kerb or cleat is tens of mm).
+pub const MAX_PROFILE_HEIGHT_M: f64 = 1.0;
+
 /// The folder, relative to the project root, the shipped road profiles live in.
 pub const ROADS_DIR: &str = "assets/roads";
 
@@ -191,13 +206,7 @@ pub fn parse_profile(text: &str, file: &str) -> Result<Profile, String> {
             }
         };
         let (x, z) = (value(ix, "x_m")?, value(iz, "z_m")?);
-        if let Some(&last) = profile.x_m.last()
-            && x <= last
-        {
-            return Err(format!(
-                "{file} line {line}: x_m {x} does not increase (previous {last})"
-            ));
-        }
+        check_sample(&profile, x, z).map_err(|why| format!("{file} line {line}: {why}"))?;
         profile.x_m.push(x);
         profile.z_m.push(z);
     }
@@ -205,6 +214,43 @@ pub fn parse_profile(text: &str, file: &str) -> Result<Profile, String> {
         return Err(format!("{file}: needs at least two samples"));
     }
     Ok(profile)
+}
+
+/// Why the sample (`x`, `z`) cannot follow the samples of `profile`, if it cannot: x must
+/// increase by at least [`MIN_PROFILE_SPACING_M`], and the profile stay within
+/// [`MAX_PROFILE_ROWS`], [`MAX_PROFILE_LENGTH_M`] and [`MAX_PROFILE_HEIGHT_M`].
+fn check_sample(profile: &Profile, x: f64, z: f64) -> Result<(), String> {
+    if profile.x_m.len() >= MAX_PROFILE_ROWS {
+        return Err(format!(
+            "more than {MAX_PROFILE_ROWS} samples; a profile may have at most that many"
+        ));
+    }
+    if z.abs() > MAX_PROFILE_HEIGHT_M {
+        return Err(format!(
+            "z_m {z} is out of range; a road height must be within ±{MAX_PROFILE_HEIGHT_M} m"
+        ));
+    }
+    let (Some(&first), Some(&last)) = (profile.x_m.first(), profile.x_m.last()) else {
+        return Ok(());
+    };
+    if x <= last {
+        return Err(format!("x_m {x} does not increase (previous {last})"));
+    }
+    if x - last < MIN_PROFILE_SPACING_M {
+        return Err(format!(
+            "x_m {x} is {:.3e} m after the previous sample {last}; samples must be at least \
+             {MIN_PROFILE_SPACING_M} m apart",
+            x - last
+        ));
+    }
+    if x - first > MAX_PROFILE_LENGTH_M {
+        return Err(format!(
+            "x_m {x} makes the profile {:.3e} m long from its first sample {first}; a profile \
+             may be at most {MAX_PROFILE_LENGTH_M} m long",
+            x - first
+        ));
+    }
+    Ok(())
 }
 
 /// Height of the (1 − cos) bump at distance `x` from its start.
