@@ -6,6 +6,8 @@
 mod common;
 
 use trackside::ride::road::{MAX_PROFILE_ROWS, parse_profile};
+use trackside::ride::time::MAX_RUN_STEPS;
+use trackside::ride::{Ride, RideInputs};
 use trackside::setup::{self, Override};
 
 /// A setup in a fresh folder that runs the ride on `road.csv` holding `profile`.
@@ -50,4 +52,36 @@ fn heights_beyond_a_metre_and_too_many_rows_are_refused() {
     let err = parse_profile(&format!("x_m,z_m\n{rows}"), "road.csv").unwrap_err();
     let line = MAX_PROFILE_ROWS + 2;
     assert!(err.starts_with(&format!("road.csv line {line}: more than")), "{err}");
+}
+
+/// The ride analysis of the FS EV with `sets`.
+fn ride_with(sets: &[&str]) -> Ride {
+    let sets: Vec<Override> = sets.iter().map(|o| o.parse().unwrap()).collect();
+    let file = setup::load(&common::setup_path("fs-ev.toml"), &sets).unwrap();
+    Ride::of(&RideInputs::of(&file.setup))
+}
+
+#[test]
+fn a_stiff_tyre_on_a_profile_at_walking_pace_is_refused_saying_why() {
+    let ride = ride_with(&[
+        "ride.road=profile",
+        "ride.road_profile=../assets/roads/b-class-sample.csv",
+        "ride.speed_kmh=1",
+        "suspension.front.tyre_stiffness_n_per_m=1e7",
+        "suspension.rear.tyre_stiffness_n_per_m=1e7",
+    ]);
+    let why = ride.solution.unwrap_err();
+    assert!(why.contains("run over the profile would take"), "{why}");
+    assert!(why.contains(&format!("more than the {MAX_RUN_STEPS}")), "{why}");
+}
+
+#[test]
+fn a_short_bump_at_top_speed_is_refused_saying_why() {
+    let ride = ride_with(&[
+        "ride.road=bump",
+        "ride.bump_length_m=0.01",
+        "ride.speed_kmh=400",
+    ]);
+    let why = ride.solution.unwrap_err();
+    assert!(why.contains("run over the bump would take"), "{why}");
 }

@@ -107,8 +107,10 @@ fn point_contact_is_the_raw_road_as_before_the_key() {
         let v = point.speed_mps;
         let raw = match &point.road {
             RoadInput::Iso8608 { .. } => continue,
-            RoadInput::Profile { .. } => TimeRoad::profile(&car, &profile, v),
-            RoadInput::Bump { height_m, length_m } => TimeRoad::bump(&car, *height_m, *length_m, v),
+            RoadInput::Profile { .. } => TimeRoad::profile(&car, &profile, v).unwrap(),
+            RoadInput::Bump { height_m, length_m } => {
+                TimeRoad::bump(&car, *height_m, *length_m, v).unwrap()
+            }
         };
         let dampers = point.dampers();
         assert_eq!(run(&point), raw.run(&car, dampers), "{kind:?}");

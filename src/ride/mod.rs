@@ -201,14 +201,14 @@ impl Evaluator {
             RoadInput::Profile { profile, .. } => {
                 let profile = profile.as_ref().map_err(Clone::clone)?;
                 Evaluator::Time(match inputs.contact.cams()? {
-                    None => TimeRoad::profile(car, profile, v),
+                    None => TimeRoad::profile(car, profile, v)?,
                     Some(cams) => TimeRoad::enveloped_profile(car, profile, &cams, v)?,
                 })
             }
             RoadInput::Bump { height_m, length_m } => {
                 let (h, l) = (*height_m, *length_m);
                 Evaluator::Time(match inputs.contact.cams()? {
-                    None => TimeRoad::bump(car, h, l, v),
+                    None => TimeRoad::bump(car, h, l, v)?,
                     Some(cams) => TimeRoad::enveloped_bump(car, h, l, &cams, v)?,
                 })
             }

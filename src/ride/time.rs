@@ -7,12 +7,18 @@
 //! its exponential holds Φ = e^(A·dt), Γ₀ and Γ₁, and x_{k+1} = Φ·x_k + Γ₀·w_k + Γ₁·(w_{k+1} − w_k)/dt.
 //! On a synthesised road (which repeats every L) the run starts in the periodic steady state,
 //! x₀ = (I − Φᴺ)⁻¹·x_N(from rest), so one period's mean square is the RMS with no transient.
+//!
+//! A run over a profile or bump takes at most [`MAX_RUN_STEPS`] steps: the optimisation and the
+//! ranking run it some 800 times, so a longer one (a long road at walking pace, a very stiff
+//! tyre) is refused before its road is sampled, saying how many steps it would take and what
+//! shortens it. A synthesised road has at most 2^18 samples (160 m at 1 mm) and needs no limit.
 
 use nalgebra::SMatrix;
 
 use super::contact::{AxleSteps, bump_profile, envelop_road, reach_m};
 use super::model::{HalfCar, Mat8, OUTPUTS};
 use super::road::{Profile, SynthRoad, bump_height_at};
+use crate::table::format_significant;
 use crate::tyre::envelope::{Cams, EffectiveRoad};
 
 /// Steps per period of the highest wheel-hop estimate, at least.
@@ -21,6 +27,9 @@ const STEPS_PER_HOP_PERIOD: f64 = 30.0;
 const STEPS_PER_BUMP: f64 = 40.0;
 /// A bump run goes on this long after the rear wheel has left the bump, s.
 pub const BUMP_SETTLE_S: f64 = 3.0;
+/// Most time steps of one run over a profile or bump (8 MB of road inputs, and a few seconds
+/// for the whole optimisation): 60 m of profile at 1 km/h takes about 100 000.
+pub const MAX_RUN_STEPS: usize = 500_000;
 
 /// The stepping matrices of one damper pair.
 #[derive(Debug, Clone, PartialEq)]
@@ -123,9 +132,10 @@ impl TimeRoad {
 
     /// The car driven over the whole profile: the front wheel from its first sample until the
     /// rear wheel reaches its last; the road is level beyond the ends.
-    pub fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> TimeRoad {
+    /// Errors when the run would take more than [`MAX_RUN_STEPS`] steps.
+    pub fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> Result<TimeRoad, String> {
         let height = |x| profile.height_at(x);
-        Run::profile(car, profile, speed_mps).roll(height, height)
+        Ok(Run::profile(car, profile, speed_mps)?.roll(height, height))
     }
 
     /// [`TimeRoad::profile`] with each wheel on its axle's enveloped road, `cams` [front, rear]:
@@ -136,14 +146,19 @@ impl TimeRoad {
         cams: &[Cams; 2],
         speed_mps: f64,
     ) -> Result<TimeRoad, String> {
-        Run::profile(car, profile, speed_mps).enveloped(profile, cams)
+        Run::profile(car, profile, speed_mps)?.enveloped(profile, cams)
     }
 
     /// A (1 − cos) bump: from the front wheel reaching it until [`BUMP_SETTLE_S`] after the rear
-    /// wheel has left it.
-    pub fn bump(car: &HalfCar, height_m: f64, length_m: f64, speed_mps: f64) -> TimeRoad {
+    /// wheel has left it. Errors when the run would take more than [`MAX_RUN_STEPS`] steps.
+    pub fn bump(
+        car: &HalfCar,
+        height_m: f64,
+        length_m: f64,
+        speed_mps: f64,
+    ) -> Result<TimeRoad, String> {
         let height = |x| bump_height_at(height_m, length_m, x);
-        Run::bump(car, length_m, speed_mps, [0.0, 0.0]).roll(height, height)
+        Ok(Run::bump(car, length_m, speed_mps, [0.0, 0.0])?.roll(height, height))
     }
 
     /// A (1 − cos) bump felt through the tyres: the bump sampled ([`bump_profile`]) and enveloped
@@ -156,7 +171,7 @@ impl TimeRoad {
         cams: &[Cams; 2],
         speed_mps: f64,
     ) -> Result<TimeRoad, String> {
-        Run::bump(car, length_m, speed_mps, cams.map(|c| reach_m(&c)))
+        Run::bump(car, length_m, speed_mps, cams.map(|c| reach_m(&c)))?
             .enveloped(&bump_profile(height_m, length_m), cams)
     }
 
@@ -229,36 +244,42 @@ struct Run {
 impl Run {
     /// Over the whole profile: steps no longer than its closest samples nor 1/30 of the fastest
     /// wheel-hop period, from the front wheel on the first sample to the rear wheel on the last.
-    fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> Run {
+    fn profile(car: &HalfCar, profile: &Profile, speed_mps: f64) -> Result<Run, String> {
         let l = car.wheelbase_m();
         let (_, hop) = car.mode_bounds_rad_s();
         let dt = (profile.min_spacing_m() / speed_mps)
             .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
-        Run {
+        let duration = (profile.length_m() + l) / speed_mps;
+        Ok(Run {
             dt_s: dt,
             x0_m: profile.x_m[0],
-            steps: ((profile.length_m() + l) / (speed_mps * dt)).ceil() as usize,
+            steps: steps_within_limit(PROFILE_RUN, duration, dt, speed_mps)?,
             speed_mps,
             wheelbase_m: l,
-        }
+        })
     }
 
     /// Over a bump of `length_m` starting at x = 0, with [`STEPS_PER_BUMP`] steps over it at
     /// least: from `reach_m[0]` before it (the front tyre's first touch) until [`BUMP_SETTLE_S`]
     /// after the rear wheel is `reach_m[1]` past it.
-    fn bump(car: &HalfCar, length_m: f64, speed_mps: f64, reach_m: [f64; 2]) -> Run {
+    fn bump(
+        car: &HalfCar,
+        length_m: f64,
+        speed_mps: f64,
+        reach_m: [f64; 2],
+    ) -> Result<Run, String> {
         let l = car.wheelbase_m();
         let (_, hop) = car.mode_bounds_rad_s();
         let dt = (length_m / speed_mps / STEPS_PER_BUMP)
             .min(2.0 * std::f64::consts::PI / hop / STEPS_PER_HOP_PERIOD);
         let duration = (reach_m[0] + length_m + reach_m[1] + l) / speed_mps + BUMP_SETTLE_S;
-        Run {
+        Ok(Run {
             dt_s: dt,
             x0_m: -reach_m[0],
-            steps: (duration / dt).ceil() as usize,
+            steps: steps_within_limit(BUMP_RUN, duration, dt, speed_mps)?,
             speed_mps,
             wheelbase_m: l,
-        }
+        })
     }
 
     /// The road heights under the front and rear wheel at every step.
@@ -289,6 +310,49 @@ impl Run {
         time_road.enveloped = Some([found(front, cams[0]), found(rear, cams[1])]);
         Ok(time_road)
     }
+}
+
+/// What a run goes over, and what makes it take fewer steps, for the refusal.
+struct RunKind {
+    road: &'static str,
+    fewer: &'static str,
+}
+
+const PROFILE_RUN: RunKind = RunKind {
+    road: "profile",
+    fewer: "a higher ride speed, a shorter profile or softer tyres take fewer",
+};
+const BUMP_RUN: RunKind = RunKind {
+    road: "bump",
+    fewer: "a longer bump, a lower ride speed or softer tyres take fewer",
+};
+
+/// The steps of `dt_s` a run of `duration_s` takes, or why it is not run: more than
+/// [`MAX_RUN_STEPS`], or a step that is not a positive time (a model without finite modes).
+fn steps_within_limit(
+    kind: RunKind,
+    duration_s: f64,
+    dt_s: f64,
+    speed_mps: f64,
+) -> Result<usize, String> {
+    let steps = (duration_s / dt_s).ceil();
+    let road = kind.road;
+    if !(dt_s > 0.0 && steps.is_finite()) {
+        return Err(format!(
+            "the time-domain run over the {road} has no finite time step ({dt_s} s): the \
+             half car's wheel-hop mode is not finite"
+        ));
+    }
+    if steps > MAX_RUN_STEPS as f64 {
+        return Err(format!(
+            "the time-domain run over the {road} would take {steps:.3e} steps of {} ms \
+             ({duration_s:.1} s at {:.1} km/h), more than the {MAX_RUN_STEPS} a run may take; {}",
+            format_significant(dt_s * 1e3, 3),
+            speed_mps * 3.6,
+            kind.fewer
+        ));
+    }
+    Ok(steps as usize)
 }
 
 /// The static state with the wheels on road heights `w`: K·q = B_q·w, q̇ = 0.
