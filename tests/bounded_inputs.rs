@@ -9,6 +9,14 @@ use trackside::ride::road::{MAX_PROFILE_ROWS, parse_profile};
 use trackside::ride::time::MAX_RUN_STEPS;
 use trackside::ride::{Ride, RideInputs};
 use trackside::setup::{self, Override};
+use trackside::tyre::Operating;
+use trackside::tyre::analysis::TyreAnalysis;
+use trackside::tyre::axle::TyreInputs;
+use trackside::tyre::cleat::cleat_run;
+use trackside::tyre::mf::MagicFormula;
+use trackside::tyre::ring::{MAX_SAMPLES, MAX_STEPS};
+use trackside::tyre::structure::structure;
+use trackside::tyre::tir::PropertyFile;
 
 /// A setup in a fresh folder that runs the ride on `road.csv` holding `profile`.
 fn check_with_profile(profile: &str) -> String {
@@ -36,7 +44,9 @@ fn a_road_a_billion_metres_long_is_refused_by_check_at_its_line() {
 
 #[test]
 fn samples_a_nanometre_apart_are_refused_at_the_first_close_one() {
-    let rows: String = (0..1000).map(|k| format!("{},0\n", k as f64 * 1e-9)).collect();
+    let rows: String = (0..1000)
+        .map(|k| format!("{},0\n", k as f64 * 1e-9))
+        .collect();
     let err = parse_profile(&format!("x_m,z_m\n{rows}"), "road.csv").unwrap_err();
     assert!(err.starts_with("road.csv line 3: "), "{err}");
     assert!(err.contains("at least 0.001 m apart"), "{err}");
@@ -51,7 +61,10 @@ fn heights_beyond_a_metre_and_too_many_rows_are_refused() {
         .collect();
     let err = parse_profile(&format!("x_m,z_m\n{rows}"), "road.csv").unwrap_err();
     let line = MAX_PROFILE_ROWS + 2;
-    assert!(err.starts_with(&format!("road.csv line {line}: more than")), "{err}");
+    assert!(
+        err.starts_with(&format!("road.csv line {line}: more than")),
+        "{err}"
+    );
 }
 
 /// The ride analysis of the FS EV with `sets`.
@@ -72,7 +85,10 @@ fn a_stiff_tyre_on_a_profile_at_walking_pace_is_refused_saying_why() {
     ]);
     let why = ride.solution.unwrap_err();
     assert!(why.contains("run over the profile would take"), "{why}");
-    assert!(why.contains(&format!("more than the {MAX_RUN_STEPS}")), "{why}");
+    assert!(
+        why.contains(&format!("more than the {MAX_RUN_STEPS}")),
+        "{why}"
+    );
 }
 
 #[test]
@@ -84,4 +100,80 @@ fn a_short_bump_at_top_speed_is_refused_saying_why() {
     ]);
     let why = ride.solution.unwrap_err();
     assert!(why.contains("run over the bump would take"), "{why}");
+}
+
+fn overrides(sets: &[&str]) -> Vec<Override> {
+    sets.iter().map(|o| o.parse().unwrap()).collect()
+}
+
+#[test]
+fn the_built_in_car_at_1_kmh_thins_its_ring_runs_and_says_so() {
+    let file = setup::builtin(&overrides(&["ride.speed_kmh=1"])).unwrap();
+    let analysis = TyreAnalysis::new(&TyreInputs::of(&file.setup));
+    let table = |id: &str| analysis.tables.iter().find(|t| t.id == id).unwrap();
+    let cleat = table("tyre_cleat");
+    // Two axles, point contact and enveloped.
+    assert!(!cleat.rows.is_empty() && cleat.rows.len() <= 4 * MAX_SAMPLES);
+    assert!(
+        cleat.title.contains(&format!(
+            "thinned to at most {MAX_SAMPLES} a run: front: one sample every"
+        )),
+        "{}",
+        cleat.title
+    );
+    assert!(
+        table("tyre_transient")
+            .title
+            .contains("rigid ring samples thinned")
+    );
+    for case in &analysis.cases {
+        let ring = case.ring().unwrap();
+        assert!(ring.kappa_step.points.len() <= MAX_SAMPLES);
+        assert!(ring.kappa_step.thinning.is_some());
+    }
+}
+
+fn slick() -> MagicFormula {
+    let text = std::fs::read_to_string(common::root().join("assets/tyres/fs-slick-16x7.5-10.tir"))
+        .unwrap();
+    MagicFormula::from_file(&PropertyFile::parse(&text, "slick.tir").unwrap()).unwrap()
+}
+
+fn rolling(mf: &MagicFormula, vx_mps: f64) -> Operating {
+    Operating {
+        fz_n: mf.coefficients.fnomin,
+        kappa: 0.0,
+        alpha_rad: 0.0,
+        gamma_rad: 0.0,
+        vx_mps,
+        pressure_pa: None,
+    }
+}
+
+#[test]
+fn a_ring_too_stiff_to_step_is_refused_before_it_rolls() {
+    let mf = slick();
+    let op = rolling(&mf, 16.7);
+    let mut s = structure(&mf, &op).unwrap();
+    let flat = |_: f64| (0.0, 0.0);
+    s.ring.sidewall_z_n_per_m = 1e12;
+    let why = s
+        .ring
+        .roll(16.7, 80.0, 0.6, flat, |k, _| 3e4 * k)
+        .unwrap_err();
+    assert!(
+        why.contains(&format!("more than the {MAX_STEPS} a run may take")),
+        "{why}"
+    );
+    assert!(
+        cleat_run(&mf, &s, &op)
+            .unwrap_err()
+            .contains("rigid ring would take")
+    );
+    s.ring.sidewall_z_n_per_m = f64::INFINITY;
+    let why = s
+        .ring
+        .roll(16.7, 80.0, 0.6, flat, |k, _| 3e4 * k)
+        .unwrap_err();
+    assert!(why.contains("no finite integration step"), "{why}");
 }

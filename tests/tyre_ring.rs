@@ -186,7 +186,10 @@ fn free_belt_vibrates_at_the_sidewall_frequencies() {
             windup_rad: 1e-3,
             ..RingState::default()
         };
-        let samples = ring.roll_from(start, 0.0, 0.0, 0.5, far_below, |k, _| 3e4 * k);
+        let samples = ring
+            .roll_from(start, 0.0, 0.0, 0.5, far_below, |k, _| 3e4 * k)
+            .unwrap()
+            .samples;
         assert!(
             samples
                 .iter()
@@ -216,7 +219,10 @@ fn belt_on_the_road_vibrates_at_the_in_contact_vertical_frequency() {
     // Pressed 0.5 mm further up than at rest: the residual spring stays compressed throughout.
     let mut start = ring.static_state();
     start.z_m += 0.5e-3;
-    let samples = ring.roll_from(start, 0.0, 0.0, 0.5, flat, |k, _| 3e4 * k);
+    let samples = ring
+        .roll_from(start, 0.0, 0.0, 0.5, flat, |k, _| 3e4 * k)
+        .unwrap()
+        .samples;
     assert!(samples.iter().all(|p| p.fz_contact_n > 0.0));
     let measured = 1.0 / period_s(&samples, |p| p.fz_axle_n - ring.static_load_n);
     eprintln!("in contact: measured {measured} Hz, expected {expected} Hz");
@@ -229,7 +235,10 @@ fn turned_slowly_at_standstill_the_rim_meets_the_series_longitudinal_stiffness()
     let kxk = 23_800.0;
     // The rim turns 2.5 mrad/s: its contact point moves r_e·Ω·t, 0.5 mm in the second.
     let omega = 2.5e-3;
-    let samples = ring.roll(0.0, omega, 1.0, flat, |k, _| kxk * k);
+    let samples = ring
+        .roll(0.0, omega, 1.0, flat, |k, _| kxk * k)
+        .unwrap()
+        .samples;
     let (mid, last) = (&samples[samples.len() / 2], &samples[samples.len() - 1]);
     let measured =
         (last.fx_axle_n - mid.fx_axle_n) / (ring.rolling_radius_m * omega * (last.t_s - mid.t_s));
@@ -250,7 +259,10 @@ fn on_a_flat_road_the_static_state_carries_the_static_load_and_a_raised_road_add
     let f0 = ring.static_load_n;
     let speed = 10.0;
     let free = spin(&ring, speed, 0.0);
-    let rolled = ring.roll(speed, free, 0.2, flat, |k, _| 23_800.0 * k);
+    let rolled = ring
+        .roll(speed, free, 0.2, flat, |k, _| 23_800.0 * k)
+        .unwrap()
+        .samples;
     for p in &rolled {
         assert!((p.fz_axle_n / f0 - 1.0).abs() < 1e-12, "{p:?}");
         assert!((p.fz_contact_n / f0 - 1.0).abs() < 1e-12, "{p:?}");
@@ -267,7 +279,10 @@ fn on_a_flat_road_the_static_state_carries_the_static_load_and_a_raised_road_add
             (delta, 0.0)
         }
     };
-    let samples = ring.roll(5.0, spin(&ring, 5.0, 0.0), 0.6, ramp, |k, _| 23_800.0 * k);
+    let samples = ring
+        .roll(5.0, spin(&ring, 5.0, 0.0), 0.6, ramp, |k, _| 23_800.0 * k)
+        .unwrap()
+        .samples;
     let cz = 1.0 / (1.0 / ring.sidewall_z_n_per_m + 1.0 / ring.residual_z_n_per_m);
     let last = samples.last().unwrap();
     eprintln!(
@@ -287,13 +302,16 @@ fn a_slip_step_at_low_speed_relaxes_over_the_series_relaxation_length() {
     let (kxk, kappa, speed) = (23_800.0, 0.01, 1.0);
     let sigma = kxk * series_compliance(&ring, kxk);
     let sigma_brief = kxk * series_compliance_rl2(&ring, kxk);
-    let samples = ring.roll(
-        speed,
-        spin(&ring, speed, kappa),
-        8.0 * sigma / speed,
-        flat,
-        |k, _| kxk * k,
-    );
+    let samples = ring
+        .roll(
+            speed,
+            spin(&ring, speed, kappa),
+            8.0 * sigma / speed,
+            flat,
+            |k, _| kxk * k,
+        )
+        .unwrap()
+        .samples;
     let steady = kxk * kappa;
     let d63 = distance_to(&samples, (1.0 - (-1.0f64).exp()) * steady, |p| p.fx_axle_n);
     eprintln!("63 % at {d63} m; σ {sigma} m (r_l·r_e), {sigma_brief} m (r_l²)");
@@ -310,13 +328,16 @@ fn at_any_speed_a_slip_step_settles_on_the_steady_force() {
         let kappa = 0.01;
         let sigma = kxk * series_compliance(&ring, kxk);
         for speed in [1.0, 10.0, 30.0] {
-            let samples = ring.roll(
-                speed,
-                spin(&ring, speed, kappa),
-                20.0 * sigma / speed + 0.3,
-                flat,
-                |k, _| kxk * k,
-            );
+            let samples = ring
+                .roll(
+                    speed,
+                    spin(&ring, speed, kappa),
+                    20.0 * sigma / speed + 0.3,
+                    flat,
+                    |k, _| kxk * k,
+                )
+                .unwrap()
+                .samples;
             let steady = kxk * kappa;
             let last = samples.last().unwrap();
             let torque = -last.windup_nm / ring.loaded_radius_m;
@@ -340,9 +361,12 @@ fn with_the_team_magic_formula_a_slip_step_settles_on_the_steady_force() {
     let mf = team_tyre();
     let ring = fs_slick(ZETA);
     let (speed, kappa) = (15.0, 0.03);
-    let samples = ring.roll(speed, spin(&ring, speed, kappa), 0.3, flat, |k, fz| {
-        mf_fx(&mf, speed, k, fz)
-    });
+    let samples = ring
+        .roll(speed, spin(&ring, speed, kappa), 0.3, flat, |k, fz| {
+            mf_fx(&mf, speed, k, fz)
+        })
+        .unwrap()
+        .samples;
     let steady = mf_fx(&mf, speed, kappa, ring.static_load_n);
     let last = samples.last().unwrap();
     eprintln!(
@@ -357,7 +381,10 @@ fn at_standstill_nothing_is_nan_or_infinite() {
     let mf = team_tyre();
     let ring = fs_slick(ZETA);
     // Parked: the static state stays.
-    let parked = ring.roll(0.0, 0.0, 0.5, flat, |k, fz| mf_fx(&mf, 0.0, k, fz));
+    let parked = ring
+        .roll(0.0, 0.0, 0.5, flat, |k, fz| mf_fx(&mf, 0.0, k, fz))
+        .unwrap()
+        .samples;
     assert!(parked.iter().all(finite));
     let last = parked.last().unwrap();
     assert!((last.fz_axle_n / ring.static_load_n - 1.0).abs() < 1e-12);
@@ -367,7 +394,7 @@ fn at_standstill_nothing_is_nan_or_infinite() {
         &(|k: f64, fz: f64| mf_fx(&mf, 0.0, k, fz)) as &dyn Fn(f64, f64) -> f64,
         &|k: f64, _| 23_800.0 * k,
     ] {
-        let spun = ring.roll(0.0, 20.0, 0.5, flat, fx);
+        let spun = ring.roll(0.0, 20.0, 0.5, flat, fx).unwrap().samples;
         assert!(spun.iter().all(finite));
     }
 }
@@ -391,9 +418,12 @@ fn a_dip_deeper_than_the_static_deflection_lifts_the_belt_off() {
     };
     let mf = team_tyre();
     let speed = 10.0;
-    let samples = ring.roll(speed, spin(&ring, speed, 0.02), 0.3, dip, |k, fz| {
-        mf_fx(&mf, speed, k, fz)
-    });
+    let samples = ring
+        .roll(speed, spin(&ring, speed, 0.02), 0.3, dip, |k, fz| {
+            mf_fx(&mf, speed, k, fz)
+        })
+        .unwrap()
+        .samples;
     assert!(samples.iter().all(finite));
     assert!(samples.iter().all(|p| p.fz_contact_n >= 0.0));
     let airborne: Vec<_> = samples.iter().filter(|p| p.fz_contact_n == 0.0).collect();
@@ -445,7 +475,10 @@ fn time_run(
     let started = std::time::Instant::now();
     let total: f64 = (0..runs)
         .map(|_| {
-            let samples = ring.roll(speed_mps, omega_radps, 1.0, flat, fx);
+            let samples = ring
+                .roll(speed_mps, omega_radps, 1.0, flat, fx)
+                .unwrap()
+                .samples;
             samples.last().map_or(0.0, |p| p.fx_axle_n)
         })
         .sum();

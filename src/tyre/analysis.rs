@@ -321,14 +321,16 @@ fn transient(
 ) -> Result<Transient, String> {
     let lengths = relaxation_lengths(mf, at_rest)?;
     let alpha_rad = TRANSIENT_ALPHA_DEG.to_radians();
-    let ring = structure(mf, at_rest).map(|structure| RingTransient {
-        kappa_step: ring_kappa_step(mf, at_rest, &structure, TRANSIENT_KAPPA),
-        cleat: if with_cleat {
-            cleat_run(mf, &structure, at_rest)
-        } else {
-            Err("the cleat run is at the static load (f)".into())
-        },
-        structure,
+    let ring = structure(mf, at_rest).and_then(|structure| {
+        Ok(RingTransient {
+            kappa_step: ring_kappa_step(mf, at_rest, &structure, TRANSIENT_KAPPA)?,
+            cleat: if with_cleat {
+                cleat_run(mf, &structure, at_rest)
+            } else {
+                Err("the cleat run is at the static load (f)".into())
+            },
+            structure,
+        })
     });
     Ok(Transient {
         lengths,
@@ -370,14 +372,15 @@ fn ring_step_cost_ns(mf: &MagicFormula, ring: &RingTransient, rolling: &Operatin
     let r = &ring.structure.ring;
     let speed = rolling.vx_mps.abs().max(1.0);
     let start = Instant::now();
-    let samples = r.roll(
+    let run = r.roll(
         speed,
         speed / r.rolling_radius_m,
         0.1,
         |_| (0.0, 0.0),
         contact_force(mf, rolling),
     );
-    start.elapsed().as_nanos() as f64 / black_box(samples).len().max(1) as f64
+    let steps = black_box(run).map_or(0, |run| run.steps);
+    start.elapsed().as_nanos() as f64 / steps.max(1) as f64
 }
 
 /// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point

@@ -8,7 +8,7 @@
 use super::Operating;
 use super::envelope::{EffectiveRoad, envelop, point_contact};
 use super::mf::MagicFormula;
-use super::ring::RingSample;
+use super::ring::{RingRun, RingSample};
 use super::structure::Structure;
 use super::transient::contact_force;
 use crate::ride::road::{Profile, ROADS, parse_profile};
@@ -26,6 +26,8 @@ const ROAD_SPACING_M: f64 = 0.0025;
 pub struct ContactRun {
     pub road: EffectiveRoad,
     pub samples: Vec<RingSample>,
+    /// How the samples were thinned from the steps, when they were ([`RingRun::thinning`]).
+    pub thinning: Option<String>,
 }
 
 /// Both runs at one load and speed.
@@ -39,6 +41,17 @@ pub struct CleatRun {
     pub enveloped: ContactRun,
 }
 
+impl CleatRun {
+    /// How the samples were thinned from the ring's steps, when they were (both runs take
+    /// the same steps).
+    pub fn thinning(&self) -> Option<&str> {
+        self.point
+            .thinning
+            .as_deref()
+            .or(self.enveloped.thinning.as_deref())
+    }
+}
+
 /// The shipped test road (compiled in; a unit test reads it).
 pub fn test_road() -> Profile {
     let text = ROADS
@@ -49,7 +62,9 @@ pub fn test_road() -> Profile {
 }
 
 /// Rolls the ring of `structure` over the test road at `op`'s speed and load, or says why the
-/// roads cannot be made (cams the enveloping refuses).
+/// roads cannot be made (cams the enveloping refuses) or the ring cannot roll over them (more
+/// steps than [`super::ring::MAX_STEPS`]). Each run has at most [`super::ring::MAX_SAMPLES`]
+/// samples.
 pub fn cleat_run(
     mf: &MagicFormula,
     structure: &Structure,
@@ -65,15 +80,19 @@ pub fn cleat_run(
         RUN_TO_M,
         ROAD_SPACING_M,
     )?;
-    let run = |road: EffectiveRoad| {
-        let samples = roll(mf, structure, op, speed, &road);
-        ContactRun { road, samples }
+    let run = |road: EffectiveRoad| -> Result<ContactRun, String> {
+        let rolled = roll(mf, structure, op, speed, &road)?;
+        Ok(ContactRun {
+            road,
+            thinning: rolled.thinning(),
+            samples: rolled.samples,
+        })
     };
     Ok(CleatRun {
         speed_mps: speed,
         fz_n: op.fz_n,
-        point: run(point),
-        enveloped: run(enveloped),
+        point: run(point)?,
+        enveloped: run(enveloped)?,
         profile,
     })
 }
@@ -85,7 +104,7 @@ fn roll(
     op: &Operating,
     speed: f64,
     road: &EffectiveRoad,
-) -> Vec<RingSample> {
+) -> Result<RingRun, String> {
     let ring = &structure.ring;
     let omega = speed / ring.rolling_radius_m;
     let (w0, _, _) = road.at(RUN_FROM_M);

@@ -51,8 +51,17 @@
 //! damps it by (ωh)⁶/144 ≈ 10⁻⁷ per step. The modes counted include the patch's own stiffness
 //! Kxκ/σ_c, which ties the belt to the road while the tread sticks (about 173 Hz coupled
 //! longitudinal/wind-up for an FS slick at standstill).
+//!
+//! Size: a run takes at most [`MAX_STEPS`] steps (about a third of a second of computing; the
+//! team's slick rolls the 10 m cleat run at 1 km/h in some 260 000) and is refused before it
+//! starts when it would take more, or when the step is not a positive time (a stiffness or
+//! damping so large that no step resolves it), saying so. It returns at most [`MAX_SAMPLES`]
+//! samples: a longer run keeps one sample every k steps, the smallest k that fits, and says so
+//! ([`RingRun::thinning`]).
 
 use std::f64::consts::TAU;
+
+use crate::table::format_significant;
 
 /// Steps per period of the fastest sidewall mode.
 const STEPS_PER_PERIOD: f64 = 40.0;
@@ -60,6 +69,11 @@ const STEPS_PER_PERIOD: f64 = 40.0;
 const STEPS_PER_LAG: f64 = 8.0;
 /// The longest step, s.
 const MAX_STEP_S: f64 = 0.5e-3;
+/// Most integration steps of one run.
+pub const MAX_STEPS: usize = 1_000_000;
+/// Most samples one run returns (the team's slick takes 3662 steps over the cleat run at
+/// 60 km/h, all of them kept).
+pub const MAX_SAMPLES: usize = 4001;
 
 /// The in-plane rigid ring at one static load, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +138,32 @@ pub struct RingSample {
     pub kappa_contact: f64,
 }
 
+/// What one run of the ring gave: its samples, and how they were taken from the steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingRun {
+    /// From t = 0 every `stride` steps, and the last step.
+    pub samples: Vec<RingSample>,
+    /// The integration step, s, and how many were taken.
+    pub step_s: f64,
+    pub steps: usize,
+    /// Steps between two samples: 1 unless the run has more than [`MAX_SAMPLES`] steps.
+    pub stride: usize,
+}
+
+impl RingRun {
+    /// Why the samples are fewer than the steps, for the tables and the screen ("one sample
+    /// every 55 steps of 0.164 ms"): `None` when every step is kept.
+    pub fn thinning(&self) -> Option<String> {
+        (self.stride > 1).then(|| {
+            format!(
+                "one sample every {} steps of {} ms",
+                self.stride,
+                format_significant(self.step_s * 1e3, 3)
+            )
+        })
+    }
+}
+
 /// How the rig moves the rim: forward speed V, m/s, and spin Ω, rad/s.
 #[derive(Debug, Clone, Copy)]
 struct Rim {
@@ -179,6 +219,27 @@ impl RingState {
             contact_m: self.contact_m + h * rate.contact_m,
         }
     }
+}
+
+/// The steps of `step_s` that reach `duration_s`, or why the run is not made: a step that is
+/// not a positive time, or more than [`MAX_STEPS`] of them.
+fn steps_within_limit(duration_s: f64, step_s: f64) -> Result<usize, String> {
+    let steps = (duration_s / step_s).ceil();
+    if !(step_s > 0.0 && steps.is_finite()) {
+        return Err(format!(
+            "the rigid ring has no finite integration step ({step_s} s): its stiffnesses, \
+             dampings or masses give no finite fastest mode"
+        ));
+    }
+    if steps > MAX_STEPS as f64 {
+        return Err(format!(
+            "the rigid ring would take {steps:.3e} steps of {} ms over {} s, more than the \
+             {MAX_STEPS} a run may take (its fastest mode needs that short a step)",
+            format_significant(step_s * 1e3, 3),
+            format_significant(duration_s, 3)
+        ));
+    }
+    Ok(steps as usize)
 }
 
 /// The magnitude of the fastest root of m·λ² + k·λ + c = 0, rad/s: the natural frequency of an
@@ -275,7 +336,7 @@ impl Ring {
         duration_s: f64,
         road: impl Fn(f64) -> (f64, f64),
         fx: impl Fn(f64, f64) -> f64,
-    ) -> Vec<RingSample> {
+    ) -> Result<RingRun, String> {
         self.roll_from(
             self.static_state(),
             speed_mps,
@@ -289,8 +350,9 @@ impl Ring {
     /// Rolls the ring from `start` for `duration_s` (a duration, so that a run at standstill is
     /// defined) at `speed_mps` with the rim spin `omega_radps`. `road(s)` gives the effective
     /// road (w m, β rad) at the contact point's distance s from the start, and `fx(κ, Fz)` the
-    /// tyre's steady longitudinal force, N. Samples every step of [`Ring::step_s`], from t = 0
-    /// to the first step at or past `duration_s`.
+    /// tyre's steady longitudinal force, N. Steps of [`Ring::step_s`] from t = 0 to the first
+    /// step at or past `duration_s`, sampled every step or, past [`MAX_SAMPLES`], every k-th;
+    /// refused when that takes more than [`MAX_STEPS`] steps.
     pub fn roll_from(
         &self,
         start: RingState,
@@ -299,22 +361,29 @@ impl Ring {
         duration_s: f64,
         road: impl Fn(f64) -> (f64, f64),
         fx: impl Fn(f64, f64) -> f64,
-    ) -> Vec<RingSample> {
+    ) -> Result<RingRun, String> {
         let rim = Rim {
             speed_mps,
             spin_radps: omega_radps,
         };
         let h = self.step_s(speed_mps);
-        let steps = (duration_s.max(0.0) / h).ceil() as usize;
+        let steps = steps_within_limit(duration_s.max(0.0), h)?;
+        let stride = if steps < MAX_SAMPLES {
+            1
+        } else {
+            steps.div_ceil(MAX_SAMPLES - 2)
+        };
         let road_at = |t: f64| Road::new(road(speed_mps * t));
-        let mut samples = Vec::with_capacity(steps + 1);
+        let mut samples = Vec::with_capacity(steps / stride + 2);
         let mut state = start;
         let mut road_now = road_at(0.0);
         for k in 0..steps {
             let t = k as f64 * h;
             let (road_mid, road_end) = (road_at(t + 0.5 * h), road_at(t + h));
             let contact = self.contact(&state, rim, &road_now, &fx);
-            samples.push(self.sample(t, speed_mps, &state, &contact));
+            if k % stride == 0 {
+                samples.push(self.sample(t, speed_mps, &state, &contact));
+            }
             let k1 = self.rate(&state, rim, &road_now, &contact);
             let k2 = self.rate_at(&state.plus(&k1, 0.5 * h), rim, &road_mid, &fx);
             let k3 = self.rate_at(&state.plus(&k2, 0.5 * h), rim, &road_mid, &fx);
@@ -329,7 +398,12 @@ impl Ring {
         let t = steps as f64 * h;
         let contact = self.contact(&state, rim, &road_now, &fx);
         samples.push(self.sample(t, speed_mps, &state, &contact));
-        samples
+        Ok(RingRun {
+            samples,
+            step_s: h,
+            steps,
+            stride,
+        })
     }
 
     /// The overall static deflection F0/c_z, m: how far the rim centre sits below its unloaded

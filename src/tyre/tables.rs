@@ -4,6 +4,7 @@
 use super::analysis::{LoadCase, SWIFT_STYLE, Summary, TyreAnalysis};
 use super::axle::AxleTyres;
 use super::cleat::{CLEAT_ROAD, RUN_FROM_M};
+use super::ring::MAX_SAMPLES;
 use super::structure::Source;
 use super::transient::{StepInput, StepResponse};
 use crate::table::{Cell, Column, Table};
@@ -213,11 +214,38 @@ pub fn transient(analysis: &TyreAnalysis) -> Table {
                 .flat_map(move |(r, model)| transient_rows(case, r, model))
         })
         .collect();
+    let thinned = analysis.cases.iter().filter_map(|case| {
+        let ring = case.ring().ok()?;
+        let how = ring.kappa_step.thinning.as_deref()?;
+        Some(format!(
+            "{} at {}× static: {how}",
+            case.axle.name(),
+            case.load_factor
+        ))
+    });
     Table {
         id: "tyre_transient".into(),
-        title: "Step responses with slip relaxation and the rigid ring".into(),
+        title: noting(
+            "Step responses with slip relaxation and the rigid ring",
+            "rigid ring",
+            thinned,
+        ),
         columns,
         rows,
+    }
+}
+
+/// `title`, followed by how the samples of `what` were thinned from the ring's steps, where
+/// they were (a run longer than [`MAX_SAMPLES`] steps).
+fn noting(title: &str, what: &str, thinned: impl Iterator<Item = String>) -> String {
+    let thinned: Vec<String> = thinned.collect();
+    if thinned.is_empty() {
+        title.to_string()
+    } else {
+        format!(
+            "{title}; {what} samples thinned to at most {MAX_SAMPLES} a run: {}",
+            thinned.join("; ")
+        )
     }
 }
 
@@ -303,9 +331,17 @@ pub fn cleat(analysis: &TyreAnalysis) -> Table {
             }
         }
     }
+    let thinned = analysis.cases.iter().filter_map(|case| {
+        let run = case.ring().ok()?.cleat.as_ref().ok()?;
+        Some(format!("{}: {}", case.axle.name(), run.thinning()?))
+    });
     Table {
         id: "tyre_cleat".into(),
-        title: format!("Cleat run over {CLEAT_ROAD}, point contact and enveloped"),
+        title: noting(
+            &format!("Cleat run over {CLEAT_ROAD}, point contact and enveloped"),
+            "cleat run",
+            thinned,
+        ),
         columns,
         rows,
     }

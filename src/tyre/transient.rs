@@ -33,6 +33,9 @@ pub struct StepResponse {
     /// Rolled distance until the relaxed force first reaches 63.2 % (1 − 1/e) of the steady
     /// one, m, interpolated between samples.
     pub distance_63_m: Option<f64>,
+    /// How the samples were thinned from the rigid ring's steps, when they were
+    /// ([`super::ring::RingRun::thinning`]).
+    pub thinning: Option<String>,
 }
 
 /// Samples of a response, and how many relaxation lengths it covers.
@@ -94,33 +97,36 @@ pub fn step_response(
         sigma_m,
         distance_63_m: crossing(&points, SHARE_63 * steady_n),
         points,
+        thinning: None,
     }
 }
 
 /// Fx on the axle after a step in slip ratio to `kappa` with the rigid ring (stage 2): the rim
 /// spin steps to Vx·(1 + κ)/Re at distance 0 on a flat road. `sigma_m` is the chain's own
 /// relaxation length Kxκ/c_x (sidewall, wind-up, residual and contact patch in series), which
-/// the slip relaxation of stage 1 uses as σκ.
+/// the slip relaxation of stage 1 uses as σκ. Errors when the ring cannot roll that far
+/// ([`super::ring::MAX_STEPS`]).
 pub fn ring_kappa_step(
     mf: &MagicFormula,
     op: &Operating,
     structure: &Structure,
     kappa: f64,
-) -> StepResponse {
+) -> Result<StepResponse, String> {
     let ring = &structure.ring;
     let speed = op.vx_mps.abs().max(1e-3);
     let sigma_m = structure.slip_stiffness_n / structure.overall_x_n_per_m;
     let stepped = Operating { kappa, ..*op };
     let steady_n = mf.combined_forces(&stepped).0;
     let omega = speed * (1.0 + kappa) / ring.rolling_radius_m;
-    let samples = ring.roll(
+    let run = ring.roll(
         speed,
         omega,
         LENGTHS * sigma_m / speed,
         |_| (0.0, 0.0),
         contact_force(mf, op),
-    );
-    let points: Vec<TransientPoint> = samples
+    )?;
+    let points: Vec<TransientPoint> = run
+        .samples
         .iter()
         .map(|p| TransientPoint {
             s_m: p.s_m,
@@ -129,12 +135,13 @@ pub fn ring_kappa_step(
             relaxed_n: p.fx_axle_n,
         })
         .collect();
-    StepResponse {
+    Ok(StepResponse {
         input: StepInput::SlipRatio { kappa },
         sigma_m,
         distance_63_m: crossing(&points, SHARE_63 * steady_n),
         points,
-    }
+        thinning: run.thinning(),
+    })
 }
 
 /// The Magic Formula's longitudinal force at a contact slip κ and load Fz (N), the rest of

@@ -17,7 +17,7 @@ use crate::tui::theme::Theme;
 use crate::tyre::analysis::Transient;
 use crate::tyre::cleat::{CleatRun, RUN_FROM_M, RUN_TO_M};
 use crate::tyre::envelope::EffectiveRoad;
-use crate::tyre::ring::RingSample;
+use crate::tyre::ring::{MAX_SAMPLES, RingSample};
 use crate::tyre::structure::{Source, Structure};
 
 /// The room all three charts need, with the note under them: the road over the whole width,
@@ -54,6 +54,10 @@ pub(super) fn render(theme: &Theme, t: &Transient, view: &TyreView, area: Rect, 
     let (note, style) = match enveloping_warning(structure, &run.enveloped.road) {
         Some(warning) => (warning, theme.error()),
         None => (enveloping_holds(structure), theme.dim()),
+    };
+    let note = match run.thinning() {
+        Some(how) => format!("{note} Drawn from {how}, at most {MAX_SAMPLES} samples a run."),
+        None => note,
     };
     let rows = wrapped_rows(&note, area.width);
     let [charts, below] =

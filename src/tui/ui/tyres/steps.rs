@@ -11,6 +11,7 @@ use super::super::plot::{Plot, Series, Y_LABELS};
 use super::{GLYPHS, note_on_border, number, wrapped_rows};
 use crate::tui::theme::Theme;
 use crate::tyre::analysis::{TRANSIENT_ALPHA_DEG, TRANSIENT_KAPPA, Transient};
+use crate::tyre::ring::MAX_SAMPLES;
 use crate::tyre::transient::{StepResponse, TransientPoint};
 
 /// The curves' names: the stage-1 tyre (slip relaxation), the stage-2 tyre (the rigid ring's
@@ -19,15 +20,16 @@ const RELAXED: &str = "relaxed";
 const RING: &str = "rigid ring";
 const STEADY: &str = "steady MF";
 const X_LABEL: &str = "rolled distance, m";
-/// Rows kept under the charts for why there is no rigid ring, at most.
+/// Rows kept under the charts for why there is no rigid ring (or how its samples were thinned),
+/// at most.
 const REASON_ROWS: u16 = 3;
 
 pub(super) fn render(theme: &Theme, t: &Transient, area: Rect, buf: &mut Buffer) {
-    let reason = t
-        .ring
-        .as_ref()
-        .err()
-        .map(|why| format!("No rigid ring on the Fx chart: {why}."));
+    let reason = match &t.ring {
+        Err(why) => Some(format!("No rigid ring on the Fx chart: {why}.")),
+        Ok(ring) => (ring.kappa_step.thinning.as_ref())
+            .map(|how| format!("The rigid ring is drawn from {how}, at most {MAX_SAMPLES} a run.")),
+    };
     let reason_rows = reason
         .as_deref()
         .map_or(0, |r| wrapped_rows(r, area.width).min(REASON_ROWS));
