@@ -177,3 +177,131 @@ fn a_ring_too_stiff_to_step_is_refused_before_it_rolls() {
         .unwrap_err();
     assert!(why.contains("no finite integration step"), "{why}");
 }
+
+fn slick_text() -> String {
+    std::fs::read_to_string(common::root().join("assets/tyres/fs-slick-16x7.5-10.tir")).unwrap()
+}
+
+/// The team's slick with `key` written as `value`: its own line changed, or (for a key the
+/// file leaves out) a line added at the top of `[STRUCTURAL]`.
+fn slick_with(key: &str, value: &str) -> String {
+    let text = slick_text();
+    let own = |l: &&str| l.split('=').next().unwrap_or("").trim() == key;
+    if text.lines().any(|l| own(&l)) {
+        let lines: Vec<String> = text
+            .lines()
+            .map(|l| {
+                if own(&l) {
+                    format!("{key} = {value}")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect();
+        lines.join("\n")
+    } else {
+        text.replace("[STRUCTURAL]", &format!("[STRUCTURAL]\n{key} = {value}"))
+    }
+}
+
+/// The error loading `text`, and the line `key` is on.
+fn refused(text: &str, key: &str) -> (String, usize) {
+    let err = PropertyFile::parse(text, "slick.tir")
+        .map_err(|e| e.to_string())
+        .and_then(|f| MagicFormula::from_file(&f).map_err(|e| e.to_string()))
+        .unwrap_err();
+    let line = text
+        .lines()
+        .position(|l| l.split('=').next().unwrap_or("").trim() == key)
+        .unwrap()
+        + 1;
+    (err, line)
+}
+
+#[test]
+fn structural_values_no_tyre_has_are_refused_at_their_line_and_key() {
+    for (key, value, must) in [
+        ("FREQ_LONG", "1e300", "at most 1000 Hz"),
+        ("FREQ_WINDUP", "1e300", "at most 1000 Hz"),
+        ("DAMP_LONG", "1e300", "at most 2"),
+        ("DAMP_WINDUP", "1e300", "at most 2"),
+        ("DAMP_RESIDUAL", "1e300", "at most 0.05 s"),
+        ("BELT_MASS", "1e300", "at most 500 kg"),
+    ] {
+        let (err, line) = refused(&slick_with(key, value), key);
+        assert_eq!(
+            err,
+            format!("slick.tir:{line}: {key}: 1e300 is out of range; it must be {must}")
+        );
+    }
+}
+
+#[test]
+fn dimensions_loads_and_stiffnesses_no_tyre_has_are_refused_at_their_line_and_key() {
+    for (key, value, must) in [
+        ("UNLOADED_RADIUS", "1e-300", "from 0.05 to 2 m"),
+        ("UNLOADED_RADIUS", "3", "from 0.05 to 2 m"),
+        ("FNOMIN", "1e-300", "from 10 to 1000000 N"),
+        ("WIDTH", "-0.1", "from 0 to 2 m"),
+        (
+            "RIM_RADIUS",
+            "0.2032",
+            "0 or more and below UNLOADED_RADIUS 0.2032 m",
+        ),
+        (
+            "VERTICAL_STIFFNESS",
+            "1e300",
+            "greater than 0 and at most 1e8 N/m",
+        ),
+        (
+            "VERTICAL_STIFFNESS",
+            "0",
+            "greater than 0 and at most 1e8 N/m",
+        ),
+        (
+            "LONGITUDINAL_STIFFNESS",
+            "-250000",
+            "greater than 0 and at most 1e8 N/m",
+        ),
+        (
+            "PKY2",
+            "0",
+            "other than 0 (it divides the load in the cornering stiffness)",
+        ),
+    ] {
+        let (err, line) = refused(&slick_with(key, value), key);
+        let prefix = format!("slick.tir:{line}: {key}: ");
+        assert!(err.starts_with(&prefix), "{key} = {value}: {err}");
+        assert!(
+            err.ends_with(&format!("is out of range; it must be {must}")),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn metre_values_under_millimetre_units_are_refused() {
+    let text = slick_text().replace("LENGTH                   = 'meter'", "LENGTH = 'mm'");
+    let (err, line) = refused(&text, "UNLOADED_RADIUS");
+    assert!(
+        err.starts_with(&format!(
+            "slick.tir:{line}: UNLOADED_RADIUS: 0.0002032 is out of range"
+        )),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_astronomical_slip_stiffness_is_refused_naming_the_coefficient() {
+    let (err, line) = refused(&slick_with("PKX3", "1e300"), "PKX3");
+    assert!(
+        err.starts_with(&format!("slick.tir:{line}: PKX3: 1e300 is out of range; it must be such that the slip stiffness Kxκ stays within 500 × the load")),
+        "{err}"
+    );
+    let (err, line) = refused(&slick_with("PKY1", "-1e6"), "PKY1");
+    assert!(
+        err.starts_with(&format!("slick.tir:{line}: PKY1: -1000000 is out of range")),
+        "{err}"
+    );
+    assert!(err.contains("cornering stiffness Kyα"), "{err}");
+}

@@ -54,22 +54,25 @@ enum Rule {
     NotNegative,
 }
 
-/// The MF-Swift keys trackside reads, in file order.
-const KEYS: &[(&str, Rule)] = &[
-    ("BELT_MASS", Rule::Positive),
-    ("BELT_IYY", Rule::Positive),
-    ("FREQ_LONG", Rule::Positive),
-    ("FREQ_WINDUP", Rule::Positive),
-    ("DAMP_LONG", Rule::NotNegative),
-    ("DAMP_WINDUP", Rule::NotNegative),
-    ("DAMP_RESIDUAL", Rule::NotNegative),
-    ("Q_RA1", Rule::NotNegative),
-    ("Q_RA2", Rule::NotNegative),
-    ("ELLIPS_SHIFT", Rule::Positive),
-    ("ELLIPS_LENGTH", Rule::Positive),
-    ("ELLIPS_HEIGHT", Rule::Positive),
-    ("ELLIPS_ORDER", Rule::Positive),
-    ("ELLIPS_MAX_STEP", Rule::Positive),
+/// The MF-Swift keys trackside reads, in file order, with their rule and the largest value a
+/// tyre has (unit after it): belt 500 kg and 100 kg·m², frequencies 1 kHz, damping ratios 2,
+/// the residual damping time 0.05 s (25 × the sample's), Q_RA* 10, cam sizes and shift 5 (× R0
+/// or a), the order 10, a step of 1 m. A larger value would make a ring no step resolves.
+const KEYS: &[(&str, Rule, f64, &str)] = &[
+    ("BELT_MASS", Rule::Positive, 500.0, "kg"),
+    ("BELT_IYY", Rule::Positive, 100.0, "kg·m²"),
+    ("FREQ_LONG", Rule::Positive, 1000.0, "Hz"),
+    ("FREQ_WINDUP", Rule::Positive, 1000.0, "Hz"),
+    ("DAMP_LONG", Rule::NotNegative, 2.0, ""),
+    ("DAMP_WINDUP", Rule::NotNegative, 2.0, ""),
+    ("DAMP_RESIDUAL", Rule::NotNegative, 0.05, "s"),
+    ("Q_RA1", Rule::NotNegative, 10.0, ""),
+    ("Q_RA2", Rule::NotNegative, 10.0, ""),
+    ("ELLIPS_SHIFT", Rule::Positive, 5.0, ""),
+    ("ELLIPS_LENGTH", Rule::Positive, 5.0, ""),
+    ("ELLIPS_HEIGHT", Rule::Positive, 5.0, ""),
+    ("ELLIPS_ORDER", Rule::Positive, 10.0, ""),
+    ("ELLIPS_MAX_STEP", Rule::Positive, 1.0, "m"),
 ];
 
 /// The structural keys a property file gives, checked at load.
@@ -79,11 +82,11 @@ pub struct Given {
 }
 
 impl Given {
-    /// Reads the keys of [`KEYS`] the file gives; a value outside its range is an error naming
-    /// the file, line and key.
+    /// Reads the keys of [`KEYS`] the file gives; a value outside its range (below its rule or
+    /// above its largest value) is an error naming the file, line and key.
     pub fn from_file(file: &PropertyFile) -> Result<Given, MfError> {
         let mut values = Vec::new();
-        for &(key, rule) in KEYS {
+        for &(key, rule, max, unit) in KEYS {
             let Some(value) = file.number(key) else {
                 continue;
             };
@@ -104,6 +107,15 @@ impl Given {
                         line,
                         key,
                         value,
+                    });
+                }
+                _ if value > max => {
+                    return Err(MfError::OutOfRange {
+                        file: origin,
+                        line,
+                        key,
+                        value,
+                        must: format!("at most {max} {unit}").trim_end().to_string(),
                     });
                 }
                 _ => values.push((key, value)),

@@ -49,6 +49,14 @@ macro_rules! coefficients {
                 let coefficients = Coefficients { $($field: take(stringify!($key), $default),)+ };
                 if missing.is_empty() { Ok((coefficients, defaulted)) } else { Err(missing) }
             }
+
+            /// These coefficients with the one of property-file key `key` set to `value`
+            /// (unchanged when no coefficient has that key).
+            pub fn with(&self, key: &str, value: f64) -> Self {
+                let mut c = self.clone();
+                $(if key == stringify!($key) { c.$field = value; })+
+                c
+            }
         }
     };
 }

@@ -15,10 +15,14 @@
 //! low-speed treatment), so forces go to zero at standstill instead of jumping; above it the
 //! equations are used as they stand. Inputs outside the file's FZMAX, KPUMIN/KPUMAX,
 //! ALPMIN/ALPMAX, CAMMIN/CAMMAX and PRESMIN/PRESMAX ranges are clipped to them.
+//!
+//! A file whose values no tyre has (outside the physical ranges of [`ranges`], among them slip
+//! stiffnesses of more than 500 × the load) is refused at load with the line and key.
 
 mod coefficients;
 mod equations;
 mod moments;
+mod ranges;
 
 pub use coefficients::{Coefficients, Default, TABLE};
 
@@ -233,6 +237,15 @@ pub enum MfError {
         key: &'static str,
         value: f64,
     },
+    #[error("{file}:{line}: {key}: {} is out of range; it must be {must}", shown(*.value))]
+    OutOfRange {
+        file: String,
+        line: usize,
+        key: &'static str,
+        value: f64,
+        /// What the value must be: "at most 1000 Hz".
+        must: String,
+    },
     #[error("{file}:{line}: {low_key}: {low} is above {high_key} {high}; a range needs min ≤ max")]
     BadRange {
         file: String,
@@ -252,6 +265,17 @@ pub enum MfError {
     },
 }
 
+/// A value as an error message shows it: as written for everyday magnitudes, else with an
+/// exponent (Rust writes 1e300 with all its 301 digits).
+fn shown(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || (1e-4..1e15).contains(&magnitude) || !value.is_finite() {
+        value.to_string()
+    } else {
+        format!("{value:e}")
+    }
+}
+
 impl MagicFormula {
     /// Reads the coefficients of `file`, with the peer's formulation options.
     pub fn from_file(file: &PropertyFile) -> Result<Self, MfError> {
@@ -262,6 +286,7 @@ impl MagicFormula {
             })?;
         let mut coefficients = coefficients;
         check(file, &coefficients)?;
+        ranges::check_physical(file, &coefficients)?;
         let structure = Given::from_file(file)?;
         // A file with one of the two pressures is evaluated at it (dpi = 0): the standard's
         // INFLPRES defaults to NOMPRES, and NOMPRES to INFLPRES.
@@ -287,7 +312,7 @@ impl MagicFormula {
             .into_iter()
             .filter(|k| !other_version.contains(k))
             .collect();
-        Ok(MagicFormula {
+        let mf = MagicFormula {
             coefficients,
             format,
             equations,
@@ -295,7 +320,9 @@ impl MagicFormula {
             defaulted,
             read,
             structure,
-        })
+        };
+        ranges::check_stiffnesses(file, &mf)?;
+        Ok(mf)
     }
 
     /// The same tyre evaluated with other formulation options.
