@@ -115,7 +115,7 @@ fn out_of_range(mf: &MagicFormula, stiffness: fn(&MagicFormula, f64) -> f64) -> 
         .iter()
         .map(|f| f * mf.coefficients.fnomin)
         .map(|fz| (fz, stiffness(mf, fz)))
-        .find(|(fz, k)| !(k.abs() <= MAX_STIFFNESS_PER_LOAD * fz))
+        .find(|(fz, k)| k.is_nan() || k.abs() > MAX_STIFFNESS_PER_LOAD * fz)
 }
 
 /// The first of `keys` the file gives whose standard default brings `stiffness` back into
