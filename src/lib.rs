@@ -15,6 +15,7 @@ pub mod ride;
 pub mod setup;
 pub mod solve;
 pub mod table;
+pub mod text;
 pub mod tui;
 pub mod tyre;
 pub mod tyre_eval;
