@@ -7,11 +7,14 @@ use std::ops::Range;
 use toml_edit::{Document, Item, TableLike};
 
 use super::fields::{Field, Kind, Value, field, fields, sections};
-use super::problem::{Location, Problem, did_you_mean, line_col};
+use super::lines::LineIndex;
+use super::problem::{Location, Problem, did_you_mean};
 
 /// A parsed setup file with byte spans, and the keys that `--set` replaced.
 pub struct Spanned<'a> {
     pub doc: &'a Document<String>,
+    /// The lines of the document's text.
+    pub lines: &'a LineIndex<'a>,
     pub overridden: &'a BTreeSet<String>,
 }
 
@@ -22,7 +25,7 @@ impl Spanned<'_> {
         }
         match span {
             Some(span) => {
-                let (line, col) = line_col(self.doc.raw(), span.start);
+                let (line, col) = self.lines.line_col(span.start);
                 Location::At { line, col }
             }
             None => Location::File,
@@ -31,7 +34,7 @@ impl Spanned<'_> {
 
     /// The end of the file, where a missing table would be added.
     fn end_of_file(&self) -> Location {
-        let (line, col) = line_col(self.doc.raw(), self.doc.raw().len());
+        let (line, col) = self.lines.end();
         Location::At { line, col }
     }
 
@@ -71,6 +74,9 @@ impl Spanned<'_> {
     }
 
     fn check_table(&self, path: &str, table: &dyn TableLike, problems: &mut Vec<Problem>) {
+        let names = children(path);
+        // The known names are listed once, at the first unknown key that has no near match.
+        let mut listed_at: Option<String> = None;
         for (name, item) in table.iter() {
             let key = join(path, name);
             let span = table
@@ -92,22 +98,34 @@ impl Spanned<'_> {
                     }
                 }
             } else {
-                let names = children(path);
-                let what = if path.is_empty() { "table" } else { "key" };
-                let message = match did_you_mean(name, names.iter().copied()) {
-                    Some(near) => format!("unknown {what}; did you mean `{}`?", join(path, near)),
-                    None if path.is_empty() => {
-                        format!("unknown table; known tables: {}", names.join(", "))
-                    }
-                    None => format!("unknown key in [{path}]; known keys: {}", names.join(", ")),
+                let (kind, place) = if path.is_empty() {
+                    ("table", String::new())
+                } else {
+                    ("key", format!(" in [{path}]"))
                 };
-                problems.push(self.problem(&key, span, message));
+                let problem = self.problem(&key, span, String::new());
+                let message = match (did_you_mean(name, names.iter().copied()), &listed_at) {
+                    (Some(near), _) => {
+                        format!("unknown {kind}; did you mean `{}`?", join(path, near))
+                    }
+                    (None, Some(there)) => {
+                        format!("unknown {kind}{place}; known {kind}s listed {there}")
+                    }
+                    (None, None) => {
+                        listed_at = Some(match problem.location {
+                            Location::At { line, .. } => format!("at line {line}"),
+                            _ => "above".to_string(),
+                        });
+                        format!("unknown {kind}{place}; known {kind}s: {}", names.join(", "))
+                    }
+                };
+                problems.push(Problem { message, ..problem });
             }
         }
     }
 
     fn check_missing(&self, problems: &mut Vec<Problem>) {
-        for section in sections() {
+        for &section in sections() {
             let required: Vec<&Field> = fields()
                 .iter()
                 .filter(|f| f.section() == section && f.is_required())
@@ -208,9 +226,10 @@ fn join(path: &str, name: &str) -> String {
 
 /// A table that holds keys, or one that holds such tables (`wheels` holds `wheels.front`).
 fn is_section(key: &str) -> bool {
-    sections()
-        .iter()
-        .any(|s| *s == key || s.starts_with(&format!("{key}.")))
+    sections().iter().any(|s| {
+        s.strip_prefix(key)
+            .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+    })
 }
 
 /// The names allowed directly inside the table at `path`.

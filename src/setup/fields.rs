@@ -10,6 +10,7 @@ use super::choice::{
     TyreModel,
 };
 use super::model::Setup;
+use crate::text::short_number;
 
 /// One setup key.
 pub struct Field {
@@ -133,13 +134,14 @@ impl Field {
         let in_range = |v: f64, min: f64, max: f64| {
             if !v.is_finite() {
                 Err(format!(
-                    "{v} is not a finite number; allowed {}",
+                    "{} is not a finite number; allowed {}",
+                    short_number(v),
                     range_text(min, max, self.unit)
                 ))
             } else if v < min || v > max {
                 Err(format!(
                     "{} is out of range; allowed {}",
-                    format_number(v),
+                    short_number(v),
                     range_text(min, max, self.unit)
                 ))
             } else {
@@ -334,13 +336,14 @@ pub fn format_number(v: f64) -> String {
     format!("{}", round_display(v))
 }
 
+/// A range for messages: `50..=5000 kg`, `1e3..=1e7 N/m`.
 fn range_text(min: f64, max: f64, unit: &str) -> String {
     let unit = if unit == "-" {
         String::new()
     } else {
         format!(" {unit}")
     };
-    format!("{}..={}{unit}", format_number(min), format_number(max))
+    format!("{}..={}{unit}", short_number(min), short_number(max))
 }
 
 fn quoted_list(words: &[&str]) -> String {
@@ -598,7 +601,11 @@ pub fn field(key: &str) -> Option<&'static Field> {
 }
 
 /// Every table that holds keys, in file order (`meta`, `vehicle`, …, `wheels.front`, …).
-pub fn sections() -> Vec<&'static str> {
+pub fn sections() -> &'static [&'static str] {
+    &SECTIONS
+}
+
+static SECTIONS: LazyLock<Vec<&'static str>> = LazyLock::new(|| {
     let mut out: Vec<&'static str> = Vec::new();
     for f in fields() {
         if !out.contains(&f.section()) {
@@ -606,4 +613,4 @@ pub fn sections() -> Vec<&'static str> {
         }
     }
     out
-}
+});

@@ -8,10 +8,12 @@ use toml_edit::{Document, DocumentMut};
 
 use super::document::Spanned;
 use super::fields::{field, fields};
+use super::lines::LineIndex;
 use super::model::Setup;
-use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, line_col};
+use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, sort_by_place};
+use super::rules::{self, BrokenRule};
 use super::write::write_value;
-use super::{files, rules};
+use super::{files, syntax};
 
 /// The built-in default setup, also written by `trackside new`.
 pub const DEFAULT_SETUP_TOML: &str = include_str!("../../setups/fs-ev.toml");
@@ -82,10 +84,7 @@ pub fn base_dir_of(path: Option<&Path>) -> PathBuf {
 
 /// Reads and checks a setup file.
 pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SetupError::Read {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = read_text(path)?;
     let (setup, doc) = parse(
         &path.display().to_string(),
         &text,
@@ -98,6 +97,40 @@ pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError
         path: Some(path.to_path_buf()),
         doc,
         disk_text: Some(text),
+    })
+}
+
+/// A setup file's text; invalid UTF-8 is a problem at the line and byte of its first bad byte.
+fn read_text(path: &Path) -> Result<String, SetupError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|source| SetupError::Read {
+        path: file.clone(),
+        source,
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let valid = e.utf8_error().valid_up_to();
+        let before = &bytes[..valid];
+        let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+        let line_start = before
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |i| i + 1);
+        let byte = valid - line_start + 1;
+        let key = std::str::from_utf8(before)
+            .map_or_else(|_| "toml".to_string(), |text| syntax::key_at(text, line));
+        SetupError::Invalid(Problems {
+            file,
+            problems: vec![Problem {
+                location: Location::At { line, col: byte },
+                key,
+                message: format!(
+                    "not UTF-8 text: byte {byte} of the line (0x{:02x}) is not valid UTF-8; \
+                     save the file as UTF-8",
+                    bytes[valid]
+                ),
+            }],
+        })
     })
 }
 
@@ -140,57 +173,70 @@ pub fn parse(
         file: file.to_string(),
         problems,
     };
-    let syntax = |e: toml_edit::TomlError, text: &str| {
-        let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
-        invalid(vec![Problem {
-            location: Location::At { line, col },
-            key: "toml".into(),
-            message: e.message().trim().to_string(),
-        }])
-    };
+    let lines = LineIndex::new(text);
+    let syntax = |message: &str, span| invalid(vec![syntax::problem(text, &lines, message, span)]);
     // Places are read from the file as written; overridden keys are checked by `--set` itself.
-    let spanned_doc = Document::parse(text.to_string()).map_err(|e| syntax(e, text))?;
+    let spanned_doc =
+        Document::parse(text.to_string()).map_err(|e| syntax(e.message(), e.span()))?;
     let mut doc = spanned_doc.clone().into_mut();
     apply_overrides(&mut doc, overrides).map_err(invalid)?;
     let overridden: BTreeSet<String> = overrides.iter().map(|o| o.key.clone()).collect();
     let spanned = Spanned {
         doc: &spanned_doc,
+        lines: &lines,
         overridden: &overridden,
     };
 
     let mut problems = spanned.check();
     // Rules between keys are checked too whenever the values can be read at all, so that
-    // every problem is reported in one go.
+    // every problem is reported in one go; but not a rule that reads a refused value.
     match toml::from_str::<Setup>(&doc.to_string()) {
         Ok(mut setup) => {
-            let reported: BTreeSet<String> = problems.iter().map(|p| p.key.clone()).collect();
-            let mut broken = rules::check(&setup);
-            broken.extend(files::attach(&mut setup, base_dir));
-            problems.extend(
-                broken
+            let refused: BTreeSet<String> = problems.iter().map(|p| p.key.clone()).collect();
+            let mut broken = rules::broken_rules(&setup);
+            broken.extend(
+                files::attach(&mut setup, base_dir)
                     .into_iter()
-                    .filter(|(key, _)| !reported.contains(key))
-                    .map(|(key, message)| Problem {
-                        location: spanned.locate(&key),
+                    .map(|(key, message)| BrokenRule {
+                        reads: vec![key.clone()],
                         key,
                         message,
                     }),
+            );
+            problems.extend(
+                broken
+                    .into_iter()
+                    .filter(|rule| !rule.reads.iter().any(|k| refused.contains(k)))
+                    .map(|rule| blame(rule, &spanned)),
             );
             if problems.is_empty() {
                 return Ok((setup, doc));
             }
         }
         Err(e) if problems.is_empty() => {
-            let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
-            problems.push(Problem {
-                location: Location::At { line, col },
-                key: "toml".into(),
-                message: e.message().trim().to_string(),
-            });
+            problems.push(syntax::problem(text, &lines, e.message(), e.span()));
         }
         Err(_) => {}
     }
+    sort_by_place(&mut problems);
     Err(invalid(problems))
+}
+
+/// A broken rule as a problem: at the `--set` that changed a key it reads, else at its key.
+fn blame(rule: BrokenRule, spanned: &Spanned) -> Problem {
+    let changed = rule.reads.iter().find(|k| spanned.overridden.contains(*k));
+    match changed {
+        Some(changed) if *changed != rule.key => Problem {
+            location: Location::Override,
+            key: changed.clone(),
+            message: format!("breaks the rule on {}: {}", rule.key, rule.message),
+        },
+        _ => Problem {
+            location: spanned.locate(&rule.key),
+            key: rule.key,
+            message: rule.message,
+        },
+    }
 }
 
 fn apply_overrides(doc: &mut DocumentMut, overrides: &[Override]) -> Result<(), Vec<Problem>> {

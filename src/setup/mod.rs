@@ -4,11 +4,13 @@ pub mod choice;
 mod document;
 pub mod fields;
 pub mod files;
+mod lines;
 mod load;
 pub mod model;
 pub mod problem;
 pub mod rules;
 mod save;
+mod syntax;
 mod write;
 
 pub use fields::{Field, Kind, Value, field, fields};

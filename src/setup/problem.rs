@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::text::printable;
+
 /// Where a problem sits: a place in the file, a `--set` override, or the file as a whole.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Location {
@@ -19,7 +21,24 @@ pub struct Problem {
     pub message: String,
 }
 
-/// Everything wrong with one setup file, each line `file:line:col: key: problem`.
+impl Problem {
+    /// Problems in the file first, by line and column; then the file's own; then `--set`.
+    fn place_order(&self) -> (u8, usize, usize) {
+        match self.location {
+            Location::At { line, col } => (0, line, col),
+            Location::File => (1, 0, 0),
+            Location::Override => (2, 0, 0),
+        }
+    }
+}
+
+/// Sorts problems in the order of their places (stable: one place keeps its order).
+pub fn sort_by_place(problems: &mut [Problem]) {
+    problems.sort_by_key(Problem::place_order);
+}
+
+/// Everything wrong with one setup file, each line `file:line:col: key: problem`, control
+/// characters escaped (a key or value quoted from the file may hold any).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Problems {
     pub file: String,
@@ -32,12 +51,13 @@ impl fmt::Display for Problems {
             if i > 0 {
                 writeln!(f)?;
             }
-            match p.location {
-                Location::At { line, col } => write!(f, "{}:{line}:{col}: ", self.file)?,
-                Location::Override => write!(f, "--set ")?,
-                Location::File => write!(f, "{}: ", self.file)?,
-            }
-            write!(f, "{}: {}", p.key, p.message)?;
+            let place = match p.location {
+                Location::At { line, col } => format!("{}:{line}:{col}: ", self.file),
+                Location::Override => "--set ".to_string(),
+                Location::File => format!("{}: ", self.file),
+            };
+            let line = format!("{place}{}: {}", p.key, p.message);
+            write!(f, "{}", printable(&line))?;
         }
         Ok(())
     }
@@ -46,7 +66,7 @@ impl fmt::Display for Problems {
 /// Why a setup could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum SetupError {
-    #[error("{path}: cannot read: {source}")]
+    #[error("{}: cannot read: {source}", printable(path))]
     Read {
         path: String,
         source: std::io::Error,
@@ -55,30 +75,31 @@ pub enum SetupError {
     Invalid(Problems),
 }
 
-/// 1-based line and column (in characters) of a byte offset.
-pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let mut offset = offset.min(text.len());
-    while !text.is_char_boundary(offset) {
-        offset -= 1;
-    }
-    let before = &text[..offset];
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let col = before[line_start..].chars().count() + 1;
-    (line, col)
-}
-
 /// The closest candidate to a misspelt name, if one is close enough to be a likely typo.
+/// Cheap for any name: a candidate whose length is too far off is not compared letter by
+/// letter, so a 1 MB name costs no more than a short one.
 pub fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'a str> {
-    let close = |d: usize, c: &str| d <= (c.len().max(name.len()) / 3).max(2);
-    let shares_stem = |c: &str| name.len() >= 3 && (c.starts_with(name) || name.starts_with(c));
+    let name_chars = name.chars().count();
+    let distance = |c: &str| {
+        let c_chars = c.chars().count();
+        let apart = name_chars.abs_diff(c_chars);
+        let shares_stem = name.len() >= 3 && (c.starts_with(name) || name.starts_with(c));
+        let limit = (c.len().max(name.len()) / 3).max(2);
+        if shares_stem {
+            // One is the other with letters added at the end.
+            Some(apart)
+        } else if apart > limit {
+            None
+        } else {
+            Some(edit_distance(name, c)).filter(|d| *d <= limit)
+        }
+    };
     candidates
         .into_iter()
-        .map(|c| (edit_distance(name, c), c))
-        .filter(|(d, c)| close(*d, c) || shares_stem(c))
+        .filter_map(|c| distance(c).map(|d| (d, c)))
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c)
 }
@@ -104,14 +125,6 @@ fn edit_distance(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn line_and_column_are_one_based() {
-        let text = "a = 1\nbb = 2\n";
-        assert_eq!(line_col(text, 0), (1, 1));
-        assert_eq!(line_col(text, 6), (2, 1));
-        assert_eq!(line_col(text, 11), (2, 6));
-    }
 
     #[test]
     fn suggestions_catch_typos_and_ignore_strangers() {

@@ -1,15 +1,44 @@
 //! Checks that involve more than one key (each key's own range is in the field table).
+//! Each rule names the keys it reads, so that a rule is not checked on a value that is
+//! already refused, and one broken by `--set` can be blamed on it.
 
 use super::choice::{RoadKind, StiffnessSource, TyreModel};
 use super::model::{AxleSuspension, Setup, Wheel};
+use crate::text::short_number as n;
 
 /// A rule broken: the key to point at and what is wrong.
 pub type Broken = (String, String);
 
-/// Every cross-key rule this setup breaks.
+/// A rule broken, with every key it reads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BrokenRule {
+    /// The key to point at.
+    pub key: String,
+    /// Every key the rule reads, `key` among them.
+    pub reads: Vec<String>,
+    pub message: String,
+}
+
+/// Every cross-key rule this setup breaks: the key to point at and what is wrong.
 pub fn check(setup: &Setup) -> Vec<Broken> {
+    broken_rules(setup)
+        .into_iter()
+        .map(|b| (b.key, b.message))
+        .collect()
+}
+
+/// Every cross-key rule this setup breaks, with the keys each reads.
+pub fn broken_rules(setup: &Setup) -> Vec<BrokenRule> {
     let mut broken = Vec::new();
-    let mut fail = |key: &str, message: String| broken.push((key.to_string(), message));
+    let mut fail = |key: &str, reads: &[&str], message: String| {
+        let mut all = vec![key.to_string()];
+        all.extend(reads.iter().map(|r| r.to_string()));
+        broken.push(BrokenRule {
+            key: key.to_string(),
+            reads: all,
+            message,
+        })
+    };
 
     for (axle, wheel) in [("front", &setup.wheels.front), ("rear", &setup.wheels.rear)] {
         check_wheel(axle, wheel, &mut fail);
@@ -41,9 +70,11 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
         if unsprung_kg >= 0.8 * load_kg {
             fail(
                 &format!("suspension.{axle}.unsprung_mass_kg"),
+                &["vehicle.mass_kg", "vehicle.front_weight_fraction"],
                 format!(
-                    "{unsprung_kg} kg unsprung leaves too little sprung mass on the {axle} axle \
-                     (static axle mass {load_kg:.1} kg); unsprung must stay below 80 % of it"
+                    "{} kg unsprung leaves too little sprung mass on the {axle} axle \
+                     (static axle mass {load_kg:.1} kg); unsprung must stay below 80 % of it",
+                    n(unsprung_kg)
                 ),
             );
         }
@@ -53,6 +84,7 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     if pt.torque_rpm.len() != pt.torque_nm.len() {
         fail(
             "powertrain.torque_nm",
+            &["powertrain.torque_rpm"],
             format!(
                 "has {} entries but torque_rpm has {}; give one torque per speed",
                 pt.torque_nm.len(),
@@ -63,24 +95,26 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     if let Some(i) = pt.torque_rpm.windows(2).position(|w| w[1] <= w[0]) {
         fail(
             "powertrain.torque_rpm",
+            &[],
             format!(
                 "speeds must rise strictly; entry {} ({}) is not above entry {} ({})",
                 i + 2,
-                pt.torque_rpm[i + 1],
+                n(pt.torque_rpm[i + 1]),
                 i + 1,
-                pt.torque_rpm[i]
+                n(pt.torque_rpm[i])
             ),
         );
     }
     if let Some(i) = pt.gear_ratios.windows(2).position(|w| w[1] >= w[0]) {
         fail(
             "powertrain.gear_ratios",
+            &[],
             format!(
                 "each gear must be taller than the one before; gear {} ({}) is not below gear {} ({})",
                 i + 2,
-                pt.gear_ratios[i + 1],
+                n(pt.gear_ratios[i + 1]),
                 i + 1,
-                pt.gear_ratios[i]
+                n(pt.gear_ratios[i])
             ),
         );
     }
@@ -89,18 +123,22 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     {
         fail(
             "powertrain.rev_limit_rpm",
+            &["powertrain.torque_rpm"],
             format!(
-                "{} rpm is beyond the torque curve, which ends at {top} rpm",
-                pt.rev_limit_rpm
+                "{} rpm is beyond the torque curve, which ends at {} rpm",
+                n(pt.rev_limit_rpm),
+                n(top)
             ),
         );
     }
     if pt.launch_rpm >= pt.rev_limit_rpm {
         fail(
             "powertrain.launch_rpm",
+            &["powertrain.rev_limit_rpm"],
             format!(
                 "{} rpm must be below the rev limit ({} rpm)",
-                pt.launch_rpm, pt.rev_limit_rpm
+                n(pt.launch_rpm),
+                n(pt.rev_limit_rpm)
             ),
         );
     }
@@ -109,18 +147,22 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     if ride.band_min_cycles_per_m >= ride.band_max_cycles_per_m {
         fail(
             "ride.band_max_cycles_per_m",
+            &["ride.band_min_cycles_per_m"],
             format!(
                 "{} must be above band_min_cycles_per_m ({})",
-                ride.band_max_cycles_per_m, ride.band_min_cycles_per_m
+                n(ride.band_max_cycles_per_m),
+                n(ride.band_min_cycles_per_m)
             ),
         );
     }
     if ride.search_zeta_min >= ride.search_zeta_max {
         fail(
             "ride.search_zeta_max",
+            &["ride.search_zeta_min"],
             format!(
                 "{} must be above search_zeta_min ({})",
-                ride.search_zeta_max, ride.search_zeta_min
+                n(ride.search_zeta_max),
+                n(ride.search_zeta_min)
             ),
         );
     }
@@ -129,6 +171,11 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     if (weights - 1.0).abs() > 1e-3 {
         fail(
             "ride.weight_rear_patch",
+            &[
+                "ride.weight_front_patch",
+                "ride.weight_heave",
+                "ride.weight_pitch",
+            ],
             format!(
                 "the four cost weights sum to {:.1} %; they must sum to 100 %",
                 weights * 100.0
@@ -138,6 +185,7 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
     if ride.road == RoadKind::Profile && ride.road_profile.is_none() {
         fail(
             "ride.road_profile",
+            &["ride.road"],
             "road = \"profile\" needs road_profile, a CSV file of x_m,z_m".into(),
         );
     }
@@ -147,6 +195,7 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
             if t.tir.is_none() {
                 fail(
                     &format!("tyres.{axle}.tir"),
+                    &["tyres.model"],
                     "model = \"mf\" needs a .tir property file for each axle".into(),
                 );
             }
@@ -168,6 +217,7 @@ pub fn check(setup: &Setup) -> Vec<Broken> {
             if v.is_none() {
                 fail(
                     key,
+                    &["handling.cornering_stiffness"],
                     "cornering_stiffness = \"given\" needs both axle stiffnesses".into(),
                 );
             }
@@ -183,7 +233,7 @@ fn all_or_none(
     axle: &str,
     model: &str,
     entries: &[(&str, Option<f64>)],
-    fail: &mut impl FnMut(&str, String),
+    fail: &mut impl FnMut(&str, &[&str], String),
 ) {
     let missing: Vec<&str> = entries
         .iter()
@@ -195,8 +245,14 @@ fn all_or_none(
             .iter()
             .find(|(_, v)| v.is_some())
             .map_or("", |(k, _)| *k);
+        let set: Vec<String> = entries
+            .iter()
+            .map(|(k, _)| format!("tyres.{axle}.{k}"))
+            .collect();
+        let set: Vec<&str> = set.iter().map(String::as_str).collect();
         fail(
             &format!("tyres.{axle}.{given}"),
+            &set,
             format!(
                 "explicit {model} parameters come as a set: also give {} (or remove them all to match {model} to the reference tyre)",
                 missing.join(", ")
@@ -205,35 +261,45 @@ fn all_or_none(
     }
 }
 
-fn check_wheel(axle: &str, w: &Wheel, fail: &mut impl FnMut(&str, String)) {
+fn check_wheel(axle: &str, w: &Wheel, fail: &mut impl FnMut(&str, &[&str], String)) {
+    let key = |name: &str| format!("wheels.{axle}.{name}");
     if w.rim_radius_m >= w.tyre_radius_m {
         fail(
-            &format!("wheels.{axle}.rim_radius_m"),
+            &key("rim_radius_m"),
+            &[&key("tyre_radius_m")],
             format!(
                 "{} m must be below the tyre radius ({} m)",
-                w.rim_radius_m, w.tyre_radius_m
+                n(w.rim_radius_m),
+                n(w.tyre_radius_m)
             ),
         );
     }
     if w.loaded_radius_m > w.tyre_radius_m || w.loaded_radius_m <= w.rim_radius_m {
         fail(
-            &format!("wheels.{axle}.loaded_radius_m"),
+            &key("loaded_radius_m"),
+            &[&key("rim_radius_m"), &key("tyre_radius_m")],
             format!(
                 "{} m must lie between the rim radius ({} m) and the unloaded tyre radius ({} m)",
-                w.loaded_radius_m, w.rim_radius_m, w.tyre_radius_m
+                n(w.loaded_radius_m),
+                n(w.rim_radius_m),
+                n(w.tyre_radius_m)
             ),
         );
     }
 }
 
-fn check_spring(axle: &str, s: &AxleSuspension, fail: &mut impl FnMut(&str, String)) {
+fn check_spring(axle: &str, s: &AxleSuspension, fail: &mut impl FnMut(&str, &[&str], String)) {
+    let frequency = format!("suspension.{axle}.ride_frequency_hz");
+    let rate = format!("suspension.{axle}.wheel_rate_n_per_m");
     match (s.ride_frequency_hz, s.wheel_rate_n_per_m) {
         (Some(_), Some(_)) => fail(
-            &format!("suspension.{axle}.wheel_rate_n_per_m"),
+            &rate,
+            &[&frequency],
             "give ride_frequency_hz or wheel_rate_n_per_m, not both".into(),
         ),
         (None, None) => fail(
-            &format!("suspension.{axle}.ride_frequency_hz"),
+            &frequency,
+            &[&rate],
             "missing: give ride_frequency_hz or wheel_rate_n_per_m".into(),
         ),
         _ => {}
