@@ -1,21 +1,44 @@
 //! The headless commands behind `trackside check | report | export | new | keys`.
-//! Each returns the process exit code: 0 ok, 1 invalid input, 2 usage.
+//! Each returns the process exit code: 0 ok, 1 invalid input, 2 usage. Everything printed
+//! that comes from the user (names, paths, quoted values) goes through [`printable`].
 
+use std::fmt::Display;
 use std::io::Write;
 use std::path::Path;
 
 use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupFile, fields};
 use crate::solve::solve;
+use crate::text::printable;
 use crate::{export, report};
 
 pub const OK: u8 = 0;
 pub const INVALID: u8 = 1;
 pub const USAGE: u8 = 2;
 
+/// Prints a message to stderr, control characters escaped.
+fn complain(message: impl Display) {
+    eprintln!("{}", printable(&message.to_string()));
+}
+
+/// The `--set KEY=VALUE` arguments; each one without `=` is named, and the exit code is 1.
+pub fn overrides(args: &[String]) -> Result<Vec<Override>, u8> {
+    let (good, bad): (Vec<_>, Vec<_>) = args
+        .iter()
+        .map(|a| a.parse::<Override>())
+        .partition(Result::is_ok);
+    if bad.is_empty() {
+        return Ok(good.into_iter().filter_map(Result::ok).collect());
+    }
+    for message in bad.into_iter().filter_map(Result::err) {
+        complain(format!("--set {message}"));
+    }
+    Err(INVALID)
+}
+
 /// Loads a setup (or the built-in default), printing what is wrong on failure.
 pub fn open(path: Option<&Path>, overrides: &[Override]) -> Result<SetupFile, u8> {
     setup::load_or_builtin(path, overrides).map_err(|e| {
-        eprintln!("{e}");
+        complain(e);
         INVALID
     })
 }
@@ -25,9 +48,16 @@ pub fn check(paths: &[std::path::PathBuf]) -> u8 {
     let mut code = OK;
     for path in paths {
         match setup::load(path, &[]) {
-            Ok(file) => println!("{}: ok ({})", path.display(), file.setup.meta.name),
+            Ok(file) => println!(
+                "{}",
+                printable(&format!(
+                    "{}: ok ({})",
+                    path.display(),
+                    file.setup.meta.name
+                ))
+            ),
             Err(e) => {
-                eprintln!("{e}");
+                complain(e);
                 code = INVALID;
             }
         }
@@ -36,8 +66,8 @@ pub fn check(paths: &[std::path::PathBuf]) -> u8 {
 }
 
 /// `trackside report [SETUP] [--json] [--set KEY=VALUE]...`.
-pub fn report(path: Option<&Path>, json: bool, overrides: &[Override]) -> u8 {
-    let file = match open(path, overrides) {
+pub fn report(path: Option<&Path>, json: bool, set: &[String]) -> u8 {
+    let file = match overrides(set).and_then(|o| open(path, &o)) {
         Ok(f) => f,
         Err(code) => return code,
     };
@@ -51,18 +81,18 @@ pub fn report(path: Option<&Path>, json: bool, overrides: &[Override]) -> u8 {
 }
 
 /// `trackside export [SETUP] --out DIR [--set KEY=VALUE]...`.
-pub fn export(path: Option<&Path>, out: &Path, overrides: &[Override]) -> u8 {
-    let file = match open(path, overrides) {
+pub fn export(path: Option<&Path>, out: &Path, set: &[String]) -> u8 {
+    let file = match overrides(set).and_then(|o| open(path, &o)) {
         Ok(f) => f,
         Err(code) => return code,
     };
     match export::export(&solve(&file.setup), out) {
         Ok(files) => {
             let list: String = files.iter().map(|f| format!("{}\n", f.display())).collect();
-            print_out(&list)
+            print_out(&printable(&list))
         }
         Err(e) => {
-            eprintln!("{}: cannot export: {e}", out.display());
+            complain(format!("{}: cannot export: {e}", out.display()));
             INVALID
         }
     }
@@ -71,16 +101,19 @@ pub fn export(path: Option<&Path>, out: &Path, overrides: &[Override]) -> u8 {
 /// `trackside new PATH [--force]`: the default setup, with its comments.
 pub fn new(path: &Path, force: bool) -> u8 {
     if path.exists() && !force {
-        eprintln!("{}: exists; pass --force to overwrite it", path.display());
+        complain(format!(
+            "{}: exists; pass --force to overwrite it",
+            path.display()
+        ));
         return INVALID;
     }
     match setup::atomic_write(path, DEFAULT_SETUP_TOML.as_bytes()) {
         Ok(()) => {
-            println!("wrote {}", path.display());
+            println!("{}", printable(&format!("wrote {}", path.display())));
             OK
         }
         Err(e) => {
-            eprintln!("{}: cannot write: {e}", path.display());
+            complain(format!("{}: cannot write: {e}", path.display()));
             INVALID
         }
     }
@@ -125,7 +158,7 @@ fn print_out(text: &str) -> u8 {
         Ok(()) => OK,
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => OK,
         Err(e) => {
-            eprintln!("cannot write output: {e}");
+            complain(format!("cannot write output: {e}"));
             INVALID
         }
     }

@@ -5,7 +5,6 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use trackside::cli;
-use trackside::setup::Override;
 use trackside::setup::choice::TyreModel;
 use trackside::tui::{self, theme::Theme};
 use trackside::tyre_eval;
@@ -27,25 +26,33 @@ struct Args {
 enum Command {
     /// Check setup files; prints file:line:col: key: problem for each problem.
     Check {
+        /// Setup files (TOML) to check; each valid one prints "FILE: ok (NAME)".
         #[arg(required = true)]
         setups: Vec<PathBuf>,
     },
     /// Print every table, as text or JSON.
     Report {
+        /// Setup file (default: the built-in FS EV setup).
         setup: Option<PathBuf>,
+        /// Print one JSON document instead of text tables.
         #[arg(long)]
         json: bool,
-        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable).
+        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable; checked like the
+        /// file, a bad one exits 1).
         #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<Override>,
+        set: Vec<String>,
     },
     /// Write every table and series as CSV files into a folder.
     Export {
+        /// Setup file (default: the built-in FS EV setup).
         setup: Option<PathBuf>,
-        #[arg(long)]
+        /// Folder to write the CSV files into (created if missing).
+        #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable; checked like the
+        /// file, a bad one exits 1).
         #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<Override>,
+        set: Vec<String>,
     },
     /// Tyre model tools.
     Tyre {
@@ -54,6 +61,7 @@ enum Command {
     },
     /// Write the default setup, with its comments, to a new file.
     New {
+        /// Where to write the setup (TOML).
         path: PathBuf,
         /// Overwrite an existing file.
         #[arg(long)]

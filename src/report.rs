@@ -5,11 +5,12 @@ use serde_json::{Map, Value as Json, json};
 use crate::setup::SetupFile;
 use crate::solve::Results;
 use crate::table::{Cell, Table};
+use crate::text::printable;
 
 /// Significant figures in text reports and on screen.
 pub const DIGITS: usize = 5;
 
-/// A table as aligned plain text, title first.
+/// A table as aligned plain text, title first, control characters in its cells escaped.
 pub fn table_text(table: &Table) -> String {
     let header: Vec<String> = table
         .columns
@@ -22,7 +23,11 @@ pub fn table_text(table: &Table) -> String {
     let cells: Vec<Vec<String>> = table
         .rows
         .iter()
-        .map(|r| r.iter().map(|c| c.display(DIGITS)).collect())
+        .map(|r| {
+            r.iter()
+                .map(|c| printable(&c.display(DIGITS)).into_owned())
+                .collect()
+        })
         .collect();
     let widths: Vec<usize> = (0..header.len())
         .map(|i| {
@@ -58,7 +63,7 @@ pub fn table_text(table: &Table) -> String {
             .trim_end()
             .to_string()
     };
-    let mut out = format!("{}\n", table.title);
+    let mut out = format!("{}\n", printable(&table.title));
     out += &line(&header);
     out.push('\n');
     out += &widths
@@ -74,12 +79,13 @@ pub fn table_text(table: &Table) -> String {
     out
 }
 
-/// The whole text report.
+/// The whole text report; text from the setup (names, notes, paths) has its control
+/// characters escaped.
 pub fn text(file: &SetupFile, results: &Results) -> String {
     let mut out = format!(
         "trackside report: {}\nsetup: {}\n",
-        file.setup.meta.name,
-        file.display_name()
+        printable(&file.setup.meta.name),
+        printable(&file.display_name())
     );
     for table in results.tables() {
         out.push('\n');

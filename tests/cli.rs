@@ -115,7 +115,7 @@ fn report_with_a_bad_set_exits_1_and_names_it() {
         stderr(&o)
     );
     let o = trackside(&["report", "--set", "vehicle.mass_kg"]);
-    assert_eq!(o.status.code(), Some(2), "not KEY=VALUE is a usage error");
+    assert_eq!(o.status.code(), Some(1), "not KEY=VALUE is invalid input");
 }
 
 #[test]
