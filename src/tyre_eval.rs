@@ -12,8 +12,9 @@
 //! columns `Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps` and optionally `P_Pa`, in any order; any
 //! other column is an error naming it, and so is a missing or repeated one. Spaces around
 //! names and values are ignored and blank lines are skipped. Every cell of the five required
-//! columns must be a finite number (`nan` and `inf` are refused). A `P_Pa` cell may be empty;
-//! when it is given it must be greater than 0.
+//! columns must be a finite number (`nan` and `inf` are refused) within its column's physical
+//! range ([`limits::LIMITS`]: |Fz| ≤ 100 kN, |κ| ≤ 1.5, |α| ≤ π/2, |γ| ≤ 0.5 rad,
+//! |Vx| ≤ 200 m/s). A `P_Pa` cell may be empty; when it is given it must lie in 1e4..=1e6 Pa.
 //!
 //! * Axes ISO-W (TYDEX W), SI units: load N (positive pushes the tyre onto the road), slip
 //!   ratio κ (positive when driving), slip and inclination angles in rad, wheel-centre speed
@@ -24,8 +25,9 @@
 //!   pressure (the file's INFLPRES); with a setup, the setup's `tyres.pressure_bar`, as the
 //!   workbench does. Only the Magic Formula uses the pressure.
 //!
-//! A bad cell is reported as `FILE:LINE: COLUMN: "VALUE" is not a number` (lines count from 1,
-//! the header being line 1); every problem is listed, up to [`MAX_PROBLEMS`].
+//! A bad cell is reported as `FILE:LINE: COLUMN: "VALUE" is not a number` or
+//! `FILE:LINE: COLUMN: 1e300 is out of range; allowed -1.5..=1.5` (lines count from 1, the
+//! header being line 1); every problem is listed, up to [`MAX_PROBLEMS`].
 //!
 //! # The tyre
 //!
@@ -47,14 +49,19 @@
 //! One row per grid row, in the grid's order. A cell is empty where the model has no such
 //! output (the simple MF has no moments; Fiala has no Mx; Brush has neither Mx nor My).
 //! Numbers are printed with the fewest digits that read back to the same `f64`, in exponent
-//! form (`1.5e-7`) below 1e-5 and from 1e16 in magnitude; zero is printed `0`.
+//! form (`1.5e-7`) below 1e-5 and from 1e16 in magnitude; zero is printed `0`. No NaN or
+//! infinity is ever written: an output the model cannot give as a finite number (a property
+//! file whose coefficients divide by zero, say) is an empty cell.
 //!
 //! # Exit codes and messages
 //!
 //! 0 ok; 1 invalid input data (grid, setup or property file, or the output cannot be written);
 //! 2 usage (flags that do not go together, `--model simple` with `--tir`; clap reports its own
 //! usage errors with 2 as well). Errors go to stderr, each line prefixed
-//! `trackside tyre eval: `; nothing is written to the output when there is an error.
+//! `trackside tyre eval: ` and with its control characters escaped ([`printable`]); nothing
+//! is written to the output when there is an error.
+
+mod limits;
 
 use std::collections::HashMap;
 use std::io::Write as _;
@@ -62,6 +69,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::setup::{self, choice::TyreModel};
+use crate::text::printable;
 use crate::tyre::axle::{Axle, AxleTyres, CURVE_SPEED_MPS};
 use crate::tyre::matched::{self, Carcass};
 use crate::tyre::mf::MagicFormula;
@@ -161,7 +169,7 @@ pub fn run(request: &Request) -> u8 {
         Err(failure) => {
             let mut stderr = std::io::stderr().lock();
             for line in &failure.lines {
-                let _ = writeln!(stderr, "{PREFIX}{line}");
+                let _ = writeln!(stderr, "{PREFIX}{}", printable(line));
             }
             failure.code
         }
@@ -405,8 +413,8 @@ pub fn parse_grid(text: &str, name: &str) -> Result<Grid, Vec<String>> {
     }
 }
 
-/// One cell: a finite number, or (for an optional column) empty. The problem says what is
-/// wrong without the place.
+/// One cell: a finite number within its column's range, or (for an optional column) empty.
+/// The problem says what is wrong without the place.
 fn parse_cell(text: &str, column: &str, optional: bool) -> Result<Option<f64>, String> {
     if text.is_empty() {
         return if optional {
@@ -421,12 +429,7 @@ fn parse_cell(text: &str, column: &str, optional: bool) -> Result<Option<f64>, S
     if !value.is_finite() {
         return Err(format!("\"{text}\" is not a finite number"));
     }
-    if column == PRESSURE_COLUMN && value <= 0.0 {
-        return Err(format!(
-            "\"{text}\" is not an inflation pressure; it must be greater than 0 Pa \
-             (or left empty for the model's own)"
-        ));
-    }
+    limits::check(column, value)?;
     Ok(Some(value))
 }
 
@@ -456,7 +459,8 @@ fn plural(n: usize) -> &'static str {
     if n == 1 { "" } else { "s" }
 }
 
-/// The output CSV: the grid's columns, then the forces and moments of each row.
+/// The output CSV: the grid's columns, then the forces and moments of each row; an output
+/// that is missing or not finite is an empty cell.
 pub fn render(grid: &Grid, evaluator: &Evaluator) -> String {
     let mut header: Vec<&str> = REQUIRED_COLUMNS.to_vec();
     if grid.has_pressure {
@@ -474,10 +478,20 @@ pub fn render(grid: &Grid, evaluator: &Evaluator) -> String {
         if grid.has_pressure {
             cells.push(p.pressure_pa.map(number).unwrap_or_default());
         }
-        cells.push(number(forces.fx_n));
-        cells.push(number(forces.fy_n));
-        for moment in [forces.mz_nm, forces.mx_nm, forces.my_nm] {
-            cells.push(moment.map(number).unwrap_or_default());
+        let outputs = [
+            Some(forces.fx_n),
+            Some(forces.fy_n),
+            forces.mz_nm,
+            forces.mx_nm,
+            forces.my_nm,
+        ];
+        for output in outputs {
+            cells.push(
+                output
+                    .filter(|v| v.is_finite())
+                    .map(number)
+                    .unwrap_or_default(),
+            );
         }
         out.push_str(&cells.join(","));
         out.push('\n');
