@@ -75,9 +75,12 @@ enum Command {
 enum TyreCommand {
     /// Evaluate a tyre model on a grid of operating points (CSV in, CSV out, ISO-W, SI).
     ///
-    /// The grid has the columns Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps and optionally P_Pa;
-    /// the output repeats them and adds Fx_N,Fy_N,Mz_Nm,Mx_Nm,My_Nm (empty where the model has
-    /// no such output).
+    /// The grid has the columns Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps and optionally P_Pa,
+    /// each value within its physical range (|Fz_N| <= 1e5, |kappa| <= 1.5,
+    /// |alpha_rad| <= pi/2, |gamma_rad| <= 0.5, |Vx_mps| <= 200, P_Pa 1e4..=1e6; a value
+    /// outside is refused with its line, exit 1); the output repeats them and adds
+    /// Fx_N,Fy_N,Mz_Nm,Mx_Nm,My_Nm (empty where the model has no such output, or none that is
+    /// a finite number).
     Eval {
         /// Grid of operating points (CSV with a header row).
         #[arg(long, value_name = "IN.csv")]

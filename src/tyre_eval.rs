@@ -608,6 +608,32 @@ mod tests {
     }
 
     #[test]
+    fn outputs_that_are_not_finite_are_empty_cells() {
+        let grid = parse_grid(
+            "Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n700,0.1,0.1,0,15\n",
+            "g",
+        )
+        .unwrap();
+        let broken = crate::tyre::simple::SimpleMf {
+            b: f64::NAN,
+            c: 1.5,
+            mu_peak: 1.6,
+            mu_load_sensitivity: 0.0,
+            fz_nominal_n: 700.0,
+            e: 0.0,
+            sh: 0.0,
+            sv_n: 0.0,
+        };
+        let evaluator = Evaluator {
+            tyre: Tyre::Simple(broken),
+            default_pressure_pa: None,
+        };
+        assert!(evaluator.forces(&grid.points[0]).fx_n.is_nan());
+        let csv = render(&grid, &evaluator);
+        assert_eq!(csv.lines().nth(1), Some("700,0.1,0.1,0,15,,,,,"));
+    }
+
+    #[test]
     fn problems_stop_after_the_limit() {
         let mut text = String::from("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n");
         for _ in 0..50 {

@@ -116,6 +116,77 @@ fn report_with_a_bad_set_exits_1_and_names_it() {
     );
     let o = trackside(&["report", "--set", "vehicle.mass_kg"]);
     assert_eq!(o.status.code(), Some(1), "not KEY=VALUE is invalid input");
+    assert_eq!(
+        stderr(&o),
+        "--set `vehicle.mass_kg` is not KEY=VALUE (e.g. vehicle.cg_height_m=0.30)\n"
+    );
+    let o = trackside(&["export", "--out", "/nonexistent", "--set", "x"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+}
+
+#[test]
+fn control_characters_from_a_setup_are_escaped() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("esc.toml");
+    let text = trackside::setup::DEFAULT_SETUP_TOML.replacen(
+        "name = \"FS EV, AWD, 4 hub motors\"",
+        "name = \"\\u001b]0;TITLE\\u0007\\u001b[2J\"",
+        1,
+    );
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap();
+    let escaped = "\\u{1b}]0;TITLE\\u{7}\\u{1b}[2J";
+
+    let o = trackside(&["check", p]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), format!("{p}: ok ({escaped})\n"));
+    let o = trackside(&["report", p]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!o.stdout.contains(&0x1b), "no raw escape in the report");
+    assert!(
+        stdout(&o).starts_with(&format!("trackside report: {escaped}\n")),
+        "{}",
+        stdout(&o)
+    );
+    let o = trackside(&["report", p, "--set", "ride.road=\u{1b}[2J"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!o.stderr.contains(&0x1b), "no raw escape in the messages");
+    assert!(
+        stderr(&o).contains("\"\\u{1b}[2J\" is not one of"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn help_describes_every_argument() {
+    for command in [
+        &[][..],
+        &["check"],
+        &["report"],
+        &["export"],
+        &["tyre", "eval"],
+        &["new"],
+        &["keys"],
+    ] {
+        let mut args = command.to_vec();
+        args.push("-h");
+        let o = trackside(&args);
+        assert_eq!(o.status.code(), Some(0), "{command:?}");
+        let help = stdout(&o);
+        let mut in_list = false;
+        for line in help.lines() {
+            if line == "Arguments:" || line == "Options:" {
+                in_list = true;
+            } else if line.is_empty() {
+                in_list = false;
+            } else if in_list {
+                // "  --name <VALUE>  what it does": the name, two spaces, then the description.
+                let described = line.trim_start().split_once("  ").is_some();
+                assert!(described, "{command:?}: {line:?} has no description");
+            }
+        }
+    }
 }
 
 #[test]

@@ -148,3 +148,199 @@ fn every_field_reads_and_writes_the_key_it_names() {
         assert_eq!(as_value, probe, "{}", f.key);
     }
 }
+
+/// The built-in setup's text with `line` (exactly as written there) replaced.
+fn edited(line: &str, with: &str) -> String {
+    let text = setup::DEFAULT_SETUP_TOML;
+    assert!(
+        text.contains(line),
+        "the built-in setup has no line {line:?}"
+    );
+    text.replacen(line, with, 1)
+}
+
+/// The problems of a setup text, one per line.
+fn problems_of(text: &str, overrides: &[setup::Override]) -> Vec<String> {
+    match setup::parse("car.toml", text, &setup::base_dir_of(None), overrides) {
+        Ok(_) => panic!("accepted"),
+        Err(problems) => problems.to_string().lines().map(str::to_string).collect(),
+    }
+}
+
+/// The 1-based line of the built-in setup that starts with `start`.
+fn line_of(start: &str) -> usize {
+    setup::DEFAULT_SETUP_TOML
+        .lines()
+        .position(|l| l.starts_with(start))
+        .expect("line")
+        + 1
+}
+
+#[test]
+fn syntax_errors_name_the_key_and_its_range() {
+    let mass = line_of("mass_kg = ");
+    let err = problems_of(&edited("mass_kg = 285", "mass_kg = 1e999"), &[]);
+    assert_eq!(
+        err,
+        [format!(
+            "car.toml:{mass}:11: vehicle.mass_kg: floating-point number overflowed; allowed: \
+             a number, 50..=5000 kg"
+        )]
+    );
+    let wheelbase = line_of("wheelbase_m = ");
+    let err = problems_of(&edited("wheelbase_m = 1.53", "wheelbase_m = 1,53"), &[]);
+    assert_eq!(err.len(), 1, "{err:?}");
+    assert!(
+        err[0].starts_with(&format!(
+            "car.toml:{wheelbase}:16: vehicle.wheelbase_m: \"1,53\" is not a number; use a \
+             decimal point: 1.53; allowed: a number, 0.5..=5 m"
+        )),
+        "{err:?}"
+    );
+    // A table given twice names the table and both lines.
+    let aero = line_of("[aero]");
+    let text = format!("{}\n[aero]\n", setup::DEFAULT_SETUP_TOML);
+    let last = text.lines().count();
+    let err = problems_of(&text, &[]);
+    assert_eq!(
+        err,
+        [format!(
+            "car.toml:{last}:2: aero: table given twice: first at line {aero}, again at line {last}"
+        )]
+    );
+}
+
+#[test]
+fn invalid_utf8_is_placed_at_its_line_and_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("latin1.toml");
+    let name = line_of("name = ");
+    let mut bytes = Vec::new();
+    for (i, line) in setup::DEFAULT_SETUP_TOML.lines().enumerate() {
+        if i + 1 == name {
+            bytes.extend_from_slice(b"name = \"caf\xe9\"");
+        } else {
+            bytes.extend_from_slice(line.as_bytes());
+        }
+        bytes.push(b'\n');
+    }
+    std::fs::write(&path, bytes).unwrap();
+    let err = setup::load(&path, &[]).err().unwrap().to_string();
+    assert_eq!(
+        err,
+        format!(
+            "{}:{name}:12: meta.name: not UTF-8 text: byte 12 of the line (0xe9) is not valid \
+             UTF-8; save the file as UTF-8",
+            path.display()
+        )
+    );
+}
+
+#[test]
+fn many_unknown_keys_cost_linear_time_and_list_the_known_keys_once() {
+    let with_unknown = |n: usize| {
+        let keys: String = (0..n).map(|i| format!("zz_unknown_{i} = 1\n")).collect();
+        edited("[vehicle]\n", &format!("[vehicle]\n{keys}"))
+    };
+    let timed = |n: usize| {
+        let text = with_unknown(n);
+        let start = std::time::Instant::now();
+        let err = problems_of(&text, &[]);
+        (start.elapsed(), err)
+    };
+    let (small, _) = timed(2_000);
+    let (large, err) = timed(20_000);
+    assert_eq!(err.len(), 20_000);
+    let listed = err.iter().filter(|l| l.contains("known keys: ")).count();
+    assert_eq!(listed, 1, "the known keys are listed once");
+    let first = line_of("[vehicle]") + 1;
+    assert!(
+        err[1].ends_with(&format!(
+            "vehicle.zz_unknown_1: unknown key in [vehicle]; known keys listed at line {first}"
+        )),
+        "{}",
+        err[1]
+    );
+    assert!(err.iter().all(|l| l.len() < 300), "every line is short");
+    // Ten times the keys: linear time is ten times as long, quadratic a hundred.
+    assert!(
+        large < small * 40,
+        "2 000 keys: {small:?}, 20 000 keys: {large:?}"
+    );
+}
+
+#[test]
+fn a_rule_broken_by_set_is_blamed_on_the_set() {
+    let set = |s: &str| s.parse::<setup::Override>().unwrap();
+    let err = setup::builtin(&[set("vehicle.front_weight_fraction=0.9")])
+        .err()
+        .unwrap()
+        .to_string();
+    assert_eq!(
+        err,
+        "--set vehicle.front_weight_fraction: breaks the rule on \
+         suspension.rear.unsprung_mass_kg: 30 kg unsprung leaves too little sprung mass on the \
+         rear axle (static axle mass 28.5 kg); unsprung must stay below 80 % of it"
+    );
+}
+
+#[test]
+fn a_refused_value_breaks_no_rule_that_reads_it() {
+    let line = line_of("front_weight_fraction = ");
+    let err = problems_of(
+        &edited("front_weight_fraction = 0.47", "front_weight_fraction = 47"),
+        &[],
+    );
+    assert_eq!(
+        err,
+        [format!(
+            "car.toml:{line}:25: vehicle.front_weight_fraction: 47 is out of range; allowed \
+             0.05..=0.95"
+        )]
+    );
+}
+
+#[test]
+fn problems_come_in_line_order() {
+    let text = edited("mass_kg = 285", "mass_kg = 0")
+        .replacen("grip_scale = 1.0", "grip = 1.0", 1)
+        .replacen("[vehicle]\n", "[vehicle]\ncolour = \"red\"\n", 1);
+    let err = problems_of(&text, &[]);
+    assert!(err.len() >= 4, "{err:?}");
+    let lines: Vec<usize> = err
+        .iter()
+        .map(|l| l.split(':').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert!(lines.is_sorted(), "{err:#?}");
+}
+
+#[test]
+fn numbers_in_messages_are_short() {
+    let set = |s: &str| s.parse::<setup::Override>().unwrap();
+    let err = setup::builtin(&[set("vehicle.mass_kg=1e308")])
+        .err()
+        .unwrap()
+        .to_string();
+    assert_eq!(
+        err,
+        "--set vehicle.mass_kg: 1e308 is out of range; allowed 50..=5000 kg"
+    );
+    let err = setup::builtin(&[set("suspension.front.wheel_rate_n_per_m=3e-300")])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        err.contains("3e-300 is out of range; allowed 100..=2e6 N/m"),
+        "{err}"
+    );
+}
+
+#[test]
+fn control_characters_in_problems_are_escaped() {
+    let err = problems_of(&edited("layout = \"awd\"", "layout = \"\\u001b[2J\""), &[]);
+    assert!(
+        err[0]
+            .ends_with("powertrain.layout: \"\\u{1b}[2J\" is not one of \"rwd\", \"awd\", \"fwd\""),
+        "{err:?}"
+    );
+}

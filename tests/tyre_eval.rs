@@ -616,3 +616,81 @@ fn out_writes_the_file_and_nothing_to_stdout() {
     let err = eval_fails(&bad, 1);
     assert!(err.contains("cannot write"), "{err}");
 }
+
+#[test]
+fn grid_values_outside_their_physical_range_are_refused_with_their_line() {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let grid = dir.path().join("grid.csv");
+    std::fs::write(
+        &grid,
+        "Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps,P_Pa\n\
+         700,1e300,0,0,15,\n\
+         700,0,-1e300,0,15,\n\
+         700,0,0,0.6,1e300,\n\
+         -1e300,0,0,0,-15,\n\
+         700,0,0,0,15,0\n\
+         1e5,1.5,1.5707963267948966,-0.5,-200,1e6\n",
+    )
+    .expect("write grid");
+    let name = grid.to_str().expect("utf-8 path");
+    let err = eval_fails(&["--grid", name, "--model", "simple"], 1);
+    let expected = [
+        "2: kappa: 1e300 is out of range; allowed -1.5..=1.5",
+        "3: alpha_rad: -1e300 is out of range; allowed -π/2..=π/2 rad",
+        "4: gamma_rad: 0.6 is out of range; allowed -0.5..=0.5 rad",
+        "4: Vx_mps: 1e300 is out of range; allowed -200..=200 m/s",
+        "5: Fz_N: -1e300 is out of range; allowed -1e5..=1e5 N (100 kN; zero or less is off the ground)",
+        "6: P_Pa: 0 is out of range; allowed 1e4..=1e6 Pa (0.1 to 10 bar; or empty for the model's own)",
+    ]
+    .map(|e| format!("{PREFIX}{name}:{e}\n"))
+    .concat();
+    assert_eq!(err, expected, "the last row, on every bound, is accepted");
+}
+
+#[test]
+fn no_nan_or_inf_reaches_the_output() {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let text = std::fs::read_to_string(Path::new(ROOT).join(FS_TIR)).expect("tir");
+    for (key, value) in [("PKY2", "0"), ("FNOMIN", "1e-300")] {
+        let edited: String = text
+            .lines()
+            .map(|l| {
+                if l.split('=').next().is_some_and(|k| k.trim() == key) {
+                    format!("{key} = {value}\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        assert_ne!(edited, text, "{key} is in the file");
+        let tir = dir.path().join(format!("{key}.tir"));
+        std::fs::write(&tir, edited).expect("write tir");
+        for model in ["mf", "fiala", "brush"] {
+            let mut args = vec![
+                "tyre",
+                "eval",
+                "--grid",
+                "tests/fixtures/tyre_eval/grid.csv",
+            ];
+            args.extend(["--tir", tir.to_str().expect("utf-8 path"), "--model", model]);
+            let o = trackside(&args);
+            let case = format!("{key} = {value}, {model}");
+            match o.status.code() {
+                // The property file reader may refuse the value itself.
+                Some(1) => assert!(stderr(&o).starts_with(PREFIX), "{case}: {}", stderr(&o)),
+                Some(0) => {
+                    let out = stdout(&o);
+                    let table = Table::parse(&out);
+                    for row in &table.rows {
+                        for (column, cell) in row {
+                            let finite =
+                                cell.is_empty() || cell.parse::<f64>().is_ok_and(f64::is_finite);
+                            assert!(finite, "{case}: {column} = {cell:?}");
+                        }
+                    }
+                }
+                code => panic!("{case}: exit {code:?}: {}", stderr(&o)),
+            }
+        }
+    }
+}
