@@ -19,8 +19,8 @@
 //! * Axes ISO-W (TYDEX W), SI units: load N (positive pushes the tyre onto the road), slip
 //!   ratio κ (positive when driving), slip and inclination angles in rad, wheel-centre speed
 //!   m/s, inflation pressure Pa.
-//! * A negative or zero `Fz_N` is accepted: the wheel is off the ground and every model gives
-//!   zero force.
+//! * A negative or zero `Fz_N` (down to -1e5 N) is accepted: the wheel is off the ground and
+//!   every model gives zero force.
 //! * An empty or absent `P_Pa` means "not given": with `--tir` the model uses its own nominal
 //!   pressure (the file's INFLPRES); with a setup, the setup's `tyres.pressure_bar`, as the
 //!   workbench does. Only the Magic Formula uses the pressure.
