@@ -229,8 +229,7 @@ fn invalid_utf8_is_placed_at_its_line_and_byte() {
     assert_eq!(
         err,
         format!(
-            "{}:{name}:12: meta.name: not UTF-8 text: byte 12 of the line (0xe9) is not valid \
-             UTF-8; save the file as UTF-8",
+            "{}: cannot read: is not UTF-8 text: line {name}, byte 12 is 0xe9",
             path.display()
         )
     );

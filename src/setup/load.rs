@@ -12,6 +12,7 @@ use super::lines::LineIndex;
 use super::model::Setup;
 use super::problem::{Location, Problem, Problems, SetupError, did_you_mean, sort_by_place};
 use super::rules::{self, BrokenRule};
+use super::text_form::TextForm;
 use super::write::write_value;
 use super::{files, syntax};
 
@@ -27,6 +28,8 @@ pub struct SetupFile {
     pub doc: DocumentMut,
     /// The file's text as last read or written, to notice changes made by others.
     pub disk_text: Option<String>,
+    /// The file's line ending and byte-order mark, which a save keeps.
+    pub form: TextForm,
 }
 
 /// `--set KEY=VALUE`.
@@ -84,10 +87,14 @@ pub fn base_dir_of(path: Option<&Path>) -> PathBuf {
 
 /// Reads and checks a setup file.
 pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError> {
-    let text = read_text(path)?;
+    let text = crate::file_io::read_text(path).map_err(|source| SetupError::Read {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let form = TextForm::of(&text);
     let (setup, doc) = parse(
         &path.display().to_string(),
-        &text,
+        text.strip_prefix('\u{feff}').unwrap_or(&text),
         &base_dir_of(Some(path)),
         overrides,
     )
@@ -97,40 +104,7 @@ pub fn load(path: &Path, overrides: &[Override]) -> Result<SetupFile, SetupError
         path: Some(path.to_path_buf()),
         doc,
         disk_text: Some(text),
-    })
-}
-
-/// A setup file's text; invalid UTF-8 is a problem at the line and byte of its first bad byte.
-fn read_text(path: &Path) -> Result<String, SetupError> {
-    let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| SetupError::Read {
-        path: file.clone(),
-        source,
-    })?;
-    String::from_utf8(bytes).map_err(|e| {
-        let bytes = e.as_bytes();
-        let valid = e.utf8_error().valid_up_to();
-        let before = &bytes[..valid];
-        let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
-        let line_start = before
-            .iter()
-            .rposition(|&b| b == b'\n')
-            .map_or(0, |i| i + 1);
-        let byte = valid - line_start + 1;
-        let key = std::str::from_utf8(before)
-            .map_or_else(|_| "toml".to_string(), |text| syntax::key_at(text, line));
-        SetupError::Invalid(Problems {
-            file,
-            problems: vec![Problem {
-                location: Location::At { line, col: byte },
-                key,
-                message: format!(
-                    "not UTF-8 text: byte {byte} of the line (0x{:02x}) is not valid UTF-8; \
-                     save the file as UTF-8",
-                    bytes[valid]
-                ),
-            }],
-        })
+        form,
     })
 }
 
@@ -148,6 +122,7 @@ pub fn builtin(overrides: &[Override]) -> Result<SetupFile, SetupError> {
         path: None,
         doc,
         disk_text: None,
+        form: TextForm::default(),
     })
 }
 

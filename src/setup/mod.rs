@@ -8,9 +8,11 @@ mod lines;
 mod load;
 pub mod model;
 pub mod problem;
+mod rebase;
 pub mod rules;
 mod save;
 mod syntax;
+mod text_form;
 mod write;
 
 pub use fields::{Field, Kind, Value, field, fields};
@@ -19,4 +21,6 @@ pub use load::{
 };
 pub use model::Setup;
 pub use problem::{Location, Problem, Problems, SetupError};
-pub use save::{SaveError, atomic_write, temp_path};
+pub use rebase::rebase_paths;
+pub use save::SaveError;
+pub use text_form::TextForm;

@@ -52,12 +52,6 @@ pub fn problem(
     }
 }
 
-/// The dotted key (or table) that line `line` of `text` belongs to, `toml` when none.
-pub fn key_at(text: &str, line: usize) -> String {
-    let (scan, here) = Scan::to_line(text, line);
-    scan.key(here.as_ref())
-}
-
 /// The key (or table, for a header line) a line belongs to.
 struct Here {
     key: String,

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use crate::export;
 use crate::setup::files;
 use crate::setup::rules::{self, Broken};
-use crate::setup::{Field, Kind, SaveError, Setup, SetupFile, Value, fields};
+use crate::setup::{self, Field, Kind, SaveError, Setup, SetupFile, Value, fields};
 use crate::solve::{Results, Solver};
 use crate::tui::worker::{Answer, Worker};
 use crate::tyre::analysis::LOAD_FACTORS;
@@ -52,6 +52,8 @@ pub enum Action {
     Quit,
     Yes,
     No,
+    /// Reads the setup file again (offered when it changed on disk).
+    Reload,
 }
 
 /// What the keys are doing now.
@@ -454,6 +456,10 @@ impl App {
                     self.mode = Mode::Browse;
                     self.save(target, true);
                 }
+                Action::Reload if target.is_none() => {
+                    self.mode = Mode::Browse;
+                    self.reload();
+                }
                 Action::No | Action::Cancel => {
                     self.mode = Mode::Browse;
                     self.info("not saved");
@@ -466,6 +472,30 @@ impl App {
                 }
             }
         }
+    }
+
+    /// Text pasted at once (the terminal's bracketed paste). It goes into the value or file
+    /// name being typed, as if typed, except that it never presses a key: a value is one line,
+    /// so a paste of several lines is refused whole (one trailing line break, as copied with a
+    /// line, is dropped) and control characters are left out.
+    pub fn paste(&mut self, text: &str) {
+        let (buffer, error) = match &mut self.mode {
+            Mode::Editing { buffer, error } | Mode::Prompt { buffer, error, .. } => (buffer, error),
+            _ => {
+                self.info("to paste a value, press Enter to edit the field first");
+                return;
+            }
+        };
+        let line = text
+            .strip_suffix('\n')
+            .map(|t| t.strip_suffix('\r').unwrap_or(t))
+            .unwrap_or(text);
+        if line.contains(['\n', '\r']) {
+            *error = Some("a paste of several lines is not taken: a value is one line".into());
+            return;
+        }
+        buffer.extend(line.chars().filter(|c| !c.is_control()));
+        *error = None;
     }
 
     fn browse(&mut self, action: Action) {
@@ -768,6 +798,7 @@ impl App {
             ));
             return;
         }
+        let old_base = self.file.base_dir();
         let result = match &target {
             Some(path) => self.file.save_as(path, &self.setup, force),
             None => self.file.save(&self.setup, force),
@@ -776,18 +807,53 @@ impl App {
             Ok(()) => {
                 self.info(format!("saved {}", self.file.display_name()));
                 if target.is_some() {
+                    // Relative paths now lead from the new folder, in the history too.
+                    let new_base = self.file.base_dir();
+                    for setup in self.undo.iter_mut().chain(self.redo.iter_mut()) {
+                        setup::rebase_paths(setup, &old_base, &new_base);
+                    }
+                    self.setup = self.file.setup.clone();
                     self.resolve();
                 }
             }
             Err(SaveError::NoPath) => self.start_prompt(Purpose::SaveAs),
-            Err(e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_))) => {
+            Err(
+                e @ (SaveError::ChangedOnDisk(_) | SaveError::Exists(_) | SaveError::ReadOnly(_)),
+            ) => {
+                let answers = if matches!(e, SaveError::ChangedOnDisk(_)) {
+                    "y overwrite, r reload, n keep editing"
+                } else {
+                    "y/n"
+                };
                 self.status = Some(Status {
-                    text: format!("{e}? (y/n)"),
+                    text: format!("{e}? ({answers})"),
                     error: true,
                 });
                 self.mode = Mode::ConfirmOverwrite { target };
             }
             Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    /// Reads the setup file again, as it is on disk now. The setup being edited becomes an
+    /// undo step, so nothing typed is lost.
+    fn reload(&mut self) {
+        let Some(path) = self.file.path.clone() else {
+            return;
+        };
+        match setup::load(&path, &[]) {
+            Ok(file) => {
+                self.undo
+                    .push(std::mem::replace(&mut self.setup, file.setup.clone()));
+                self.redo.clear();
+                self.file = file;
+                self.info(format!(
+                    "reloaded {}; u brings your edits back",
+                    path.display()
+                ));
+                self.resolve();
+            }
+            Err(e) => self.error(format!("cannot reload: {e}")),
         }
     }
 
