@@ -5,7 +5,6 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use trackside::cli;
-use trackside::setup::Override;
 use trackside::setup::choice::TyreModel;
 use trackside::tui::{self, theme::Theme};
 use trackside::tyre_eval;
@@ -27,25 +26,33 @@ struct Args {
 enum Command {
     /// Check setup files; prints file:line:col: key: problem for each problem.
     Check {
+        /// Setup files (TOML) to check; each valid one prints "FILE: ok (NAME)".
         #[arg(required = true)]
         setups: Vec<PathBuf>,
     },
     /// Print every table, as text or JSON.
     Report {
+        /// Setup file (default: the built-in FS EV setup).
         setup: Option<PathBuf>,
+        /// Print one JSON document instead of text tables.
         #[arg(long)]
         json: bool,
-        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable).
+        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable; checked like the
+        /// file, a bad one exits 1).
         #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<Override>,
+        set: Vec<String>,
     },
     /// Write every table and series as CSV files into a folder.
     Export {
+        /// Setup file (default: the built-in FS EV setup).
         setup: Option<PathBuf>,
-        #[arg(long)]
+        /// Folder to write the CSV files into (created if missing).
+        #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Override a setup key, e.g. vehicle.cg_height_m=0.30 (repeatable; checked like the
+        /// file, a bad one exits 1).
         #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<Override>,
+        set: Vec<String>,
     },
     /// Tyre model tools.
     Tyre {
@@ -54,6 +61,7 @@ enum Command {
     },
     /// Write the default setup, with its comments, to a new file.
     New {
+        /// Where to write the setup (TOML).
         path: PathBuf,
         /// Overwrite an existing file.
         #[arg(long)]
@@ -67,9 +75,12 @@ enum Command {
 enum TyreCommand {
     /// Evaluate a tyre model on a grid of operating points (CSV in, CSV out, ISO-W, SI).
     ///
-    /// The grid has the columns Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps and optionally P_Pa;
-    /// the output repeats them and adds Fx_N,Fy_N,Mz_Nm,Mx_Nm,My_Nm (empty where the model has
-    /// no such output).
+    /// The grid has the columns Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps and optionally P_Pa,
+    /// each value within its physical range (|Fz_N| <= 1e5, |kappa| <= 1.5,
+    /// |alpha_rad| <= pi/2, |gamma_rad| <= 0.5, |Vx_mps| <= 200, P_Pa 1e4..=1e6; a value
+    /// outside is refused with its line, exit 1); the output repeats them and adds
+    /// Fx_N,Fy_N,Mz_Nm,Mx_Nm,My_Nm (empty where the model has no such output, or none that is
+    /// a finite number).
     Eval {
         /// Grid of operating points (CSV with a header row).
         #[arg(long, value_name = "IN.csv")]

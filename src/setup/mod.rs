@@ -4,12 +4,14 @@ pub mod choice;
 mod document;
 pub mod fields;
 pub mod files;
+mod lines;
 mod load;
 pub mod model;
 pub mod problem;
 mod rebase;
 pub mod rules;
 mod save;
+mod syntax;
 mod text_form;
 mod write;
 
