@@ -248,21 +248,11 @@ fn dimensions_loads_and_stiffnesses_no_tyre_has_are_refused_at_their_line_and_ke
             "0.2032",
             "0 or more and below UNLOADED_RADIUS 0.2032 m",
         ),
-        (
-            "VERTICAL_STIFFNESS",
-            "1e300",
-            "greater than 0 and at most 1e8 N/m",
-        ),
-        (
-            "VERTICAL_STIFFNESS",
-            "0",
-            "greater than 0 and at most 1e8 N/m",
-        ),
-        (
-            "LONGITUDINAL_STIFFNESS",
-            "-250000",
-            "greater than 0 and at most 1e8 N/m",
-        ),
+        ("VERTICAL_STIFFNESS", "1e300", "from 1e3 to 1e8 N/m"),
+        ("VERTICAL_STIFFNESS", "0", "from 1e3 to 1e8 N/m"),
+        ("LONGITUDINAL_STIFFNESS", "-250000", "from 1e3 to 1e8 N/m"),
+        // The smallest positive number: a relaxation length of Kxκ/4e-324 is not finite.
+        ("LONGITUDINAL_STIFFNESS", "4e-324", "from 1e3 to 1e8 N/m"),
         (
             "PKY2",
             "0",

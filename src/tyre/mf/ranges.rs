@@ -6,7 +6,7 @@
 //! * UNLOADED_RADIUS from 0.05 to 2 m (a kart's to a tractor's), FNOMIN from 10 N to 1 MN;
 //! * WIDTH from 0 to 2 m, RIM_RADIUS 0 or more and below UNLOADED_RADIUS;
 //! * VERTICAL_STIFFNESS, LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS, when the file gives
-//!   them, greater than 0 and at most 1e8 N/m (a truck tyre is about 1e6); VERTICAL_DAMPING 0
+//!   them, from 1e3 to 1e8 N/m (a bicycle tyre is about 1e4, a truck tyre about 1e6); VERTICAL_DAMPING 0
 //!   or more;
 //! * PKY2 not 0: it divides the load in the cornering stiffness;
 //! * the derived slip stiffnesses rather than each coefficient: |Kxκ| and |Kyα| at 0.5, 1 and
@@ -62,12 +62,8 @@ pub(super) fn check_physical(file: &PropertyFile, c: &Coefficients) -> Result<()
         ("LONGITUDINAL_STIFFNESS", c.longitudinal_stiffness),
         ("LATERAL_STIFFNESS", c.lateral_stiffness),
     ] {
-        if file.number(key).is_some() && !(value > 0.0 && value <= 1e8) {
-            return Err(refuse(
-                key,
-                value,
-                "greater than 0 and at most 1e8 N/m".into(),
-            ));
+        if file.number(key).is_some() && !(1e3..=1e8).contains(&value) {
+            return Err(refuse(key, value, "from 1e3 to 1e8 N/m".into()));
         }
     }
     if c.vertical_damping.is_nan() || c.vertical_damping < 0.0 {
