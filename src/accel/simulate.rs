@@ -8,6 +8,7 @@ use std::f64::consts::PI;
 
 use super::AccelInputs;
 use crate::derived::G;
+use crate::numeric::interpolate;
 use crate::tyre::Operating;
 
 /// What limits the drive force at an instant.
@@ -118,15 +119,6 @@ fn drive_radius(i: &AccelInputs) -> f64 {
         i.wheel_radius_m[0]
     } else {
         i.wheel_radius_m[1]
-    }
-}
-
-/// y(x) on the polyline (xs, ys), held at the end values outside it.
-fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    match xs.iter().position(|&xi| xi >= x) {
-        Some(0) => ys[0],
-        Some(k) => ys[k - 1] + (ys[k] - ys[k - 1]) * (x - xs[k - 1]) / (xs[k] - xs[k - 1]),
-        None => *ys.last().unwrap_or(&0.0),
     }
 }
 

@@ -27,7 +27,6 @@ mod analysis;
 pub mod axle;
 pub mod derivatives;
 mod inputs;
-mod integrate;
 pub mod nonlinear;
 pub mod responses;
 pub mod stability;

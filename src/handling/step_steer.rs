@@ -12,7 +12,7 @@
 //! r_ss·(1 − e^(−t/τ)) with τ = I_z/(−N_r).
 
 use super::derivatives::Bicycle;
-use super::integrate::rk4;
+use crate::numeric::rk4;
 
 /// Samples of every time series.
 pub const SAMPLES: usize = 200;

@@ -15,8 +15,8 @@
 //! curvature r/V with a 1 s time constant.
 
 use super::derivatives::Bicycle;
-use super::integrate::rk4;
 use super::nonlinear::Car;
+use crate::numeric::rk4;
 
 /// a_y at the formula's tangent speed on the chosen radius, as a fraction of the limit.
 pub const LIMIT_FRACTION: f64 = 0.5;

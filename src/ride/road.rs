@@ -102,15 +102,7 @@ impl Profile {
 
     /// Height at `x`, linear between samples and level beyond the ends.
     pub fn height_at(&self, x: f64) -> f64 {
-        let (xs, zs) = (&self.x_m, &self.z_m);
-        match xs.partition_point(|&xi| xi <= x) {
-            0 => zs[0],
-            k if k >= xs.len() => zs[xs.len() - 1],
-            k => {
-                let t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-                zs[k - 1] + t * (zs[k] - zs[k - 1])
-            }
-        }
+        crate::numeric::interpolate(&self.x_m, &self.z_m, x)
     }
 
     /// The smallest sample spacing, m.

@@ -53,6 +53,7 @@
 use std::cell::OnceCell;
 use std::collections::VecDeque;
 
+use crate::numeric::{interpolate, interpolate_after};
 use crate::ride::road::Profile;
 
 /// The cam tandem's geometry (from a property file's `[CONTACT_PATCH]` ELLIPS_* keys).
@@ -315,7 +316,7 @@ impl<'a> Touched<'a> {
     fn cam_height(&self, centre_m: f64, after: usize, window: &Window) -> f64 {
         let (xs, zs) = (self.x_m, self.z_m);
         let last = xs.len() - 1;
-        let mut best = between(xs, zs, after, centre_m);
+        let mut best = interpolate_after(xs, zs, after, centre_m);
         if (1..=last).contains(&after) {
             best = best.max(self.inside_segment(after - 1, centre_m, best));
         }
@@ -575,7 +576,7 @@ fn heights_along(road: &Profile, xs: impl Iterator<Item = f64>) -> Vec<f64> {
     let mut after = 0;
     xs.map(|x| {
         after = count_while(&road.x_m, after, |xi| xi <= x);
-        between(&road.x_m, &road.z_m, after, x)
+        interpolate_after(&road.x_m, &road.z_m, after, x)
     })
     .collect()
 }
@@ -664,26 +665,4 @@ fn derivative(x: &[f64], y: &[f64]) -> Vec<f64> {
             (y[j] - y[i]) / (x[j] - x[i])
         })
         .collect()
-}
-
-/// `ys` at `x`, linear between the samples `xs`, level beyond the ends; NaN without samples.
-fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let n = xs.len().min(ys.len());
-    if n == 0 {
-        return f64::NAN;
-    }
-    let (xs, ys) = (&xs[..n], &ys[..n]);
-    between(xs, ys, xs.partition_point(|&xi| xi <= x), x)
-}
-
-/// `ys` at `x` (at least one sample), `after` being how many of `xs` are at or before `x`.
-fn between(xs: &[f64], ys: &[f64], after: usize, x: f64) -> f64 {
-    match after {
-        0 => ys[0],
-        k if k >= xs.len() => ys[xs.len() - 1],
-        k => {
-            let t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-            ys[k - 1] + t * (ys[k] - ys[k - 1])
-        }
-    }
 }

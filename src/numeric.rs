@@ -1,0 +1,69 @@
+//! Numerical helpers shared by the analyses: one copy of each.
+
+/// `ys` at `x`, linear between the samples `xs` (increasing), level beyond the ends; NaN
+/// without samples.
+pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len().min(ys.len());
+    if n == 0 {
+        return f64::NAN;
+    }
+    let (xs, ys) = (&xs[..n], &ys[..n]);
+    interpolate_after(xs, ys, xs.partition_point(|&xi| xi <= x), x)
+}
+
+/// `ys` at `x` (at least one sample), `after` being how many of `xs` are at or before `x`:
+/// for a caller that has found the place already.
+pub fn interpolate_after(xs: &[f64], ys: &[f64], after: usize, x: f64) -> f64 {
+    match after {
+        0 => ys[0],
+        k if k >= xs.len() => ys[xs.len() - 1],
+        k => {
+            let t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+            ys[k - 1] + t * (ys[k] - ys[k - 1])
+        }
+    }
+}
+
+/// The classical fourth-order Runge-Kutta step (Butcher 2016, §23): x(t + h) from x(t) for
+/// x' = f(t, x).
+pub fn rk4<const N: usize>(
+    f: &impl Fn(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    x: &[f64; N],
+    h: f64,
+) -> [f64; N] {
+    let shifted = |x: &[f64; N], k: &[f64; N], s: f64| -> [f64; N] {
+        std::array::from_fn(|i| x[i] + s * k[i])
+    };
+    let k1 = f(t, x);
+    let k2 = f(t + 0.5 * h, &shifted(x, &k1, 0.5 * h));
+    let k3 = f(t + 0.5 * h, &shifted(x, &k2, 0.5 * h));
+    let k4 = f(t + h, &shifted(x, &k3, h));
+    std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_is_linear_inside_and_level_outside() {
+        let (xs, ys) = ([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]);
+        assert_eq!(interpolate(&xs, &ys, 0.5), 1.0);
+        assert_eq!(interpolate(&xs, &ys, 2.0), 2.5);
+        assert_eq!(interpolate(&xs, &ys, -1.0), 0.0);
+        assert_eq!(interpolate(&xs, &ys, 9.0), 3.0);
+        assert!(interpolate(&[], &[], 1.0).is_nan());
+    }
+
+    #[test]
+    fn rk4_integrates_exponential_decay_to_fourth_order() {
+        // x' = -x, x(0) = 1: x(1) = e^-1; ten steps of 0.1 err by about h^4/120 per unit time.
+        let f = |_t: f64, x: &[f64; 1]| [-x[0]];
+        let mut x = [1.0];
+        for k in 0..10 {
+            x = rk4(&f, f64::from(k) * 0.1, &x, 0.1);
+        }
+        assert!((x[0] - (-1.0f64).exp()).abs() < 1e-6);
+    }
+}
