@@ -20,4 +20,3 @@ pub mod table;
 pub mod text;
 pub mod tui;
 pub mod tyre;
-pub mod tyre_eval;

@@ -5,9 +5,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use trackside::cli;
+use trackside::cli::tyre_eval;
 use trackside::setup::choice::TyreModel;
 use trackside::tui::{self, theme::Theme};
-use trackside::tyre_eval;
 
 /// A terminal workbench for Formula Student vehicle dynamics.
 #[derive(Parser)]

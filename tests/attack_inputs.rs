@@ -12,13 +12,13 @@ use std::path::Path;
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use proptest::prelude::*;
+use trackside::cli::tyre_eval;
 use trackside::ride::road::parse_profile;
 use trackside::setup::{self, DEFAULT_SETUP_TOML, Override, SetupError};
 use trackside::solve::solve;
 use trackside::table::Cell;
 use trackside::tui::{app::App, handle};
 use trackside::tyre::tir::PropertyFile;
-use trackside::tyre_eval;
 
 /// Values that have broken programs before: extremes, non-numbers, a decimal comma.
 const EXTREMES: &[&str] = &[

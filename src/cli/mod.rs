@@ -12,6 +12,8 @@ use crate::solve::solve;
 use crate::text::printable;
 use crate::{export, report};
 
+pub mod tyre_eval;
+
 pub const OK: u8 = 0;
 pub const INVALID: u8 = 1;
 pub const USAGE: u8 = 2;
@@ -121,9 +123,9 @@ pub fn new(path: &Path, force: bool) -> u8 {
 }
 
 /// `trackside tyre eval --grid IN.csv [--tir FILE | --setup SETUP [--axle A]] [--model M]
-/// [--out OUT.csv]`: one tyre model on a grid of operating points (see [`crate::tyre_eval`]).
-pub fn tyre_eval(request: &crate::tyre_eval::Request) -> u8 {
-    crate::tyre_eval::run(request)
+/// [--out OUT.csv]`: one tyre model on a grid of operating points (see [`tyre_eval`]).
+pub fn tyre_eval(request: &tyre_eval::Request) -> u8 {
+    tyre_eval::run(request)
 }
 
 /// `trackside keys`: every setup key as a Markdown table (the README's setup reference).
@@ -151,16 +153,24 @@ pub fn keys() -> u8 {
 
 /// Prints to stdout; a closed pipe (`| head`) is not an error worth a panic.
 fn print_out(text: &str) -> u8 {
+    match write_stdout(text) {
+        Ok(()) => OK,
+        Err(e) => {
+            complain(format!("cannot write output: {e}"));
+            INVALID
+        }
+    }
+}
+
+/// Writes to stdout, the one way every command prints its output; a closed pipe (`| head`)
+/// is not an error.
+fn write_stdout(text: &str) -> std::io::Result<()> {
     let mut stdout = std::io::stdout().lock();
     match stdout
         .write_all(text.as_bytes())
         .and_then(|()| stdout.flush())
     {
-        Ok(()) => OK,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => OK,
-        Err(e) => {
-            complain(format!("cannot write output: {e}"));
-            INVALID
-        }
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e),
+        _ => Ok(()),
     }
 }

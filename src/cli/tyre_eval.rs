@@ -79,10 +79,7 @@ use crate::tyre::{Forces, Operating, Tyre};
 /// What every message line starts with.
 pub const PREFIX: &str = "trackside tyre eval: ";
 
-/// Exit codes, as in [`crate::cli`].
-const OK: u8 = 0;
-const INVALID: u8 = 1;
-const USAGE: u8 = 2;
+use super::{INVALID, OK, USAGE};
 
 /// The grid columns every row needs, in output order.
 pub const REQUIRED_COLUMNS: [&str; 5] = ["Fz_N", "kappa", "alpha_rad", "gamma_rad", "Vx_mps"];
@@ -526,17 +523,8 @@ fn write_output(out: Option<&Path>, csv: &str) -> Result<(), Failure> {
     match out {
         Some(path) => crate::file_io::atomic_write(path, csv.as_bytes(), false)
             .map_err(|e| Failure::invalid(format!("{}: cannot write: {e}", path.display()))),
-        None => {
-            let mut stdout = std::io::stdout().lock();
-            match stdout
-                .write_all(csv.as_bytes())
-                .and_then(|()| stdout.flush())
-            {
-                Ok(()) => Ok(()),
-                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-                Err(e) => Err(Failure::invalid(format!("cannot write the output: {e}"))),
-            }
-        }
+        None => super::write_stdout(csv)
+            .map_err(|e| Failure::invalid(format!("cannot write the output: {e}"))),
     }
 }
 
