@@ -60,7 +60,7 @@ mod tests {
     fn numbers_lose_their_floating_point_noise_and_keep_twelve_digits() {
         assert_eq!(csv_number(4.479999999999992), "4.48");
         assert_eq!(csv_number(0.1 + 0.2), "0.3");
-        assert_eq!(csv_number(123.456789012345678), "123.456789012");
+        assert_eq!(csv_number(123.456_789_012_345_6), "123.456789012");
         assert_eq!(csv_number(-2.5e-7), "-0.00000025");
         assert_eq!(csv_number(0.0), "0");
         assert_eq!(csv_number(f64::NAN), "");

@@ -1,6 +1,8 @@
 //! trackside's MF 6.1 against MFeval 4.3.1 on the same property file
 //! (`../shared/reference/tyre/mf61_car_reference.csv`, use mode 111: combined slip, no turn
 //! slip, α* = α, limit checks on): every row, pure and combined slip, 3 loads, 2 cambers.
+//! And on the same file with every Fx/Fy/Mz scaling factor changed from 1, at two pressures
+//! and at 16.7 and 3 m/s (`mf61_car_scaled_reference.csv`), at the same tolerances.
 
 mod common;
 
@@ -20,8 +22,23 @@ struct Row {
 }
 
 fn reference() -> Option<(MagicFormula, Vec<Row>)> {
-    let tir = common::shared("reference/tyre/MagicFormula61_Parameters.tir")?;
-    let csv = common::shared("reference/tyre/mf61_car_reference.csv")?;
+    reference_of(
+        "reference/tyre/MagicFormula61_Parameters.tir",
+        "reference/tyre/mf61_car_reference.csv",
+    )
+}
+
+/// The scaled file: every Fx/Fy/Mz scaling factor changed from 1.
+fn scaled_reference() -> Option<(MagicFormula, Vec<Row>)> {
+    reference_of(
+        "reference/tyre/mf61_car_scaled.tir",
+        "reference/tyre/mf61_car_scaled_reference.csv",
+    )
+}
+
+fn reference_of(tir: &str, csv: &str) -> Option<(MagicFormula, Vec<Row>)> {
+    let tir = common::shared(tir)?;
+    let csv = common::shared(csv)?;
     let file = PropertyFile::read(&tir).expect("reference property file reads");
     let tyre = MagicFormula::from_file(&file).expect("reference property file is a MF tyre");
     let mut reader = csv::Reader::from_path(csv).expect("reference csv");
@@ -88,6 +105,22 @@ fn forces_and_moments_match_mfeval_on_every_row() {
         return;
     };
     assert_eq!(rows.len(), 6498, "the reference grid has 6498 rows");
+    let failures = forces_and_moments_against(&tyre, &rows);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn forces_and_moments_match_mfeval_with_every_scaling_factor_changed() {
+    let Some((tyre, rows)) = scaled_reference() else {
+        return;
+    };
+    assert_eq!(rows.len(), 1488, "the scaled reference grid has 1488 rows");
+    let failures = forces_and_moments_against(&tyre, &rows);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Every force and moment, and the forces-only paths, against the peer: the failures.
+fn forces_and_moments_against(tyre: &MagicFormula, rows: &[Row]) -> Vec<String> {
     let checks: [(&str, f64, f64, Output); 5] = [
         ("Fx", 1e-6, 1e-3, |e| e.fx_n),
         ("Fy", 1e-6, 1e-3, |e| e.fy_n),
@@ -97,7 +130,7 @@ fn forces_and_moments_match_mfeval_on_every_row() {
     ];
     let mut failures = Vec::new();
     for (column, relative, absolute, output) in checks {
-        let (ratio, place) = worst(&rows, column, relative, absolute, |row| {
+        let (ratio, place) = worst(rows, column, relative, absolute, |row| {
             output(&tyre.evaluate(&row.op))
         });
         eprintln!("{column}: worst {ratio:.2e} of the tolerance, at {place}");
@@ -125,7 +158,7 @@ fn forces_and_moments_match_mfeval_on_every_row() {
     }
     // The forces-only path gives the same Fx and Fy.
     for (column, pick) in [("Fx", 0), ("Fy", 1)] {
-        let (ratio, place) = worst(&rows, column, 1e-6, 1e-3, |row| {
+        let (ratio, place) = worst(rows, column, 1e-6, 1e-3, |row| {
             let (fx, fy) = tyre.combined_forces(&row.op);
             [fx, fy][pick]
         });
@@ -135,7 +168,7 @@ fn forces_and_moments_match_mfeval_on_every_row() {
             ));
         }
     }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    failures
 }
 
 #[test]
@@ -143,6 +176,21 @@ fn stiffnesses_friction_trail_and_rolling_radius_match_mfeval() {
     let Some((tyre, rows)) = reference() else {
         return;
     };
+    let failures = stiffnesses_against(&tyre, &rows);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn stiffnesses_friction_trail_and_rolling_radius_match_mfeval_scaled() {
+    let Some((tyre, rows)) = scaled_reference() else {
+        return;
+    };
+    let failures = stiffnesses_against(&tyre, &rows);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Kxκ, Kyα, μ, trail, Mzr and Re against the peer: the failures.
+fn stiffnesses_against(tyre: &MagicFormula, rows: &[Row]) -> Vec<String> {
     let checks: [(&str, TyreOutput); 7] = [
         ("Kxk", |t, op| t.evaluate(op).kxk_n),
         ("Kya", |t, op| t.evaluate(op).kya_n_per_rad),
@@ -154,13 +202,13 @@ fn stiffnesses_friction_trail_and_rolling_radius_match_mfeval() {
     ];
     let mut failures = Vec::new();
     for (column, output) in checks {
-        let (ratio, place) = worst(&rows, column, 1e-6, 1e-9, |row| output(&tyre, &row.op));
+        let (ratio, place) = worst(rows, column, 1e-6, 1e-9, |row| output(tyre, &row.op));
         eprintln!("{column}: worst {ratio:.2e} of the tolerance, at {place}");
         if ratio > 1.0 {
             failures.push(format!("{column}: {ratio:.3}× the tolerance at {place}"));
         }
     }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    failures
 }
 
 #[test]

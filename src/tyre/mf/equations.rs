@@ -1,5 +1,13 @@
 //! The Magic Formula equations, numbered as in Pacejka, Tire and Vehicle Dynamics 3rd ed.,
 //! appendix 3 ("4.E…"), and the 2010 MF 6.1 paper ("A…") where MFeval follows the paper.
+//!
+//! The friction scaling factors are used as given: λ*μ = λ'μ = λμ (LMUX, LMUY), with no
+//! speed decay. The book's (4.E7) and (4.E8) write λ*μ = λμ/(1 + λμV·Vs/V0) and
+//! λ'μ = Aμ·λ*μ/(1 + (Aμ − 1)·λ*μ) and suggest Aμ = 10. MFeval takes Aμ = 1 and λμV = 0 on
+//! purpose, stating beside those equations that this is what matches TNO's MF-Tyre, and
+//! trackside agrees with MFeval on every scaling factor changed from 1
+//! (`tests/mf61_reference.rs`, the scaled file). Aμ = 10 would move every result with a
+//! friction scaling other than 1 away from the reference: it is not a bug to fix.
 
 use std::f64::consts::PI;
 
