@@ -24,6 +24,14 @@ pub fn interpolate_after(xs: &[f64], ys: &[f64], after: usize, x: f64) -> f64 {
     }
 }
 
+/// A smooth step from 0 at `x = from` to 1 at `x = to`: ξ − sin(2πξ)/(2π) with
+/// ξ = (x − from)/(to − from), level outside, its slope zero at both ends (Chrono's
+/// `ChFunctionSineStep`, used there to switch effects on at low speed).
+pub fn sine_step(x: f64, from: f64, to: f64) -> f64 {
+    let xi = ((x - from) / (to - from)).clamp(0.0, 1.0);
+    xi - (std::f64::consts::TAU * xi).sin() / std::f64::consts::TAU
+}
+
 /// The classical fourth-order Runge-Kutta step (Butcher 2016, §23): x(t + h) from x(t) for
 /// x' = f(t, x).
 pub fn rk4<const N: usize>(
@@ -54,6 +62,13 @@ mod tests {
         assert_eq!(interpolate(&xs, &ys, -1.0), 0.0);
         assert_eq!(interpolate(&xs, &ys, 9.0), 3.0);
         assert!(interpolate(&[], &[], 1.0).is_nan());
+    }
+
+    #[test]
+    fn the_sine_step_is_level_outside_and_half_way_in_the_middle() {
+        assert_eq!(sine_step(0.0, 1.0, 3.0), 0.0);
+        assert_eq!(sine_step(4.0, 1.0, 3.0), 1.0);
+        assert!((sine_step(2.0, 1.0, 3.0) - 0.5).abs() < 1e-15);
     }
 
     #[test]

@@ -262,6 +262,41 @@ fn fiala_rolling_resistance_and_edge_cases() {
     assert_eq!(t.forces(&o).my_nm, Some(10.0));
     o.vx_mps = 0.0;
     assert_eq!(t.forces(&o).my_nm, Some(0.0));
+    // Between 0.125 and 0.5 m/s it fades in as ξ − sin(2πξ)/(2π): a quarter of the way
+    // (0.21875 m/s) gives 0.25 − 1/(2π) = 0.0908451, halfway one half, and it meets the full
+    // moment at 0.5 m/s with no jump anywhere.
+    for (vx, share) in [
+        (0.1, 0.0),
+        (0.125, 0.0),
+        (0.21875, 0.25 - 1.0 / std::f64::consts::TAU),
+        (0.3125, 0.5),
+        (0.5, 1.0),
+        (0.7, 1.0),
+    ] {
+        o.vx_mps = vx;
+        let my = t.forces(&o).my_nm.unwrap();
+        assert!((my + 10.0 * share).abs() < 1e-12, "Vx {vx}: My {my}");
+    }
+    let my_at = |vx_mps: f64| {
+        let o = Operating {
+            vx_mps,
+            ..op(1000.0, 0.0, 0.0)
+        };
+        t.forces(&o).my_nm.unwrap()
+    };
+    let steps: Vec<f64> = (0..=400)
+        .map(|k| my_at(-0.6 + 1.2 * f64::from(k) / 400.0))
+        .collect();
+    let largest_jump = steps
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .fold(0.0, f64::max);
+    // The steepest part of the fade is 2·10 N·m over 0.375 m/s, 0.16 N·m a 3 mm/s step; a
+    // switch of sign at standstill would be 20 N·m.
+    assert!(
+        largest_jump < 0.2,
+        "My jumps by {largest_jump} N·m between 3 mm/s steps"
+    );
     // Camber has no effect.
     let mut c = op(1000.0, 0.05, 0.05);
     let flat = t.forces(&c);

@@ -15,6 +15,11 @@
 //! Mz > 0, My < 0 rolling forward.
 
 use super::{Forces, Operating};
+use crate::numeric::sine_step;
+
+/// The speeds between which the rolling-resistance moment fades in, m/s (Chrono's Fiala tyre).
+const MY_FADE_FROM_MPS: f64 = 0.125;
+const MY_FADE_TO_MPS: f64 = 0.5;
 
 /// Parameters of the Fiala tyre (the ten inputs of the Adams Fiala property file).
 ///
@@ -69,7 +74,9 @@ impl Fiala {
     /// * lateral, critical slip angle α* = atan(3·μ·Fz / Cα):
     ///   |α| ≤ α*: H = 1 − Cα·|tan α| / (3·μ·Fz), Fy = −sign(α)·μFz·(1 − H³),
     ///   Mz = sign(α)·2·μFz·R2·(1 − H)·H³; otherwise Fy = −sign(α)·μFz, Mz = 0;
-    /// * My = −Cr·Fz·sign(Vx) (zero when Vx = 0), Mx is not modelled.
+    /// * My = −Cr·Fz·sign(Vx)·s(|Vx|), where s fades the moment in smoothly from 0 at
+    ///   0.125 m/s to 1 at 0.5 m/s ([`sine_step`], as Chrono's Fiala tyre does), so there is no
+    ///   jump at standstill; Mx is not modelled.
     ///
     /// S_Lα is clamped to 1 (the Adams definition of μ1 is friction at 100 % slip) so that μ
     /// stays between μ1 and μ0 instead of extrapolating beyond full sliding.
@@ -93,11 +100,8 @@ impl Fiala {
 
         let fx_n = self.longitudinal(op.kappa, mu_fz);
         let (fy_n, mz_nm) = self.lateral(op.alpha_rad, tan_alpha, mu_fz);
-        let my_nm = if op.vx_mps == 0.0 {
-            0.0
-        } else {
-            -self.rolling_resistance_m * fz * op.vx_mps.signum()
-        };
+        let fade_in = sine_step(op.vx_mps.abs(), MY_FADE_FROM_MPS, MY_FADE_TO_MPS);
+        let my_nm = -self.rolling_resistance_m * fz * op.vx_mps.signum() * fade_in;
 
         Forces {
             fx_n,
