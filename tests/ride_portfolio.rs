@@ -104,7 +104,8 @@ fn tables_have_the_agreed_ids() {
             "ride_travel",
             "ride_modes",
             "ride_winner",
-            "ride_dampers"
+            "ride_dampers",
+            "ride_cost"
         ]
     );
     for t in &ride.tables {

@@ -101,6 +101,35 @@ pub struct Metrics {
     pub cost: f64,
 }
 
+/// The minimum of the cost J itself over (C_f, C_r) in the search box, searched from the best
+/// ranked case: the ranking compares a few combinations of the per-metric optima, and J's own
+/// minimum lies between them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JOptimum {
+    pub metrics: Metrics,
+    /// The optimum lies on the search box's edge (a wider box might find a lower J).
+    pub on_edge: bool,
+}
+
+/// How J is normalised, for the screen, the tables and `report`: it cannot be compared
+/// between setups.
+pub const COST_BASIS: &str = "J = Σ weight·RMS/RMS min, each RMS min this setup's own lowest over \
+     the ranked cases: J compares dampers on this car, not one car with another (use the \
+     weighted RMS for that)";
+/// The fixed scales of the weighted RMS, in the cost's metric order: patch forces in kN,
+/// accelerations in m/s² and rad/s².
+pub const WEIGHTED_RMS_SCALES: [f64; 4] = [1000.0, 1000.0, 1.0, 1.0];
+pub const WEIGHTED_RMS_BASIS: &str = "Σ weight·RMS/scale with fixed scales (patch forces in kN, \
+     heave in m/s², pitch in rad/s²): comparable between setups";
+
+/// The weighted sum of the absolute RMS values of the cost's four metrics
+/// ([`WEIGHTED_RMS_SCALES`]): unlike J it does not depend on the setup's own minima.
+pub fn weighted_rms(rms: &[f64; OUTPUTS], weights: [f64; 4]) -> f64 {
+    (0..4)
+        .map(|i| weights[i] * rms[i] / WEIGHTED_RMS_SCALES[i])
+        .sum()
+}
+
 /// The theoretical ζ = 0.4 dampers (portfolio §2.3) beside the winner (§2.6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Theory {
@@ -142,6 +171,7 @@ pub struct Solution {
     pub optima: [Optimum; 4],
     pub ranking: Ranking,
     pub best: Case,
+    pub j_optimum: JOptimum,
     pub theory: Theory,
     pub travel: TravelCheck,
     pub sweeps: [Sweep; 2],
@@ -296,6 +326,18 @@ impl Ride {
                 "rms_min": OUTPUT_KEYS[..4].iter().zip(s.ranking.minima)
                     .map(|(k, v)| (k.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
             },
+            "j_optimum": {
+                "cf_ns_per_m": s.j_optimum.metrics.dampers[0],
+                "cr_ns_per_m": s.j_optimum.metrics.dampers[1],
+                "cost": s.j_optimum.metrics.cost,
+                "on_edge": s.j_optimum.on_edge,
+                "rms": outputs(&s.j_optimum.metrics.rms),
+            },
+            "cost_basis": COST_BASIS,
+            "weighted_rms": weighted_rms(&s.baseline.rms, s.ranking.weights),
+            "weighted_rms_best": weighted_rms(&s.best.rms, s.ranking.weights),
+            "weighted_rms_j_optimum": weighted_rms(&s.j_optimum.metrics.rms, s.ranking.weights),
+            "weighted_rms_basis": WEIGHTED_RMS_BASIS,
             "theory": {
                 "zeta": s.theory.zeta,
                 "cf_ns_per_m": s.theory.metrics.dampers[0], "cr_ns_per_m": s.theory.metrics.dampers[1],
@@ -348,6 +390,13 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         ),
     };
     let baseline = metrics(inputs.dampers(), evaluator.rms(&car, inputs.dampers()));
+    let (j_dampers, _, j_bounds) = optimise::minimise_from(search, best.dampers, best.cost, |d| {
+        metrics(d, evaluator.rms(&car, d)).cost
+    });
+    let j_optimum = JOptimum {
+        metrics: metrics(j_dampers, evaluator.rms(&car, j_dampers)),
+        on_edge: j_bounds.iter().any(Option::is_some),
+    };
     let theory_dampers = critical.map(|c| FIRST_GUESS_ZETA * c);
     let theory = Theory {
         zeta: FIRST_GUESS_ZETA,
@@ -439,6 +488,7 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         optima,
         ranking,
         best,
+        j_optimum,
         theory,
         travel,
         sweeps,

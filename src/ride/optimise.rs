@@ -93,15 +93,7 @@ pub fn optimise(
             if v.is_finite() { v } else { f64::INFINITY }
         };
         let (s, rms, iterations) = nelder_mead(start, start_rms, 1.0 / (GRID - 1) as f64, &mut f);
-        let bounds = s.map(|v| {
-            if v <= EDGE_TOL {
-                Some(Bound::Min)
-            } else if v >= 1.0 - EDGE_TOL {
-                Some(Bound::Max)
-            } else {
-                None
-            }
-        });
+        let bounds = bounds_of(s);
         Optimum {
             metric,
             dampers: search.dampers(s),
@@ -109,6 +101,39 @@ pub fn optimise(
             iterations,
             evaluations,
             bounds,
+        }
+    })
+}
+
+/// The minimum of `f` inside `search` by Nelder-Mead from the dampers `start` (whose value is
+/// `start_value`), the first simplex half a grid cell: [C_f, C_r], the value, and the bound
+/// each axle's damper sits on. Used for the cost J itself, from the best ranked case.
+pub fn minimise_from(
+    search: SearchBox,
+    start: [f64; 2],
+    start_value: f64,
+    mut f: impl FnMut([f64; 2]) -> f64,
+) -> ([f64; 2], f64, [Option<Bound>; 2]) {
+    let s0 =
+        [0, 1].map(|j| ((start[j] - search.lo[j]) / (search.hi[j] - search.lo[j])).clamp(0.0, 1.0));
+    let mut in_box = |s: [f64; 2]| {
+        let v = f(search.dampers(s));
+        if v.is_finite() { v } else { f64::INFINITY }
+    };
+    let step = 0.5 / (GRID - 1) as f64;
+    let (s, value, _) = nelder_mead(s0, start_value, step, &mut in_box);
+    (search.dampers(s), value, bounds_of(s))
+}
+
+/// The bound of the box each coordinate sits on.
+fn bounds_of(s: [f64; 2]) -> [Option<Bound>; 2] {
+    s.map(|v| {
+        if v <= EDGE_TOL {
+            Some(Bound::Min)
+        } else if v >= 1.0 - EDGE_TOL {
+            Some(Bound::Max)
+        } else {
+            None
         }
     })
 }

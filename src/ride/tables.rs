@@ -1,10 +1,11 @@
 //! The ride tables: one model for screen, report and CSV (`ride_metrics`, `ride_optima`,
-//! `ride_ranking`, `ride_cases`, `ride_travel`, `ride_modes`, `ride_winner`, `ride_dampers`).
+//! `ride_ranking`, `ride_cases`, `ride_travel`, `ride_modes`, `ride_winner`, `ride_dampers`,
+//! `ride_cost`).
 
 use super::inputs::RideInputs;
 use super::model::OUTPUTS;
 use super::ranking::Source;
-use super::{OUTPUT_KEYS, OUTPUT_NAMES, OUTPUT_UNITS, Solution};
+use super::{COST_BASIS, Metrics, OUTPUT_KEYS, OUTPUT_NAMES, OUTPUT_UNITS, Solution, weighted_rms};
 use crate::table::{Cell, Column, Table};
 
 const WHY: &str = "not finite for this setup";
@@ -58,6 +59,7 @@ pub fn tables(solution: &Result<Solution, String>, inputs: &RideInputs) -> Vec<T
         modes_rows(s),
         winner_rows(s),
         dampers_rows(s, inputs),
+        cost_rows(s),
     ];
     let mut out: Vec<Table> = specs
         .iter()
@@ -188,6 +190,44 @@ fn specs() -> Vec<Spec> {
                 ("zeta_best", "ζ best (c/Cc)", "-"),
             ],
         ),
+        (
+            "ride_cost",
+            COST_BASIS,
+            vec![
+                ("dampers", "dampers", ""),
+                ("cf_ns_per_m", "Cf", "N·s/m"),
+                ("cr_ns_per_m", "Cr", "N·s/m"),
+                ("cost", "cost J", "-"),
+                ("weighted_rms", "weighted RMS", "-"),
+                ("on_edge", "on the box edge", ""),
+            ],
+        ),
+    ]
+}
+
+/// J and the weighted RMS at the setup's dampers, the best ranked case and J's own minimum.
+fn cost_rows(s: &Solution) -> Vec<Vec<Cell>> {
+    let w = s.ranking.weights;
+    let row = |name: &str, m: &Metrics, edge: &str| {
+        vec![
+            Cell::from(name),
+            num(m.dampers[0]),
+            num(m.dampers[1]),
+            num(m.cost),
+            num(weighted_rms(&m.rms, w)),
+            Cell::from(edge),
+        ]
+    };
+    let best = Metrics {
+        dampers: s.best.dampers,
+        rms: s.best.rms,
+        cost: s.best.cost,
+    };
+    let edge = if s.j_optimum.on_edge { "yes" } else { "no" };
+    vec![
+        row("setup", &s.baseline, ""),
+        row("best ranked case", &best, ""),
+        row("J optimum", &s.j_optimum.metrics, edge),
     ]
 }
 
