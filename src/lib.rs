@@ -11,6 +11,7 @@ pub mod derived;
 pub mod export;
 pub mod file_io;
 pub mod handling;
+pub mod headline;
 pub mod numeric;
 pub mod report;
 pub mod ride;

@@ -41,6 +41,14 @@ enum Command {
         /// file, a bad one exits 1).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Only this table, by its id (the CSV file's name without .csv, e.g. ride_cases);
+        /// repeatable, printed in the order given; an unknown id exits 1 and lists them all.
+        #[arg(long = "table", value_name = "ID")]
+        table: Vec<String>,
+        /// The headline figures of every analysis, one screen long (with --table, the
+        /// figures first, then those tables).
+        #[arg(long)]
+        summary: bool,
     },
     /// Write every table and series as CSV files into a folder.
     Export {
@@ -167,7 +175,21 @@ fn main() -> ExitCode {
             Err(code) => code,
         },
         Some(Command::Check { setups }) => cli::check(&setups),
-        Some(Command::Report { setup, json, set }) => cli::report(setup.as_deref(), json, &set),
+        Some(Command::Report {
+            setup,
+            json,
+            set,
+            table,
+            summary,
+        }) => cli::report(
+            setup.as_deref(),
+            &cli::ReportRequest {
+                json,
+                set: &set,
+                tables: &table,
+                summary,
+            },
+        ),
         Some(Command::Export { setup, out, set }) => cli::export(setup.as_deref(), &out, &set),
         Some(Command::Tyre { command }) => command.run(),
         Some(Command::New { path, force }) => cli::new(&path, force),

@@ -2,9 +2,10 @@
 
 use serde_json::{Map, Value as Json, json};
 
+use crate::headline::headlines;
 use crate::setup::SetupFile;
 use crate::solve::Results;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, Table, format_significant};
 use crate::text::printable;
 
 /// Significant figures in text reports and on screen.
@@ -79,17 +80,79 @@ pub fn table_text(table: &Table) -> String {
     out
 }
 
+/// What a report holds beyond its header: with neither, everything.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Selection<'a> {
+    /// These tables, in this order (ids the results have).
+    pub tables: &'a [String],
+    /// The headline figures of every analysis ([`crate::headline`]).
+    pub summary: bool,
+}
+
+impl Selection<'_> {
+    fn everything(&self) -> bool {
+        self.tables.is_empty() && !self.summary
+    }
+}
+
 /// The whole text report; text from the setup (names, notes, paths) has its control
 /// characters escaped.
 pub fn text(file: &SetupFile, results: &Results) -> String {
+    text_selected(file, results, &Selection::default())
+}
+
+/// The text report of a selection: the headline figures first, then the tables asked for.
+pub fn text_selected(file: &SetupFile, results: &Results, selection: &Selection) -> String {
     let mut out = format!(
         "trackside report: {}\nsetup: {}\n",
         printable(&file.setup.meta.name),
         printable(&file.display_name())
     );
-    for table in results.tables() {
+    if selection.summary {
+        out.push('\n');
+        out += &summary_text(&json(file, results));
+    }
+    for table in selected_tables(results, selection) {
         out.push('\n');
         out += &table_text(table);
+    }
+    out
+}
+
+/// The tables a selection asks for, in its order (every table when it names none and asks for
+/// no summary).
+fn selected_tables<'a>(results: &'a Results, selection: &Selection) -> Vec<&'a Table> {
+    let all = results.tables();
+    if selection.everything() {
+        return all;
+    }
+    selection
+        .tables
+        .iter()
+        .filter_map(|id| all.iter().find(|t| &t.id == id).copied())
+        .collect()
+}
+
+/// The headline figures as aligned lines: name, value, unit; a figure the report lacks says
+/// so instead of a number.
+fn summary_text(report: &Json) -> String {
+    let rows = headlines(report);
+    let width = rows
+        .iter()
+        .map(|(h, _)| h.name.chars().count())
+        .max()
+        .unwrap_or(0);
+    let mut out = String::from("Headline figures\n");
+    for (h, value) in rows {
+        let pad = " ".repeat(width - h.name.chars().count());
+        let value = match value {
+            Some(v) => {
+                let unit = if h.unit == "-" { "" } else { h.unit };
+                format!("{:>12} {unit}", format_significant(v, DIGITS))
+            }
+            None => format!("{:>12}", "(not found)"),
+        };
+        out += &format!("{}{pad}  {}\n", h.name, value.trim_end());
     }
     out
 }
@@ -113,6 +176,31 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         "handling": results.handling.json(),
         "tables": tables,
     })
+}
+
+/// The JSON report of a selection: with `--summary` the headline figures (`summary`, each
+/// with `path`, `name`, `unit`, `value`), with `--table` only those tables under `tables`;
+/// the analysis objects stay whole either way, since scripts read them by path.
+pub fn json_selected(file: &SetupFile, results: &Results, selection: &Selection) -> Json {
+    let mut report = json(file, results);
+    if selection.everything() {
+        return report;
+    }
+    let summary: Vec<Json> = headlines(&report)
+        .into_iter()
+        .map(|(h, value)| json!({ "path": h.path, "name": h.name, "unit": h.unit, "value": value }))
+        .collect();
+    let tables: Map<String, Json> = selected_tables(results, selection)
+        .into_iter()
+        .map(|t| (t.id.clone(), serde_json::to_value(t).unwrap_or(Json::Null)))
+        .collect();
+    if let Json::Object(object) = &mut report {
+        object.insert("tables".into(), Json::Object(tables));
+        if selection.summary {
+            object.insert("summary".into(), Json::Array(summary));
+        }
+    }
+    report
 }
 
 /// A key/value table (`key` and `value` columns) as one JSON object; missing values are null.

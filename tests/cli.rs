@@ -251,3 +251,39 @@ fn keys_lists_every_setup_key_and_the_readme_documents_them() {
         );
     }
 }
+
+#[test]
+fn report_summary_gives_every_headline_figure_as_the_json_has_it() {
+    let o = trackside(&["report", "setups/fs-combustion.toml", "--summary", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let full = trackside(&["report", "setups/fs-combustion.toml", "--json"]);
+    let full: serde_json::Value = serde_json::from_str(&stdout(&full)).unwrap();
+    let figures = summary["summary"].as_array().unwrap();
+    assert_eq!(figures.len(), trackside::headline::HEADLINES.len());
+    for figure in figures {
+        let path = figure["path"].as_str().unwrap();
+        let value = figure["value"].as_f64();
+        assert!(value.is_some(), "{path} has no value");
+        assert_eq!(value, trackside::headline::number_at(&full, path), "{path}");
+    }
+    let text = stdout(&trackside(&["report", "setups/fs-combustion.toml", "--summary"]));
+    assert!(text.lines().count() < 24, "one screen long:\n{text}");
+    assert!(text.contains("acceleration event, 75 m"), "{text}");
+    assert!(!text.contains("Acceleration splits"), "no tables unless asked for");
+}
+
+#[test]
+fn report_table_prints_the_named_tables_in_order_and_refuses_an_unknown_one() {
+    let o = trackside(&["report", "--table", "ride_cost", "--table", "accel_splits"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = stdout(&o);
+    let ride = text.find("J optimum").unwrap();
+    let accel = text.find("Acceleration splits").unwrap();
+    assert!(ride < accel);
+    assert!(!text.contains("Tyre models compared"), "{text}");
+    let o = trackside(&["report", "--table", "ride_costs"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--table ride_costs: no such table"));
+    assert!(stderr(&o).contains("ride_cost,"));
+}

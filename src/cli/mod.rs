@@ -69,16 +69,43 @@ pub fn check(paths: &[std::path::PathBuf]) -> u8 {
 }
 
 /// `trackside report [SETUP] [--json] [--set KEY=VALUE]...`.
-pub fn report(path: Option<&Path>, json: bool, set: &[String]) -> u8 {
-    let file = match overrides(set).and_then(|o| open(path, &o)) {
+/// What `report` prints: everything, or the headline figures, or some tables (or both).
+pub struct ReportRequest<'a> {
+    pub json: bool,
+    pub set: &'a [String],
+    /// `--table ID`, in the order given; none: every table (unless `summary`).
+    pub tables: &'a [String],
+    pub summary: bool,
+}
+
+pub fn report(path: Option<&Path>, request: &ReportRequest) -> u8 {
+    let file = match overrides(request.set).and_then(|o| open(path, &o)) {
         Ok(f) => f,
         Err(code) => return code,
     };
     let results = solve(&file.setup);
-    let text = if json {
-        serde_json::to_string_pretty(&report::json(&file, &results)).unwrap_or_default() + "\n"
+    let known: Vec<&str> = results.tables().iter().map(|t| t.id.as_str()).collect();
+    let unknown: Vec<&String> = request
+        .tables
+        .iter()
+        .filter(|id| !known.contains(&id.as_str()))
+        .collect();
+    if !unknown.is_empty() {
+        for id in unknown {
+            complain(format!("--table {id}: no such table"));
+        }
+        complain(format!("the tables are: {}", known.join(", ")));
+        return INVALID;
+    }
+    let selection = report::Selection {
+        tables: request.tables,
+        summary: request.summary,
+    };
+    let text = if request.json {
+        let json = report::json_selected(&file, &results, &selection);
+        serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"
     } else {
-        report::text(&file, &results)
+        report::text_selected(&file, &results, &selection)
     };
     print_out(&text)
 }

@@ -1,0 +1,168 @@
+//! The headline figures of every analysis: one list, read from `report --json` by dotted
+//! paths (`accel.t_75m_event_s`, `handling.tangent_speed.0.formula_mps`), for
+//! `report --summary` and anything else that wants the few numbers a setup is judged by.
+
+use serde_json::Value as Json;
+
+/// Which way a figure gets better.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Better {
+    Lower,
+    Higher,
+    /// Neither: a property of the car (a stiffness, a balance) rather than a score.
+    Neither,
+}
+
+/// One headline figure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Headline {
+    /// The path in `report --json`.
+    pub path: &'static str,
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub better: Better,
+}
+
+const fn figure(
+    path: &'static str,
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+) -> Headline {
+    Headline {
+        path,
+        name,
+        unit,
+        better,
+    }
+}
+
+/// Every headline figure, analysis by analysis.
+pub const HEADLINES: &[Headline] = &[
+    figure(
+        "accel.t_75m_event_s",
+        "acceleration event, 75 m",
+        "s",
+        Better::Lower,
+    ),
+    figure("accel.t_75m_s", "75 m from standstill", "s", Better::Lower),
+    figure(
+        "accel.t_100m_s",
+        "100 m from standstill",
+        "s",
+        Better::Lower,
+    ),
+    figure("accel.t_0_100kmh_s", "0-100 km/h", "s", Better::Lower),
+    figure("accel.v_75m_kmh", "speed at 75 m", "km/h", Better::Higher),
+    figure(
+        "ride.baseline.cost",
+        "ride cost J, setup dampers",
+        "-",
+        Better::Lower,
+    ),
+    figure(
+        "ride.best.cost",
+        "ride cost J, best ranked case",
+        "-",
+        Better::Lower,
+    ),
+    figure(
+        "ride.best.cf_ns_per_m",
+        "best case front damper",
+        "N·s/m",
+        Better::Neither,
+    ),
+    figure(
+        "ride.best.cr_ns_per_m",
+        "best case rear damper",
+        "N·s/m",
+        Better::Neither,
+    ),
+    figure(
+        "ride.j_optimum.cost",
+        "ride cost J, J optimum",
+        "-",
+        Better::Lower,
+    ),
+    figure(
+        "ride.j_optimum.cf_ns_per_m",
+        "J optimum front damper",
+        "N·s/m",
+        Better::Neither,
+    ),
+    figure(
+        "ride.j_optimum.cr_ns_per_m",
+        "J optimum rear damper",
+        "N·s/m",
+        Better::Neither,
+    ),
+    figure(
+        "ride.weighted_rms",
+        "ride weighted RMS, setup dampers",
+        "-",
+        Better::Lower,
+    ),
+    figure(
+        "handling.k_s2_per_m2",
+        "stability factor K",
+        "s²/m²",
+        Better::Neither,
+    ),
+    figure(
+        "handling.static_margin",
+        "static margin",
+        "-",
+        Better::Neither,
+    ),
+    figure(
+        "handling.cornering_stiffness_n_per_rad.front",
+        "front axle cornering stiffness",
+        "N/rad",
+        Better::Neither,
+    ),
+    figure(
+        "handling.cornering_stiffness_n_per_rad.rear",
+        "rear axle cornering stiffness",
+        "N/rad",
+        Better::Neither,
+    ),
+    figure(
+        "handling.tangent_speed.0.formula_mps",
+        "tangent speed",
+        "m/s",
+        Better::Neither,
+    ),
+];
+
+/// The value at a dotted path (object keys and array indices), if it is a number.
+pub fn number_at(json: &Json, path: &str) -> Option<f64> {
+    path.split('.')
+        .try_fold(json, |node, step| match node {
+            Json::Array(items) => items.get(step.parse::<usize>().ok()?),
+            _ => node.get(step),
+        })
+        .and_then(Json::as_f64)
+}
+
+/// Every headline figure of a report, with its value where the report has one.
+pub fn headlines(report: &Json) -> Vec<(Headline, Option<f64>)> {
+    HEADLINES
+        .iter()
+        .map(|h| (*h, number_at(report, h.path)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn paths_read_objects_and_arrays() {
+        let report = json!({ "a": { "b": [ { "c": 2.5 } ], "t": "text" } });
+        assert_eq!(number_at(&report, "a.b.0.c"), Some(2.5));
+        assert_eq!(number_at(&report, "a.b.1.c"), None);
+        assert_eq!(number_at(&report, "a.t"), None);
+        assert_eq!(number_at(&report, "x"), None);
+    }
+}
