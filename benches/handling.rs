@@ -1,5 +1,5 @@
 //! `cargo bench --bench handling`: the handling analysis of the shipped setups. Budgets
-//! (issue 6 §6): the linear analysis ≤ 1 ms; the nonlinear trim and all simulations ≤ 20 ms.
+//! (budgets): the linear analysis ≤ 1 ms; the nonlinear trim and all simulations ≤ 20 ms.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -1,5 +1,5 @@
 //! `cargo bench --bench ride`: one damper evaluation (all six RMS values), the optimisation with
-//! the ranking, and the whole ride analysis (issue 5 budgets: ≤ 20 µs and ≤ 10 ms).
+//! the ranking, and the whole ride analysis (budgets: ≤ 20 µs and ≤ 10 ms).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -267,10 +267,17 @@ fn report_summary_gives_every_headline_figure_as_the_json_has_it() {
         assert!(value.is_some(), "{path} has no value");
         assert_eq!(value, trackside::headline::number_at(&full, path), "{path}");
     }
-    let text = stdout(&trackside(&["report", "setups/fs-combustion.toml", "--summary"]));
+    let text = stdout(&trackside(&[
+        "report",
+        "setups/fs-combustion.toml",
+        "--summary",
+    ]));
     assert!(text.lines().count() < 24, "one screen long:\n{text}");
     assert!(text.contains("acceleration event, 75 m"), "{text}");
-    assert!(!text.contains("Acceleration splits"), "no tables unless asked for");
+    assert!(
+        !text.contains("Acceleration splits"),
+        "no tables unless asked for"
+    );
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! The handling analysis of the shipped setups and of random valid ones: it never panics,
 //! never gives a non-finite number, and says why a value is missing; its tables and JSON have
-//! the shape issue 6 §4 asks for.
+//! the shape the Handling screen draws.
 
 mod common;
 

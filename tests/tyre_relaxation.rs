@@ -1,4 +1,4 @@
-//! Slip relaxation (issue 7 stage 1): the PAC2002 relaxation lengths against their closed form
+//! Slip relaxation: the PAC2002 relaxation lengths against their closed form
 //! at the nominal load, step responses that settle on the steady Magic Formula and reach 63 %
 //! after one relaxation length at small slip, and a model that stays finite at standstill.
 

@@ -1,4 +1,4 @@
-//! The in-plane rigid ring (issue 7 stage 2) against closed forms: the free sidewall modes and
+//! The in-plane rigid ring against closed forms: the free sidewall modes and
 //! the in-contact vertical mode by their periods, the static series stiffnesses, the series
 //! chain's relaxation length after a step in slip, the steady force it settles on (linear tyre
 //! and the team's Magic Formula), and a model that stays finite at standstill and in lift-off.

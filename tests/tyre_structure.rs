@@ -1,4 +1,4 @@
-//! The structure of the MF-Swift-style tyre (issue 7 stages 2 and 3): what the property file
+//! The structure of the MF-Swift-style tyre (the rigid ring and enveloping): what the property file
 //! gives is used as written, the ring and residual in series give the file's overall static
 //! stiffnesses, missing keys get their documented estimates, and bad values are refused at the
 //! key and line.

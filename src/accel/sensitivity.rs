@@ -138,7 +138,7 @@ impl Sensitivity {
     }
 }
 
-/// Every parameter's row, in the order.
+/// Every parameter's row, in the order of [`PARAMETERS`].
 pub fn sensitivities(inputs: &StudyInputs) -> Vec<Sensitivity> {
     PARAMETERS.iter().map(|p| sensitivity(p, inputs)).collect()
 }

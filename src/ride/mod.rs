@@ -1,4 +1,4 @@
-//! Ride optimisation (portfolio §2, issue 5): a pitch-plane half car on a road, the RMS of the
+//! Ride optimisation (portfolio §2): a pitch-plane half car on a road, the RMS of the
 //! contact-patch force variations, heave and pitch accelerations and suspension travels, the
 //! per-metric damper optima (§2.3, Table 3), the cost ("cosh") function ranking of their
 //! combinations with the refinement of cases 17-20 (§2.4, Tables 8-10), the travel check

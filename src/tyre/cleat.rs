@@ -1,4 +1,4 @@
-//! The cleat run of the transient view (issue 7, stages 2 and 3): a rig holds the axle at its
+//! The cleat run of the transient view (the rigid ring on an enveloped road): a rig holds the axle at its
 //! static loaded height and rolls the tyre at constant speed and free-rolling spin over the
 //! shipped test road `assets/roads/cleat-step.csv` (a 15 mm cleat at 5 m, a 10 mm step up at
 //! 12 m), once with point contact (the road under the wheel centre, as a tyre spring sees it)

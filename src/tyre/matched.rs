@@ -1,4 +1,4 @@
-//! One tyre, four models (issue 3 §3): Fiala and Brush parameters derived from the axle's
+//! One tyre, four models: Fiala and Brush parameters derived from the axle's
 //! reference tyre (its Magic Formula property file, or the simple MF) at one load, so that the
 //! models share cornering stiffness, slip stiffness and peak friction and differ only in shape.
 //!

@@ -1,4 +1,4 @@
-//! Slip relaxation, the first stage of the MF-Swift-style transient tyre (issue 7): one
+//! Slip relaxation, the first stage of the MF-Swift-style transient tyre: one
 //! first-order lag per slip quantity on top of the steady Magic Formula.
 //!
 //! Relaxation lengths (Pacejka 2012 §7.2; Besselink, Schmeitz and Pacejka 2010, as MFeval 4.3

@@ -1,4 +1,4 @@
-//! The structural parameters of the MF-Swift-style tyre (issue 7, stages 2 and 3): the rigid
+//! The structural parameters of the MF-Swift-style tyre (the rigid ring and enveloping): the rigid
 //! ring's belt, sidewalls and residual stiffness, the contact length and the enveloping cams,
 //! from a property file's `[INERTIA]`, `[STRUCTURAL]` and `[CONTACT_PATCH]` keys (MF-Swift 6.1
 //! names), with a documented estimate for every key the file leaves out.

@@ -1,4 +1,4 @@
-//! Step responses of the relaxed tyre (issue 7 stage 1): Fy after a step in slip angle and Fx
+//! Step responses of the relaxed tyre: Fy after a step in slip angle and Fx
 //! after a step in slip ratio, rolling at constant speed and load, against the steady Magic
 //! Formula, with the distance the force takes to reach 63 % of its new value.
 
