@@ -7,6 +7,7 @@
 pub mod accel;
 pub mod assets;
 pub mod cli;
+pub mod compare;
 pub mod derived;
 pub mod export;
 pub mod file_io;

@@ -50,6 +50,17 @@ enum Command {
         #[arg(long)]
         summary: bool,
     },
+    /// Compare two setups: the keys that differ, then every headline figure of both with
+    /// the difference (exit 0 whatever differs).
+    Compare {
+        /// The setup compared against.
+        base: PathBuf,
+        /// The setup compared with it.
+        other: PathBuf,
+        /// Print one JSON document (`compare`: `changed_keys`, `figures`).
+        #[arg(long)]
+        json: bool,
+    },
     /// Write every table and series as CSV files into a folder.
     Export {
         /// Setup file (default: the built-in FS EV setup).
@@ -190,6 +201,7 @@ fn main() -> ExitCode {
                 summary,
             },
         ),
+        Some(Command::Compare { base, other, json }) => cli::compare(&base, &other, json),
         Some(Command::Export { setup, out, set }) => cli::export(setup.as_deref(), &out, &set),
         Some(Command::Tyre { command }) => command.run(),
         Some(Command::New { path, force }) => cli::new(&path, force),

@@ -2,6 +2,7 @@
 
 use serde_json::{Map, Value as Json, json};
 
+use crate::compare::{ChangedKey, Figure};
 use crate::headline::headlines;
 use crate::setup::SetupFile;
 use crate::solve::Results;
@@ -176,6 +177,96 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         "handling": results.handling.json(),
         "tables": tables,
     })
+}
+
+/// `trackside compare` as text: the two setups, the keys that differ, then every headline
+/// figure with base, other and the signed difference, saying which is better where that has
+/// a meaning (`+0.012 s (worse)`).
+pub fn compare_text(
+    base: &SetupFile,
+    other: &SetupFile,
+    changed: &[ChangedKey],
+    figures: &[Figure],
+) -> String {
+    let mut out = format!(
+        "trackside compare\nbase:  {} ({})\nother: {} ({})\n\n",
+        printable(&base.display_name()),
+        printable(&base.setup.meta.name),
+        printable(&other.display_name()),
+        printable(&other.setup.meta.name)
+    );
+    if changed.is_empty() {
+        out += "No key differs.\n";
+    } else {
+        out += "Keys that differ (base -> other)\n";
+        for c in changed {
+            out += &format!(
+                "{}: {} -> {}\n",
+                c.key,
+                printable(&c.base),
+                printable(&c.other)
+            );
+        }
+    }
+    let value =
+        |v: Option<f64>| v.map_or_else(|| "(none)".into(), |v| format_significant(v, DIGITS));
+    let rows: Vec<[String; 4]> = figures
+        .iter()
+        .map(|f| {
+            let unit = if f.headline.unit == "-" {
+                ""
+            } else {
+                f.headline.unit
+            };
+            let delta = match (f.delta(), f.better()) {
+                (Some(d), better) => {
+                    let verdict = match better {
+                        Some("other") => " (better)",
+                        Some("base") => " (worse)",
+                        _ => "",
+                    };
+                    let sign = if d < 0.0 { "-" } else { "+" };
+                    let size = format_significant(d.abs(), DIGITS - 1);
+                    format!("{sign}{size} {unit}{verdict}").replace("  (", " (")
+                }
+                (None, _) => "(none)".into(),
+            };
+            [
+                f.headline.name.to_string(),
+                value(f.base),
+                value(f.other),
+                delta,
+            ]
+        })
+        .collect();
+    let header = ["figure", "base", "other", "other - base"].map(String::from);
+    let widths: Vec<usize> = (0..4)
+        .map(|i| {
+            rows.iter()
+                .chain([&header])
+                .map(|r| r[i].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    out += "\nHeadline figures\n";
+    for row in std::iter::once(&header).chain(&rows) {
+        let cells: Vec<String> = row
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let pad = " ".repeat(widths[i] - c.chars().count());
+                if i == 1 || i == 2 {
+                    format!("{pad}{c}")
+                } else {
+                    format!("{c}{pad}")
+                }
+            })
+            .collect();
+        out += cells.join("  ").trim_end();
+        out.push('\n');
+    }
+    out
 }
 
 /// The JSON report of a selection: with `--summary` the headline figures (`summary`, each

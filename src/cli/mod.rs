@@ -110,6 +110,25 @@ pub fn report(path: Option<&Path>, request: &ReportRequest) -> u8 {
     print_out(&text)
 }
 
+/// `trackside compare BASE OTHER [--json]`: the keys that differ, then every headline figure
+/// of both with the difference; exit 0 whatever differs.
+pub fn compare(base: &Path, other: &Path, json: bool) -> u8 {
+    let (base, other) = match (open(Some(base), &[]), open(Some(other), &[])) {
+        (Ok(b), Ok(o)) => (b, o),
+        (Err(code), _) | (_, Err(code)) => return code,
+    };
+    let report_of = |file: &SetupFile| report::json(file, &solve(&file.setup));
+    let changed = crate::compare::changed_keys(&base.setup, &other.setup);
+    let figures = crate::compare::figures(&report_of(&base), &report_of(&other));
+    let text = if json {
+        let doc = crate::compare::json(&changed, &figures);
+        serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+    } else {
+        report::compare_text(&base, &other, &changed, &figures)
+    };
+    print_out(&text)
+}
+
 /// `trackside export [SETUP] --out DIR [--set KEY=VALUE]...`.
 pub fn export(path: Option<&Path>, out: &Path, set: &[String]) -> u8 {
     let file = match overrides(set).and_then(|o| open(path, &o)) {

@@ -1,0 +1,124 @@
+//! Two setups side by side: the keys that differ, then every headline figure with the base's
+//! value, the other's and the difference (`trackside compare`).
+
+use serde_json::{Value as Json, json};
+
+use crate::headline::{Better, Headline, headlines};
+use crate::setup::{Setup, fields};
+
+/// A key whose value differs, as each setup gives it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChangedKey {
+    pub key: &'static str,
+    pub base: String,
+    pub other: String,
+}
+
+/// One headline figure of both setups.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub headline: Headline,
+    pub base: Option<f64>,
+    pub other: Option<f64>,
+}
+
+impl Figure {
+    /// Other − base, where both exist.
+    pub fn delta(&self) -> Option<f64> {
+        Some(self.other? - self.base?)
+    }
+
+    /// Which setup the figure favours: "other", "base" or "same"; `None` where better has no
+    /// meaning for the figure or a value is missing.
+    pub fn better(&self) -> Option<&'static str> {
+        let delta = self.delta()?;
+        let sign = match self.headline.better {
+            Better::Lower => -delta,
+            Better::Higher => delta,
+            Better::Neither => return None,
+        };
+        Some(if sign > 0.0 {
+            "other"
+        } else if sign < 0.0 {
+            "base"
+        } else {
+            "same"
+        })
+    }
+}
+
+/// The keys whose values differ between two setups, in the field table's order.
+pub fn changed_keys(base: &Setup, other: &Setup) -> Vec<ChangedKey> {
+    fields()
+        .iter()
+        .filter_map(|f| {
+            let (a, b) = (f.value(base), f.value(other));
+            (a != b).then(|| ChangedKey {
+                key: f.key,
+                base: a.display(),
+                other: b.display(),
+            })
+        })
+        .collect()
+}
+
+/// Every headline figure of two `report --json` documents.
+pub fn figures(base: &Json, other: &Json) -> Vec<Figure> {
+    headlines(base)
+        .into_iter()
+        .zip(headlines(other))
+        .map(|((headline, base), (_, other))| Figure {
+            headline,
+            base,
+            other,
+        })
+        .collect()
+}
+
+/// The `compare` object of `compare --json`.
+pub fn json(changed: &[ChangedKey], figures: &[Figure]) -> Json {
+    json!({
+        "compare": {
+            "changed_keys": changed.iter().map(|c| json!({
+                "key": c.key, "base": c.base, "other": c.other,
+            })).collect::<Vec<_>>(),
+            "figures": figures.iter().map(|f| json!({
+                "name": f.headline.name,
+                "path": f.headline.path,
+                "unit": f.headline.unit,
+                "base": f.base,
+                "other": f.other,
+                "delta": f.delta(),
+                "better": f.better(),
+            })).collect::<Vec<_>>(),
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn figure(better: Better, base: f64, other: f64) -> Figure {
+        Figure {
+            headline: Headline {
+                path: "a.b",
+                name: "b",
+                unit: "s",
+                better,
+            },
+            base: Some(base),
+            other: Some(other),
+        }
+    }
+
+    #[test]
+    fn better_follows_the_figures_direction() {
+        assert_eq!(figure(Better::Lower, 3.0, 2.5).better(), Some("other"));
+        assert_eq!(figure(Better::Lower, 3.0, 3.5).better(), Some("base"));
+        assert_eq!(figure(Better::Higher, 3.0, 3.5).better(), Some("other"));
+        assert_eq!(figure(Better::Higher, 3.0, 3.0).better(), Some("same"));
+        assert_eq!(figure(Better::Neither, 3.0, 3.5).better(), None);
+        assert_eq!(figure(Better::Lower, 3.0, 3.5).delta(), Some(0.5));
+    }
+}
