@@ -9,7 +9,6 @@ use trackside::ride::road::{MAX_PROFILE_ROWS, parse_profile};
 use trackside::ride::time::MAX_RUN_STEPS;
 use trackside::ride::{Ride, RideInputs};
 use trackside::setup::{self, Override};
-use trackside::tyre::Operating;
 use trackside::tyre::analysis::TyreAnalysis;
 use trackside::tyre::axle::TyreInputs;
 use trackside::tyre::cleat::cleat_run;
@@ -139,21 +138,10 @@ fn slick() -> MagicFormula {
     MagicFormula::from_file(&PropertyFile::parse(&text, "slick.tir").unwrap()).unwrap()
 }
 
-fn rolling(mf: &MagicFormula, vx_mps: f64) -> Operating {
-    Operating {
-        fz_n: mf.coefficients.fnomin,
-        kappa: 0.0,
-        alpha_rad: 0.0,
-        gamma_rad: 0.0,
-        vx_mps,
-        pressure_pa: None,
-    }
-}
-
 #[test]
 fn a_ring_too_stiff_to_step_is_refused_before_it_rolls() {
     let mf = slick();
-    let op = rolling(&mf, 16.7);
+    let op = common::rolling(mf.coefficients.fnomin, 16.7);
     let mut s = structure(&mf, &op).unwrap();
     let flat = |_: f64| (0.0, 0.0);
     s.ring.sidewall_z_n_per_m = 1e12;

@@ -17,17 +17,6 @@ fn team_tyre() -> MagicFormula {
     MagicFormula::from_file(&PropertyFile::read(&path).unwrap()).unwrap()
 }
 
-fn rolling(fz_n: f64, vx_mps: f64) -> Operating {
-    Operating {
-        fz_n,
-        kappa: 0.0,
-        alpha_rad: 0.0,
-        gamma_rad: 0.0,
-        vx_mps,
-        pressure_pa: None,
-    }
-}
-
 #[test]
 fn pac2002_relaxation_lengths_at_the_nominal_load_are_the_closed_form() {
     let Some(path) = common::shared("reference/tyre/more/chrono_mf_185_80R14_PAC2002.tir") else {
@@ -36,7 +25,7 @@ fn pac2002_relaxation_lengths_at_the_nominal_load_are_the_closed_form() {
     let text = std::fs::read_to_string(&path).unwrap();
     let tyre = MagicFormula::from_file(&PropertyFile::read(&path).unwrap()).unwrap();
     let (fz0, r0) = (key(&text, "FNOMIN"), key(&text, "UNLOADED_RADIUS"));
-    let lengths = relaxation_lengths(&tyre, &rolling(fz0 * key(&text, "LFZO"), 20.0)).unwrap();
+    let lengths = relaxation_lengths(&tyre, &common::rolling(fz0 * key(&text, "LFZO"), 20.0)).unwrap();
     // At Fz = Fz0': dfz = 0, so σκ = PTX1·R0·LSGKP and σα = PTY1·sin(2·atan(1/PTY2))·R0·LFZO·LSGAL.
     let sigma_kappa = key(&text, "PTX1") * r0 * key(&text, "LSGKP");
     let sigma_alpha = key(&text, "PTY1")
@@ -57,7 +46,7 @@ fn pac2002_relaxation_lengths_at_the_nominal_load_are_the_closed_form() {
 #[test]
 fn a_step_settles_on_the_steady_force_and_reaches_63_percent_after_one_relaxation_length() {
     let tyre = team_tyre();
-    let op = rolling(700.0, 15.0);
+    let op = common::rolling(700.0, 15.0);
     let lengths = relaxation_lengths(&tyre, &op).unwrap();
     for input in [
         StepInput::SlipAngle {
@@ -121,7 +110,7 @@ fn much_later_the_lag_is_the_steady_state_exactly() {
 #[test]
 fn at_standstill_nothing_is_nan_or_infinite() {
     let tyre = team_tyre();
-    let op = rolling(700.0, 0.0);
+    let op = common::rolling(700.0, 0.0);
     let lengths = relaxation_lengths(&tyre, &op).unwrap();
     let mut state = Deflection::default();
     // Parked: no slip velocity, the deflection stays.

@@ -66,3 +66,15 @@ pub fn tir_number(text: &str, name: &str) -> f64 {
         })
         .unwrap_or_else(|| panic!("{name} in the file"))
 }
+
+/// Free rolling straight ahead at a load and speed, the model's own pressure.
+pub fn rolling(fz_n: f64, vx_mps: f64) -> trackside::tyre::Operating {
+    trackside::tyre::Operating {
+        fz_n,
+        kappa: 0.0,
+        alpha_rad: 0.0,
+        gamma_rad: 0.0,
+        vx_mps,
+        pressure_pa: None,
+    }
+}
