@@ -1,0 +1,163 @@
+//! Where solves run: on this thread (tests, benchmarks) or on a worker (the workbench), and
+//! which request's answer the screen waits for.
+
+use std::time::{Duration, Instant};
+
+use super::App;
+use crate::setup::{Setup, files, rules};
+use crate::solve::{Results, Solver};
+use crate::tui::worker::Worker;
+
+/// One solve's results and how long it took.
+pub type Solved = (Results, Duration);
+
+enum Place {
+    Inline(Box<Solver>),
+    Worker(Worker),
+}
+
+/// The solver and the last request sent to it.
+pub struct Engine {
+    place: Place,
+    /// The number of the last solve asked for, and whether its answer is still to come.
+    requested: u64,
+    solving: bool,
+}
+
+impl Default for Engine {
+    fn default() -> Self {
+        Engine {
+            place: Place::Inline(Box::default()),
+            requested: 0,
+            solving: false,
+        }
+    }
+}
+
+impl Engine {
+    /// Later solves go to a worker thread, so drawing never waits for one.
+    pub fn start_worker(&mut self) {
+        self.place = Place::Worker(Worker::start());
+    }
+
+    pub fn is_solving(&self) -> bool {
+        self.solving
+    }
+
+    /// Asks for `setup`'s results: solved here at once (`Some`), or sent to the worker
+    /// (`None`: they come through [`Engine::receive`]).
+    pub fn solve(&mut self, setup: &Setup) -> Option<Solved> {
+        self.requested += 1;
+        if let Place::Worker(worker) = &self.place
+            && worker.request(self.requested, setup.clone())
+        {
+            self.solving = true;
+            return None;
+        }
+        Some(self.solve_inline(setup))
+    }
+
+    /// No answer is waited for any more (the setup breaks a rule, so it is not solved).
+    pub fn forget(&mut self) {
+        self.solving = false;
+    }
+
+    /// The worker's answer to the last request, if it has come.
+    pub fn receive(&mut self) -> Option<Solved> {
+        let Place::Worker(worker) = &self.place else {
+            return None;
+        };
+        let answer = self
+            .solving
+            .then(|| worker.answer(self.requested))
+            .flatten()?;
+        self.solving = false;
+        Some((answer.results, answer.took))
+    }
+
+    /// Waits for the last request's answer (export needs the current results); solves here
+    /// should the worker have stopped. `None` when nothing is waited for.
+    pub fn settle(&mut self, setup: &Setup) -> Option<Solved> {
+        let Place::Worker(worker) = &self.place else {
+            return None;
+        };
+        if !self.solving {
+            return None;
+        }
+        let solved = match worker.wait(self.requested) {
+            Some(answer) => (answer.results, answer.took),
+            None => self.solve_inline(setup),
+        };
+        self.solving = false;
+        Some(solved)
+    }
+
+    /// Solves on this thread; also the fallback should the worker have stopped.
+    fn solve_inline(&mut self, setup: &Setup) -> Solved {
+        self.solving = false;
+        let start = Instant::now();
+        let results = match &mut self.place {
+            Place::Inline(solver) => solver.solve(setup),
+            Place::Worker(_) => {
+                let mut solver = Box::<Solver>::default();
+                let results = solver.solve(setup);
+                self.place = Place::Inline(solver);
+                results
+            }
+        };
+        (results, start.elapsed())
+    }
+}
+
+impl App {
+    /// The workbench's way: later solves run on a worker thread, so drawing never waits for
+    /// one. (The first solve, in [`App::new`], ran here: the first frame has results.)
+    pub fn with_worker(mut self) -> App {
+        self.engine.start_worker();
+        self
+    }
+
+    /// A solve was asked for and its results have not come yet.
+    pub fn is_solving(&self) -> bool {
+        self.engine.is_solving()
+    }
+
+    /// Takes the worker's answer to the last request, if it has come; true when it did.
+    pub fn receive(&mut self) -> bool {
+        match self.engine.receive() {
+            Some(solved) => {
+                self.accept(solved);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Waits for the last request's results (export needs the current ones).
+    pub(super) fn settle(&mut self) {
+        if let Some(solved) = self.engine.settle(&self.setup) {
+            self.accept(solved);
+        }
+    }
+
+    /// Checks the rules between keys and, when they hold, solves.
+    pub(super) fn resolve(&mut self) {
+        let base_dir = self.file.base_dir();
+        self.problems = rules::check(&self.setup);
+        self.problems
+            .extend(files::attach(&mut self.setup, &base_dir));
+        if !self.problems.is_empty() {
+            self.results = None;
+            self.engine.forget();
+            return;
+        }
+        if let Some(solved) = self.engine.solve(&self.setup) {
+            self.accept(solved);
+        }
+    }
+
+    fn accept(&mut self, (results, took): Solved) {
+        self.results = Some(results);
+        self.last_solve = Some(took);
+    }
+}

@@ -1,0 +1,305 @@
+//! The mode machine: what each action does in the mode the keys are in.
+
+use std::path::PathBuf;
+
+use super::{
+    AccelView, Action, App, HandlingView, Mode, Purpose, RideView, Screen, TyreTransient, TyreView,
+};
+use crate::setup::{Field, Kind, Value, fields};
+use crate::tyre::analysis::LOAD_FACTORS;
+use crate::tyre::axle::Axle;
+
+impl App {
+    pub fn update(&mut self, action: Action) {
+        match self.mode.clone() {
+            Mode::Browse => self.browse(action),
+            Mode::Editing { buffer, .. } => self.edit(action, buffer),
+            Mode::Prompt {
+                purpose, buffer, ..
+            } => self.prompt(action, purpose, buffer),
+            Mode::ConfirmQuit => match action {
+                Action::Yes => self.quit = true,
+                Action::No | Action::Cancel => self.mode = Mode::Browse,
+                _ => {}
+            },
+            Mode::ConfirmOverwrite { target } => match action {
+                Action::Yes => {
+                    self.mode = Mode::Browse;
+                    self.save(target, true);
+                }
+                Action::Reload if target.is_none() => {
+                    self.mode = Mode::Browse;
+                    self.reload();
+                }
+                Action::No | Action::Cancel => {
+                    self.mode = Mode::Browse;
+                    self.info("not saved");
+                }
+                _ => {}
+            },
+            Mode::Help => {
+                if action == Action::Cancel {
+                    self.mode = Mode::Browse;
+                }
+            }
+        }
+    }
+
+    /// Text pasted at once (the terminal's bracketed paste). It goes into the value or file
+    /// name being typed, as if typed, except that it never presses a key: a value is one line,
+    /// so a paste of several lines is refused whole (one trailing line break, as copied with a
+    /// line, is dropped) and control characters are left out.
+    pub fn paste(&mut self, text: &str) {
+        let (buffer, error) = match &mut self.mode {
+            Mode::Editing { buffer, error } | Mode::Prompt { buffer, error, .. } => (buffer, error),
+            _ => {
+                self.info("to paste a value, press Enter to edit the field first");
+                return;
+            }
+        };
+        let line = text
+            .strip_suffix('\n')
+            .map(|t| t.strip_suffix('\r').unwrap_or(t))
+            .unwrap_or(text);
+        if line.contains(['\n', '\r']) {
+            *error = Some("a paste of several lines is not taken: a value is one line".into());
+            return;
+        }
+        buffer.extend(line.chars().filter(|c| !c.is_control()));
+        *error = None;
+    }
+
+    fn browse(&mut self, action: Action) {
+        match action {
+            Action::Move(n) => self.move_selection(n),
+            Action::Nudge { steps, coarse } => self.nudge(steps, coarse),
+            Action::StartEdit => {
+                let buffer = match self.field().value(&self.setup) {
+                    Value::Absent => String::new(),
+                    v => v.display(),
+                };
+                self.mode = Mode::Editing {
+                    buffer,
+                    error: None,
+                };
+            }
+            Action::Undo => self.step_history(true),
+            Action::Redo => self.step_history(false),
+            Action::Save => self.save(None, false),
+            Action::SaveAs => self.start_prompt(Purpose::SaveAs),
+            Action::Export => self.start_prompt(Purpose::Export),
+            Action::Tab(step) => {
+                let n = Screen::ALL.len() as i32;
+                let i = Screen::ALL
+                    .iter()
+                    .position(|s| *s == self.screen)
+                    .unwrap_or(0) as i32;
+                self.show(Screen::ALL[(i + step).rem_euclid(n) as usize]);
+            }
+            Action::GoToScreen(i) => match Screen::ALL.get(i) {
+                Some(s) => self.show(*s),
+                None => self.error(format!("there is no screen {}", i + 1)),
+            },
+            Action::TyreAxle | Action::TyreLoad | Action::TyreTransient | Action::TyreZoom => {
+                self.tyre_action(action)
+            }
+            Action::NextChart | Action::NextTable | Action::NextSpeed => self.view_action(action),
+            Action::Help => self.mode = Mode::Help,
+            Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
+            Action::Quit => self.quit = true,
+            _ => {}
+        }
+    }
+
+    /// Moves the field cursor: through the screen's compact editor, or through every field.
+    fn move_selection(&mut self, n: i32) {
+        let editor = self.screen.editor();
+        if editor.is_empty() {
+            let last = fields().len() as i64 - 1;
+            self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
+            return;
+        }
+        let at = editor
+            .iter()
+            .position(|k| *k == self.field().key)
+            .unwrap_or(0) as i64;
+        let next = (at + n as i64).clamp(0, editor.len() as i64 - 1) as usize;
+        self.select(editor[next]);
+    }
+
+    fn select(&mut self, key: &str) {
+        if let Some(i) = fields().iter().position(|f| f.key == key) {
+            self.selected = i;
+        }
+    }
+
+    /// Switches screens; a screen with an editor starts on its first field unless the
+    /// selected field is one of its own.
+    fn show(&mut self, screen: Screen) {
+        self.screen = screen;
+        let editor = screen.editor();
+        if let Some(first) = editor.first()
+            && !editor.contains(&self.field().key)
+        {
+            self.select(first);
+        }
+    }
+
+    fn view_action(&mut self, action: Action) {
+        let next = |i: &mut usize, n: usize| *i = (*i + 1) % n;
+        match (self.screen, action) {
+            (Screen::Tyres, Action::NextChart)
+                if self.tyre_view.transient == TyreTransient::CleatRun =>
+            {
+                next(
+                    &mut self.tyre_view.cleat_chart,
+                    TyreView::CLEAT_CHARTS.len(),
+                )
+            }
+            (Screen::Tyres, Action::NextChart) => {
+                next(&mut self.tyre_view.chart, TyreView::CHARTS.len())
+            }
+            (Screen::Tyres, _) => self.tyre_view.details = !self.tyre_view.details,
+            (Screen::Acceleration, Action::NextChart) => {
+                next(&mut self.accel_view.chart, AccelView::CHARTS.len())
+            }
+            (Screen::Acceleration, _) => next(&mut self.accel_view.table, AccelView::TABLES.len()),
+            (Screen::Ride, Action::NextChart) => {
+                next(&mut self.ride_view.chart, RideView::CHARTS.len())
+            }
+            (Screen::Ride, _) => next(&mut self.ride_view.table, RideView::TABLES.len()),
+            (Screen::Handling, Action::NextSpeed) => next(
+                &mut self.handling_view.speed,
+                self.setup.handling.speeds_mps.len().max(1),
+            ),
+            (_, Action::NextSpeed) => self.info("that key works on the Handling screen"),
+            (Screen::Handling, Action::NextChart) => {
+                next(&mut self.handling_view.chart, HandlingView::CHARTS.len())
+            }
+            (Screen::Handling, _) => {
+                next(&mut self.handling_view.table, HandlingView::TABLES.len())
+            }
+            (Screen::Setup, _) => self.info("the Setup screen has no charts or views"),
+        }
+    }
+
+    fn tyre_action(&mut self, action: Action) {
+        if self.screen != Screen::Tyres {
+            self.info("that key works on the Tyres screen");
+            return;
+        }
+        let view = &mut self.tyre_view;
+        match action {
+            Action::TyreAxle => {
+                view.axle = match view.axle {
+                    Axle::Front => Axle::Rear,
+                    Axle::Rear => Axle::Front,
+                }
+            }
+            Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
+            Action::TyreZoom => view.cleat_zoom += 1,
+            _ => view.transient = view.transient.next(),
+        }
+    }
+
+    fn nudge(&mut self, steps: i32, coarse: bool) {
+        let f = self.field();
+        match f.nudged(&self.setup, steps as f64, coarse) {
+            Some(v) if v == f.value(&self.setup) => self.info(format!("{} is at its limit", f.key)),
+            Some(v) => self.apply(f, v),
+            None => {
+                let why = match f.kind {
+                    Kind::OptionalReal { .. } => "is not set",
+                    _ => "is not nudged",
+                };
+                self.info(format!("{} {why}; press Enter to type a value", f.key));
+            }
+        }
+    }
+
+    fn edit(&mut self, action: Action, mut buffer: String) {
+        match action {
+            Action::Submit => {
+                let f = self.field();
+                match f.parse(&buffer) {
+                    Ok(v) => {
+                        self.mode = Mode::Browse;
+                        if v != f.value(&self.setup) {
+                            self.apply(f, v);
+                        }
+                    }
+                    Err(e) => {
+                        self.mode = Mode::Editing {
+                            buffer,
+                            error: Some(e),
+                        }
+                    }
+                }
+            }
+            Action::Cancel => self.mode = Mode::Browse,
+            _ => {
+                if type_into(&mut buffer, action) {
+                    self.mode = Mode::Editing {
+                        buffer,
+                        error: None,
+                    };
+                }
+            }
+        }
+    }
+
+    fn prompt(&mut self, action: Action, purpose: Purpose, mut buffer: String) {
+        match action {
+            Action::Submit if buffer.trim().is_empty() => {
+                self.mode = Mode::Prompt {
+                    purpose,
+                    buffer,
+                    error: Some("type a name first".into()),
+                };
+            }
+            Action::Submit => {
+                self.mode = Mode::Browse;
+                let path = PathBuf::from(buffer.trim());
+                match purpose {
+                    Purpose::SaveAs => self.save(Some(path), false),
+                    Purpose::Export => self.export(&path),
+                }
+            }
+            Action::Cancel => self.mode = Mode::Browse,
+            _ => {
+                if type_into(&mut buffer, action) {
+                    self.mode = Mode::Prompt {
+                        purpose,
+                        buffer,
+                        error: None,
+                    };
+                }
+            }
+        }
+    }
+
+    /// Applies an edit as one undo step and re-solves.
+    fn apply(&mut self, f: &Field, value: Value) {
+        let before = self.setup.clone();
+        f.apply(&mut self.setup, value);
+        if self.setup == before {
+            return;
+        }
+        self.history.record(before);
+        self.status = None;
+        self.resolve();
+    }
+}
+
+/// Applies a typing action to a buffer; false for actions that are not typing.
+fn type_into(buffer: &mut String, action: Action) -> bool {
+    match action {
+        Action::Input(c) => buffer.push(c),
+        Action::Backspace => {
+            buffer.pop();
+        }
+        Action::Clear => buffer.clear(),
+        _ => return false,
+    }
+    true
+}
