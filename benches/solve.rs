@@ -7,7 +7,7 @@ use std::hint::black_box;
 use trackside::accel::{Accel, AccelStudies, StudyInputs};
 use trackside::setup;
 use trackside::solve::{Solver, solve};
-use trackside::tui::app::{App, Screen};
+use trackside::tui::app::{Action, App};
 use trackside::tui::theme::Theme;
 use trackside::tui::ui;
 use trackside::tyre::axle::Axle;
@@ -49,11 +49,12 @@ fn bench_render(c: &mut Criterion) {
         color: true,
         ascii: false,
     };
-    for screen in Screen::ALL.iter().copied() {
-        app.screen = screen;
+    for screen in 0..app.screens().len() {
+        app.update(Action::GoToScreen(screen));
+        let title = app.screen().title();
         for (w, h) in [(80, 24), (120, 40)] {
             let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
-            c.bench_function(&format!("render {} screen {w}x{h}", screen.title()), |b| {
+            c.bench_function(&format!("render {title} screen {w}x{h}"), |b| {
                 b.iter(|| terminal.draw(|f| ui::render(&app, &theme, f)).unwrap().area)
             });
         }

@@ -15,7 +15,8 @@ use trackside::ride::time::{TimeRoad, TimeRun};
 use trackside::ride::{Evaluator, OUTPUT_KEYS, Ride, RideInputs, Solution};
 use trackside::setup;
 use trackside::setup::choice::{RoadKind, TyreContact};
-use trackside::tui::app::{App, Screen};
+use trackside::tui::app::App;
+use trackside::tui::screens::ride::RideScreen;
 use trackside::tyre::envelope::Cams;
 
 const CLEAT: &str = "../assets/roads/cleat-step.csv";
@@ -322,7 +323,7 @@ fn the_ride_screen_says_the_road_is_enveloped() {
         "ride.tyre_contact=enveloped",
     ]);
     let mut app = App::new(setup::load(&common::setup_path("fs-ev.toml"), &sets).unwrap());
-    show(&mut app, Screen::Ride);
+    show::<RideScreen>(&mut app);
     for (w, h) in [(80, 24), (120, 40)] {
         let text = screen(&app, w, h);
         let header = text.lines().find(|l| l.contains(" km/h · ")).unwrap();

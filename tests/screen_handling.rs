@@ -4,13 +4,14 @@
 
 mod common;
 
-use common::tui::{builtin_app, go_to, key, screen, show, snapshot};
+use common::tui::{builtin_app, go_to, key, screen, show, snapshot, view};
 use crossterm::event::KeyCode;
 use std::sync::Arc;
 
 use trackside::handling::Handling;
 use trackside::table::format_significant;
-use trackside::tui::app::{App, Screen};
+use trackside::tui::app::App;
+use trackside::tui::screens::handling::HandlingScreen;
 
 fn handling(app: &App) -> &Handling {
     &app.results.as_ref().expect("results").handling
@@ -18,7 +19,7 @@ fn handling(app: &App) -> &Handling {
 
 fn handling_app() -> App {
     let mut app = builtin_app();
-    show(&mut app, Screen::Handling);
+    show::<HandlingScreen>(&mut app);
     app
 }
 
@@ -35,7 +36,7 @@ fn tables() {
         snapshot(&format!("table_{name}"), &app);
     }
     key(&mut app, KeyCode::Char('d'));
-    assert_eq!(app.handling_view.table, 0);
+    assert_eq!(view::<HandlingScreen>(&app).table, 0);
 }
 
 #[test]
@@ -86,7 +87,7 @@ fn moving_weight_forward_with_the_editor_changes_k_and_balance() {
 fn header_shows_the_results_own_values() {
     let file = trackside::setup::load(&common::setup_path("fs-combustion.toml"), &[]).unwrap();
     let mut app = App::new(file);
-    show(&mut app, Screen::Handling);
+    show::<HandlingScreen>(&mut app);
     let h = handling(&app);
     let s = h.setup_case().unwrap().stability;
     let f = |v: f64| format_significant(v, 3);
@@ -189,6 +190,6 @@ fn odd_results_say_why_and_never_panic() {
     assert!(frames[12].contains("n/a (not simulated)"), "{}", frames[12]);
 
     let mut far = handling_app();
-    far.handling_view.speed = 99;
+    far.view_mut::<HandlingScreen>().unwrap().speed = 99;
     every_view(&mut far);
 }

@@ -4,30 +4,31 @@
 
 mod common;
 
-use common::tui::{builtin_app, key, screen, show, snapshot};
+use common::tui::{builtin_app, key, screen, show, snapshot, view};
 use std::sync::Arc;
 
 use common::tui::go_to;
 use crossterm::event::KeyCode;
 use trackside::ride::Ride;
-use trackside::tui::app::{App, RideView, Screen};
+use trackside::tui::app::App;
+use trackside::tui::screens::ride::RideScreen;
 
 fn ride_app() -> App {
     let mut app = builtin_app();
-    show(&mut app, Screen::Ride);
+    show::<RideScreen>(&mut app);
     app
 }
 
 /// Presses `d` until the panel `name` shows.
 fn panel(app: &mut App, name: &str) {
-    while RideView::TABLES[app.ride_view.table] != name {
+    while RideScreen::TABLES[view::<RideScreen>(app).table] != name {
         key(app, KeyCode::Char('d'));
     }
 }
 
 /// Presses `c` until the chart `name` shows.
 fn chart(app: &mut App, name: &str) {
-    while RideView::CHARTS[app.ride_view.chart] != name {
+    while RideScreen::CHARTS[view::<RideScreen>(app).chart] != name {
         key(app, KeyCode::Char('c'));
     }
 }
@@ -66,7 +67,7 @@ fn snapshot_every_chart() {
 fn the_audi_r8_fails_the_travel_check() {
     let file = trackside::setup::load(&common::setup_path("audi-r8-ride.toml"), &[]).unwrap();
     let mut app = App::new(file);
-    show(&mut app, Screen::Ride);
+    show::<RideScreen>(&mut app);
     panel(&mut app, "winner");
     snapshot("ride_audi_winner", &app);
     for (w, h) in [(80, 24), (120, 40)] {
@@ -117,8 +118,8 @@ fn an_edit_in_the_editor_resolves_and_changes_the_numbers() {
 /// Every panel and chart at both sizes: no NaN or infinity shown, and `more` found somewhere.
 fn every_view_is_clean(app: &mut App, more: &str) {
     let mut found = false;
-    for _ in 0..RideView::TABLES.len() {
-        for _ in 0..RideView::CHARTS.len() {
+    for _ in 0..RideScreen::TABLES.len() {
+        for _ in 0..RideScreen::CHARTS.len() {
             for (w, h) in [(80, 24), (120, 40)] {
                 let text = screen(app, w, h);
                 assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");

@@ -5,13 +5,14 @@
 
 mod common;
 
-use common::tui::{builtin_app, screen, show, snapshot, typed};
+use common::tui::{builtin_app, screen, show, snapshot, typed, view};
 use trackside::setup::{self, Override};
-use trackside::tui::app::{App, Screen, TyreTransient, TyreView};
+use trackside::tui::app::App;
+use trackside::tui::screens::tyres::{TyreTransient, TyresScreen};
 
 fn tyres_app() -> App {
     let mut app = builtin_app();
-    show(&mut app, Screen::Tyres);
+    show::<TyresScreen>(&mut app);
     app
 }
 
@@ -28,7 +29,7 @@ fn app_with_front_keys(extra: &str) -> (tempfile::TempDir, App) {
     }])
     .unwrap();
     let mut app = App::new(file);
-    show(&mut app, Screen::Tyres);
+    show::<TyresScreen>(&mut app);
     (dir, app)
 }
 
@@ -41,7 +42,7 @@ fn t_cycles_the_step_responses_the_cleat_run_and_back_to_the_curves() {
         TyreTransient::Off,
     ] {
         typed(&mut app, "t");
-        assert_eq!(app.tyre_view.transient, expected);
+        assert_eq!(view::<TyresScreen>(&app).transient, expected);
     }
 }
 
@@ -87,16 +88,16 @@ fn a_small_terminal_shows_one_cleat_chart_and_c_steps_through_them() {
         .into_iter()
         .enumerate()
     {
-        assert_eq!(app.tyre_view.cleat_chart, i);
+        assert_eq!(view::<TyresScreen>(&app).cleat_chart, i);
         let text = screen(&app, 80, 24);
         assert!(text.contains(title), "{text}");
-        let next = TyreView::CLEAT_CHARTS[(i + 1) % 3];
+        let next = TyresScreen::CLEAT_CHARTS[(i + 1) % 3];
         assert!(text.contains(&format!("(c: {next})")), "{text}");
         typed(&mut app, "c");
     }
-    assert_eq!(app.tyre_view.cleat_chart, 0);
+    assert_eq!(view::<TyresScreen>(&app).cleat_chart, 0);
     // The steady view keeps its own chart.
-    assert_eq!(app.tyre_view.chart, 0);
+    assert_eq!(view::<TyresScreen>(&app).chart, 0);
 }
 
 #[test]
@@ -183,7 +184,7 @@ fn no_view_shows_nan_or_inf_at_any_axle_load_or_size() {
         let file = setup::builtin(&[set("tyres.model", "simple"), set("tyres.front.tir", "none")])
             .unwrap();
         let mut app = App::new(file);
-        show(&mut app, Screen::Tyres);
+        show::<TyresScreen>(&mut app);
         app
     };
     for mut app in [no_file, tyres_app()] {

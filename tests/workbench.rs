@@ -6,8 +6,11 @@ mod common;
 use common::tui::{builtin_app, go_to, key, press, screen, show, snapshot, typed};
 use crossterm::event::{KeyCode, KeyModifiers};
 use trackside::setup;
-use trackside::tui::app::{App, Mode, Screen};
-use trackside::tui::keys;
+use trackside::tui::app::{Action, App, Mode};
+use trackside::tui::keys::{self, Context};
+use trackside::tui::screens::accel::AccelScreen;
+use trackside::tui::screens::handling::HandlingScreen;
+use trackside::tui::screens::tyres::TyresScreen;
 
 #[test]
 fn nudges_use_the_field_steps_and_undo_redo_walk_back_and_forth() {
@@ -198,17 +201,118 @@ fn the_built_in_setup_saves_under_a_typed_name_and_exports_csv() {
     assert!(out.join("setup_derived.csv").is_file(), "{:?}", app.status);
 }
 
+/// Help's line for a binding, as the overlay prints it.
+fn help_line(app: &App, b: &keys::Binding) -> String {
+    format!("{:<11}{}", keys::label(b, app.screens().len()), b.help)
+}
+
 #[test]
-fn help_lists_every_binding_of_the_key_table() {
+fn help_on_every_screen_lists_what_works_there_and_is_whole_at_80x24() {
+    let mut app = builtin_app();
+    for index in 0..app.screens().len() {
+        app.update(Action::GoToScreen(index));
+        let mut expected: Vec<String> = keys::offered(&app)
+            .into_iter()
+            .chain(
+                [Context::Typing, Context::Question, Context::Help]
+                    .into_iter()
+                    .flat_map(keys::table),
+            )
+            .map(|b| help_line(&app, b))
+            .collect();
+        expected.dedup();
+        key(&mut app, KeyCode::Char('?'));
+        let wide = screen(&app, 120, 40);
+        // The smallest terminal shows it all, a page at a time.
+        let mut small = String::new();
+        for _ in 0..8 {
+            small += &screen(&app, 80, 24);
+            key(&mut app, KeyCode::PageDown);
+        }
+        let title = app.screen().title();
+        for line in &expected {
+            assert!(
+                wide.contains(line),
+                "{title} help at 120x40 misses {line:?}\n{wide}"
+            );
+            assert!(
+                small.contains(line),
+                "{title} help at 80x24 misses {line:?}"
+            );
+        }
+        key(&mut app, KeyCode::Esc);
+        assert_eq!(app.mode, Mode::Browse);
+    }
+}
+
+#[test]
+fn help_scrolls_and_stops_at_its_ends() {
     let mut app = builtin_app();
     key(&mut app, KeyCode::Char('?'));
-    let text = screen(&app, 120, 40);
-    for b in keys::BINDINGS {
-        let line = format!("{:<11}{}", b.label, b.help);
-        assert!(text.contains(&line), "help misses {line:?}");
+    let top = screen(&app, 80, 24);
+    assert!(top.contains("Keys: lines 1-18 of"), "{top}");
+    key(&mut app, KeyCode::Up);
+    assert_eq!(screen(&app, 80, 24), top, "nothing above the top");
+    key(&mut app, KeyCode::Down);
+    assert!(screen(&app, 80, 24).contains("Keys: lines 2-19 of"));
+    key(&mut app, KeyCode::End);
+    let end = screen(&app, 80, 24);
+    assert!(end.contains("close help"), "{end}");
+    key(&mut app, KeyCode::Up);
+    assert_ne!(
+        screen(&app, 80, 24),
+        end,
+        "one up from the end moves at once"
+    );
+    key(&mut app, KeyCode::Home);
+    assert_eq!(screen(&app, 80, 24), top);
+}
+
+#[test]
+fn a_screen_binds_only_the_keys_that_change_what_it_shows() {
+    let mut app = builtin_app();
+    // The Setup screen has no views: the Tyres and Handling keys do nothing there.
+    for c in ['a', 'f', 't', 'z', 'v', 'c', 'd'] {
+        key(&mut app, KeyCode::Char(c));
     }
-    key(&mut app, KeyCode::Esc);
+    assert_eq!(app.status, None);
+    let help_of = |app: &mut App| {
+        key(app, KeyCode::Char('?'));
+        let text = screen(app, 120, 40);
+        key(app, KeyCode::Esc);
+        text
+    };
+    assert!(!help_of(&mut app).contains("next analysis speed"));
+    show::<TyresScreen>(&mut app);
+    let tyres_help = help_of(&mut app);
+    assert!(tyres_help.contains("Tyres screen") && tyres_help.contains("the other axle"));
+    assert!(!tyres_help.contains("nudge") && !tyres_help.contains("next analysis speed"));
+    assert!(
+        !screen(&app, 80, 24).contains("nudge"),
+        "the key bar offers no field keys"
+    );
+}
+
+#[test]
+fn the_tyres_screen_edits_no_field_it_does_not_show() {
+    let mut app = builtin_app();
+    show::<HandlingScreen>(&mut app);
+    key(&mut app, KeyCode::Down);
+    assert_eq!(app.field().key, "vehicle.front_weight_fraction");
+    show::<TyresScreen>(&mut app);
+    let before = screen(&app, 80, 24);
+    for code in [KeyCode::Right, KeyCode::Left, KeyCode::Enter, KeyCode::Down] {
+        key(&mut app, code);
+    }
+    press(&mut app, KeyCode::Right, KeyModifiers::SHIFT);
     assert_eq!(app.mode, Mode::Browse);
+    assert!(!app.is_dirty());
+    assert_eq!(app.field().key, "vehicle.front_weight_fraction");
+    assert_eq!(screen(&app, 80, 24), before);
+    // Back on a screen that shows it, the field edits as before.
+    show::<HandlingScreen>(&mut app);
+    key(&mut app, KeyCode::Right);
+    assert!(app.is_dirty());
 }
 
 #[test]
@@ -260,6 +364,15 @@ fn snapshot_help() {
 }
 
 #[test]
+fn snapshot_tyres_help_scrolled_to_its_end() {
+    let mut app = builtin_app();
+    show::<TyresScreen>(&mut app);
+    key(&mut app, KeyCode::Char('?'));
+    key(&mut app, KeyCode::End);
+    snapshot("tyres_help_end", &app);
+}
+
+#[test]
 fn snapshot_broken_rule() {
     let mut app = builtin_app();
     go_to(&mut app, "ride.weight_pitch");
@@ -270,14 +383,14 @@ fn snapshot_broken_rule() {
 #[test]
 fn snapshot_tyres() {
     let mut app = builtin_app();
-    show(&mut app, Screen::Tyres);
+    show::<TyresScreen>(&mut app);
     snapshot("tyres_start", &app);
 }
 
 #[test]
 fn snapshot_tyres_rear_heavy_load_derivation() {
     let mut app = builtin_app();
-    show(&mut app, Screen::Tyres);
+    show::<TyresScreen>(&mut app);
     for c in ['a', 'f', 'c', 'd'] {
         key(&mut app, KeyCode::Char(c));
     }
@@ -287,10 +400,13 @@ fn snapshot_tyres_rear_heavy_load_derivation() {
 #[test]
 fn a_tyre_edit_re_solves_the_tyres_screen() {
     let mut app = builtin_app();
-    go_to(&mut app, "tyres.pressure_bar");
-    show(&mut app, Screen::Tyres);
+    show::<TyresScreen>(&mut app);
     let before = screen(&app, 120, 40);
+    // The Handling screen's editor has the pressure; the Tyres screen shows the result.
+    show::<HandlingScreen>(&mut app);
+    go_to(&mut app, "tyres.pressure_bar");
     key(&mut app, KeyCode::Right);
+    show::<TyresScreen>(&mut app);
     let after = screen(&app, 120, 40);
     assert!(
         before.contains("0.830 bar") && after.contains("0.840 bar"),
@@ -311,14 +427,14 @@ fn a_tyre_edit_re_solves_the_tyres_screen() {
 #[test]
 fn snapshot_acceleration() {
     let mut app = builtin_app();
-    show(&mut app, Screen::Acceleration);
+    show::<AccelScreen>(&mut app);
     snapshot("acceleration_start", &app);
 }
 
 #[test]
 fn snapshot_acceleration_cg_study_and_sensitivity() {
     let mut app = builtin_app();
-    show(&mut app, Screen::Acceleration);
+    show::<AccelScreen>(&mut app);
     key(&mut app, KeyCode::Char('d'));
     key(&mut app, KeyCode::Char('c'));
     snapshot("acceleration_cg_study", &app);
@@ -330,7 +446,7 @@ fn snapshot_acceleration_cg_study_and_sensitivity() {
 #[test]
 fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
     let mut app = builtin_app();
-    show(&mut app, Screen::Acceleration);
+    show::<AccelScreen>(&mut app);
     assert_eq!(app.field().key, "vehicle.mass_kg");
     key(&mut app, KeyCode::End);
     assert_eq!(app.field().key, "powertrain.power_cap_kw");
@@ -360,7 +476,7 @@ fn the_acceleration_editor_moves_among_its_own_inputs_and_an_edit_re_solves() {
 #[test]
 fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
     let mut app = builtin_app().with_worker();
-    show(&mut app, Screen::Acceleration);
+    show::<AccelScreen>(&mut app);
     key(&mut app, KeyCode::Down);
     assert_eq!(app.field().key, "vehicle.cg_height_m");
     for _ in 0..5 {

@@ -1,15 +1,19 @@
 //! The one key table: it dispatches key presses and it is what the help overlay and the
-//! key bar print, so help cannot drift from behaviour.
+//! key bar print, so help cannot drift from behaviour. The bindings here work on every
+//! screen (or on every screen that edits fields); each screen adds its own
+//! ([`Screen::keys`]), offered only where they change what it shows.
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-use super::app::{Action, Mode};
+use super::app::{Action, App, Mode};
 
 /// Where a binding applies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Context {
-    /// Moving around and editing by keys.
+    /// Browsing, on every screen: undo, save, switching screens, help, quit.
     Browse,
+    /// Browsing, on a screen that shows fields: moving between them and editing them.
+    Fields,
     /// Typing a value, a file name or a folder.
     Typing,
     /// A yes/no question.
@@ -35,29 +39,29 @@ pub struct Binding {
     pub bar: Option<(&'static str, &'static str)>,
 }
 
-const fn key(code: KeyCode) -> Key {
+pub const fn key(code: KeyCode) -> Key {
     Key {
         code,
         modifiers: KeyModifiers::NONE,
     }
 }
-const fn shift(code: KeyCode) -> Key {
+pub const fn shift(code: KeyCode) -> Key {
     Key {
         code,
         modifiers: KeyModifiers::SHIFT,
     }
 }
-const fn ctrl(c: char) -> Key {
+pub const fn ctrl(c: char) -> Key {
     Key {
         code: KeyCode::Char(c),
         modifiers: KeyModifiers::CONTROL,
     }
 }
-const fn ch(c: char) -> Key {
+pub const fn ch(c: char) -> Key {
     key(KeyCode::Char(c))
 }
 
-const fn bind(
+pub const fn bind(
     context: Context,
     keys: &'static [Key],
     label: &'static str,
@@ -75,7 +79,7 @@ const fn bind(
 }
 
 impl Binding {
-    const fn in_bar(self, keys: &'static str, word: &'static str) -> Binding {
+    pub const fn in_bar(self, keys: &'static str, word: &'static str) -> Binding {
         Binding {
             bar: Some((keys, word)),
             ..self
@@ -83,21 +87,21 @@ impl Binding {
     }
 }
 
-use Context::{Browse, Help, Question, Typing};
+use Context::{Browse, Fields, Help, Question, Typing};
 use KeyCode::{
     BackTab, Backspace, Down, End, Enter, Esc, Home, Left, PageDown, PageUp, Right, Tab, Up,
 };
 
 pub static BINDINGS: &[Binding] = &[
     bind(
-        Browse,
+        Fields,
         &[key(Up), ch('k')],
         "↑/k",
         "previous field",
         Action::Move(-1),
     ),
     bind(
-        Browse,
+        Fields,
         &[key(Down), ch('j')],
         "↓/j",
         "next field",
@@ -105,35 +109,35 @@ pub static BINDINGS: &[Binding] = &[
     )
     .in_bar("↑↓", "move"),
     bind(
-        Browse,
+        Fields,
         &[key(PageUp)],
         "PgUp",
         "ten fields up",
         Action::Move(-10),
     ),
     bind(
-        Browse,
+        Fields,
         &[key(PageDown)],
         "PgDn",
         "ten fields down",
         Action::Move(10),
     ),
     bind(
-        Browse,
+        Fields,
         &[key(Home), ch('g')],
         "Home/g",
         "first field",
         Action::Move(i32::MIN),
     ),
     bind(
-        Browse,
+        Fields,
         &[key(End), ch('G')],
         "End/G",
         "last field",
         Action::Move(i32::MAX),
     ),
     bind(
-        Browse,
+        Fields,
         &[key(Left), ch('h')],
         "←/h",
         "nudge down one step",
@@ -144,7 +148,7 @@ pub static BINDINGS: &[Binding] = &[
     )
     .in_bar("←→", "nudge"),
     bind(
-        Browse,
+        Fields,
         &[key(Right), ch('l')],
         "→/l",
         "nudge up one step",
@@ -154,7 +158,7 @@ pub static BINDINGS: &[Binding] = &[
         },
     ),
     bind(
-        Browse,
+        Fields,
         &[shift(Left), ch('H')],
         "Shift-←/H",
         "nudge down a coarse step",
@@ -164,7 +168,7 @@ pub static BINDINGS: &[Binding] = &[
         },
     ),
     bind(
-        Browse,
+        Fields,
         &[shift(Right), ch('L')],
         "Shift-→/L",
         "nudge up a coarse step",
@@ -174,7 +178,7 @@ pub static BINDINGS: &[Binding] = &[
         },
     ),
     bind(
-        Browse,
+        Fields,
         &[key(Enter)],
         "Enter",
         "type a value",
@@ -216,59 +220,20 @@ pub static BINDINGS: &[Binding] = &[
     ),
     bind(
         Browse,
-        &[ch('1'), ch('2'), ch('3'), ch('4'), ch('5')],
-        "1..5",
+        &[
+            ch('1'),
+            ch('2'),
+            ch('3'),
+            ch('4'),
+            ch('5'),
+            ch('6'),
+            ch('7'),
+            ch('8'),
+            ch('9'),
+        ],
+        "1..N",
         "go to screen N",
         Action::GoTo,
-    ),
-    bind(
-        Browse,
-        &[ch('a')],
-        "a",
-        "Tyres: the other axle",
-        Action::TyreAxle,
-    ),
-    bind(
-        Browse,
-        &[ch('f')],
-        "f",
-        "Tyres: next load (0.5, 1, 1.5 × static)",
-        Action::TyreLoad,
-    ),
-    bind(
-        Browse,
-        &[ch('t')],
-        "t",
-        "Tyres: step responses, cleat run, curves",
-        Action::TyreTransient,
-    ),
-    bind(
-        Browse,
-        &[ch('z')],
-        "z",
-        "Tyres cleat run: whole run, cleat, step",
-        Action::TyreZoom,
-    ),
-    bind(
-        Browse,
-        &[ch('c')],
-        "c",
-        "next chart (Tyres: one at a time when narrow)",
-        Action::NextChart,
-    ),
-    bind(
-        Browse,
-        &[ch('d')],
-        "d",
-        "next table (Tyres: derivation or ring)",
-        Action::NextTable,
-    ),
-    bind(
-        Browse,
-        &[ch('v')],
-        "v",
-        "Handling: next analysis speed",
-        Action::NextSpeed,
     ),
     bind(Browse, &[ch('?')], "?", "help", Action::Help).in_bar("?", "help"),
     bind(
@@ -316,6 +281,49 @@ pub static BINDINGS: &[Binding] = &[
     .in_bar("Esc", "back"),
     bind(
         Help,
+        &[key(Up), ch('k')],
+        "↑/k",
+        "scroll up a line",
+        Action::Scroll(-1),
+    ),
+    bind(
+        Help,
+        &[key(Down), ch('j')],
+        "↓/j",
+        "scroll down a line",
+        Action::Scroll(1),
+    )
+    .in_bar("↑↓", "scroll"),
+    bind(
+        Help,
+        &[key(PageUp)],
+        "PgUp",
+        "scroll up ten lines",
+        Action::Scroll(-10),
+    ),
+    bind(
+        Help,
+        &[key(PageDown)],
+        "PgDn",
+        "scroll down ten lines",
+        Action::Scroll(10),
+    ),
+    bind(
+        Help,
+        &[key(Home), ch('g')],
+        "Home/g",
+        "the top",
+        Action::Scroll(i32::MIN),
+    ),
+    bind(
+        Help,
+        &[key(End), ch('G')],
+        "End/G",
+        "the end",
+        Action::Scroll(i32::MAX),
+    ),
+    bind(
+        Help,
         &[ch('?'), key(Esc), ch('q'), ctrl('c')],
         "?/Esc",
         "close help",
@@ -330,29 +338,54 @@ pub fn context(mode: &Mode) -> Context {
         Mode::Browse => Browse,
         Mode::Editing { .. } | Mode::Prompt { .. } => Typing,
         Mode::ConfirmQuit | Mode::ConfirmOverwrite { .. } => Question,
-        Mode::Help => Help,
+        Mode::Help { .. } => Help,
     }
 }
 
-/// The action for a key press in a mode; typed characters become `Action::Input`.
-/// A digit bound to `Action::GoTo` becomes `Action::GoToScreen`.
-pub fn action_for(mode: &Mode, event: KeyEvent) -> Option<Action> {
-    let context = context(mode);
+/// The bindings of one context in the table, in table order.
+pub fn table(context: Context) -> impl Iterator<Item = &'static Binding> {
+    BINDINGS.iter().filter(move |b| b.context == context)
+}
+
+/// What the keys do now: in the app's mode, on its screen. Browsing, that is the screen's
+/// own keys, the field keys where the screen shows fields, and the keys of every screen.
+pub fn offered(app: &App) -> Vec<&'static Binding> {
+    let context = context(&app.mode);
+    let screen = app.screen();
+    let own = match context {
+        Browse => screen.keys(),
+        _ => Vec::new(),
+    };
+    let fields = context == Browse && screen.fields().any();
+    own.into_iter()
+        .chain(
+            BINDINGS
+                .iter()
+                .filter(|b| b.context == context || (fields && b.context == Fields)),
+        )
+        .collect()
+}
+
+/// The action for a key press, from the keys [`offered`] now; typed characters become
+/// `Action::Input`. A digit bound to `Action::GoTo` becomes `Action::GoToScreen` when there
+/// is a screen with that number.
+pub fn action_for(app: &App, event: KeyEvent) -> Option<Action> {
     let pressed = normalised(Key {
         code: event.code,
         modifiers: event.modifiers,
     });
-    let found = BINDINGS
-        .iter()
-        .filter(|b| b.context == context)
+    let found = offered(app)
+        .into_iter()
         .find(|b| b.keys.iter().any(|k| normalised(*k) == pressed));
     match (found.map(|b| b.action), event.code) {
-        (Some(Action::GoTo), KeyCode::Char(c)) => {
-            c.to_digit(10).map(|d| Action::GoToScreen(d as usize - 1))
-        }
+        (Some(Action::GoTo), KeyCode::Char(c)) => c
+            .to_digit(10)
+            .map(|d| d as usize - 1)
+            .filter(|i| *i < app.screens().len())
+            .map(Action::GoToScreen),
         (Some(action), _) => Some(action),
         (None, KeyCode::Char(c))
-            if context == Typing && !event.modifiers.contains(KeyModifiers::CONTROL) =>
+            if context(&app.mode) == Typing && !event.modifiers.contains(KeyModifiers::CONTROL) =>
         {
             Some(Action::Input(c))
         }
@@ -372,19 +405,15 @@ fn normalised(k: Key) -> Key {
     }
 }
 
-/// Help lines for one context: (keys, what they do).
-pub fn help_lines(context: Context) -> impl Iterator<Item = (&'static str, &'static str)> {
-    BINDINGS
-        .iter()
-        .filter(move |b| b.context == context)
-        .map(|b| (b.label, b.help))
+/// How a binding's keys are written in help; the digits name as many screens as there are.
+pub fn label(binding: &Binding, screens: usize) -> String {
+    match binding.action {
+        Action::GoTo => format!("1..{screens}"),
+        _ => binding.label.to_string(),
+    }
 }
 
-/// The key bar for a context: (keys, word).
-pub fn bar(context: Context) -> Vec<(&'static str, &'static str)> {
-    BINDINGS
-        .iter()
-        .filter(|b| b.context == context)
-        .filter_map(|b| b.bar)
-        .collect()
+/// The key bar for what the keys do now: (keys, word).
+pub fn bar(app: &App) -> Vec<(&'static str, &'static str)> {
+    offered(app).into_iter().filter_map(|b| b.bar).collect()
 }

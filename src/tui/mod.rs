@@ -1,9 +1,12 @@
-//! The workbench: terminal setup, the event loop, state (`app`), keys and drawing (`ui`).
+//! The workbench: terminal setup, the event loop, state (`app`), keys, the screens and the
+//! frame drawn around them (`ui`).
 
 pub mod app;
 pub mod keys;
+pub mod screens;
 pub mod theme;
 pub mod ui;
+pub mod widgets;
 pub mod worker;
 
 use std::time::{Duration, Instant};
@@ -71,7 +74,7 @@ fn event_loop(
 pub fn handle(app: &mut App, event: Event, fits: bool) -> bool {
     match event {
         Event::Key(key) if key.kind != KeyEventKind::Release => {
-            if let Some(action) = keys::action_for(&app.mode, key)
+            if let Some(action) = keys::action_for(app, key)
                 && (fits || action == app::Action::Quit || app.mode == app::Mode::ConfirmQuit)
             {
                 app.update(action);

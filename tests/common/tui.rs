@@ -5,13 +5,13 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use trackside::setup;
-use trackside::tui::app::{App, Screen};
 use trackside::tui::keys;
 use trackside::tui::theme::Theme;
 use trackside::tui::ui;
+use trackside::tui::{app::App, screens::Screen};
 
 pub fn press(app: &mut App, code: KeyCode, modifiers: KeyModifiers) {
-    if let Some(action) = keys::action_for(&app.mode, KeyEvent::new(code, modifiers)) {
+    if let Some(action) = keys::action_for(app, KeyEvent::new(code, modifiers)) {
         app.update(action);
     }
 }
@@ -83,13 +83,19 @@ pub fn snapshot(name: &str, app: &App) {
     }
 }
 
-/// Switches to `screen` with its digit key, as a user would.
-pub fn show(app: &mut App, screen: Screen) {
-    let index = Screen::ALL
+/// Switches to the screen of type `T` with its digit key, as a user would.
+pub fn show<T: Screen>(app: &mut App) {
+    let index = app
+        .screens()
         .iter()
-        .position(|s| *s == screen)
-        .expect("a listed screen");
+        .position(|s| (&**s as &dyn std::any::Any).is::<T>())
+        .expect("a registered screen");
     let digit = char::from_digit(index as u32 + 1, 10).expect("screens 1..9");
     key(app, KeyCode::Char(digit));
-    assert_eq!(app.screen, screen);
+    assert_eq!(app.current_screen(), index);
+}
+
+/// The view of the registered screen of type `T`.
+pub fn view<T: Screen>(app: &App) -> &T {
+    app.view::<T>().expect("a registered screen")
 }

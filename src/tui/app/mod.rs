@@ -7,14 +7,14 @@ mod files;
 mod history;
 mod update;
 
+use std::any::Any;
 use std::path::PathBuf;
 use std::time::Duration;
 
+use super::screens::{Screen, ViewAction, registry};
 use crate::setup::rules::Broken;
 use crate::setup::{Field, Setup, SetupFile, fields};
 use crate::solve::Results;
-use crate::tyre::analysis::LOAD_FACTORS;
-use crate::tyre::axle::Axle;
 use engine::Engine;
 use history::History;
 
@@ -43,18 +43,11 @@ pub enum Action {
     /// A digit key; `keys::action_for` turns it into `GoToScreen`.
     GoTo,
     GoToScreen(usize),
-    /// Tyres screen: the other axle, the next load, the next transient view, the cleat run's
-    /// next stretch of road.
-    TyreAxle,
-    TyreLoad,
-    TyreTransient,
-    TyreZoom,
-    /// The screen's next chart, and its next table (or view).
-    NextChart,
-    NextTable,
-    /// Handling screen: the next analysis speed.
-    NextSpeed,
+    /// One of the current screen's own keys.
+    View(ViewAction),
     Help,
+    /// Help: scroll by this many lines (`i32::MIN`/`MAX`: to the top/end).
+    Scroll(i32),
     Quit,
     Yes,
     No,
@@ -82,215 +75,16 @@ pub enum Mode {
     ConfirmOverwrite {
         target: Option<PathBuf>,
     },
-    Help,
+    /// The help overlay, scrolled down by `scroll` lines.
+    Help {
+        scroll: usize,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Purpose {
     SaveAs,
     Export,
-}
-
-/// The workbench's screens, in tab order. A screen is listed once its analysis exists.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Screen {
-    Setup,
-    Acceleration,
-    Ride,
-    Handling,
-    Tyres,
-}
-
-impl Screen {
-    pub const ALL: &'static [Screen] = &[
-        Screen::Setup,
-        Screen::Acceleration,
-        Screen::Ride,
-        Screen::Handling,
-        Screen::Tyres,
-    ];
-
-    pub fn title(self) -> &'static str {
-        match self {
-            Screen::Setup => "Setup",
-            Screen::Acceleration => "Acceleration",
-            Screen::Ride => "Ride",
-            Screen::Handling => "Handling",
-            Screen::Tyres => "Tyres",
-        }
-    }
-
-    /// The setup keys the screen's compact editor offers (none: the screen has no editor).
-    pub fn editor(self) -> &'static [&'static str] {
-        match self {
-            Screen::Acceleration => &[
-                "vehicle.mass_kg",
-                "vehicle.cg_height_m",
-                "aero.downforce_coefficient",
-                "aero.drag_coefficient",
-                "aero.front_balance_fraction",
-                "powertrain.layout",
-                "powertrain.gear_ratios",
-                "powertrain.final_drive_ratio",
-                "powertrain.shift_time_s",
-                "driver.target_slip_ratio",
-                "powertrain.front_torque_fraction",
-                "powertrain.power_cap_kw",
-            ],
-            Screen::Ride => &[
-                "suspension.front.damper_ns_per_m",
-                "suspension.rear.damper_ns_per_m",
-                "suspension.front.ride_frequency_hz",
-                "suspension.rear.ride_frequency_hz",
-                "vehicle.pitch_inertia_kgm2",
-                "ride.speed_kmh",
-                "ride.road",
-                "ride.road_class",
-                "ride.weight_rear_patch",
-                "ride.weight_front_patch",
-                "ride.weight_heave",
-                "ride.weight_pitch",
-            ],
-            Screen::Handling => &[
-                "vehicle.mass_kg",
-                "vehicle.front_weight_fraction",
-                "vehicle.wheelbase_m",
-                "vehicle.yaw_inertia_kgm2",
-                "tyres.model",
-                "tyres.pressure_bar",
-                "environment.grip_scale",
-                "handling.cornering_stiffness",
-                "handling.front_cornering_stiffness_n_per_rad",
-                "handling.rear_cornering_stiffness_n_per_rad",
-                "handling.step_steer_rad",
-                "handling.speeds_mps",
-            ],
-            Screen::Setup | Screen::Tyres => &[],
-        }
-    }
-}
-
-/// What the Ride screen shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct RideView {
-    /// Index into [`RideView::CHARTS`].
-    pub chart: usize,
-    /// Index into [`RideView::TABLES`].
-    pub table: usize,
-}
-
-impl RideView {
-    pub const CHARTS: [&'static str; 3] = ["RMS against Cf", "RMS against Cr", "|H(f)|"];
-    pub const TABLES: [&'static str; 4] = ["ranking matrix", "ranking list", "winner", "modes"];
-}
-
-/// What the Handling screen shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct HandlingView {
-    /// Index into [`HandlingView::CHARTS`].
-    pub chart: usize,
-    /// Index into [`HandlingView::TABLES`].
-    pub table: usize,
-    /// Index into the setup's analysis speeds, for the step-steer chart.
-    pub speed: usize,
-}
-
-impl HandlingView {
-    pub const CHARTS: [&'static str; 3] = ["step steer", "responses against speed", "trim"];
-    pub const TABLES: [&'static str; 3] =
-        ["derivatives", "stability and step steer", "tangent speed"];
-}
-
-/// What the Acceleration screen shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct AccelView {
-    /// Index into [`AccelView::CHARTS`]: the one chart of a narrow terminal, the lower of the
-    /// two (under v(t)) of a wide one.
-    pub chart: usize,
-    /// Index into [`AccelView::TABLES`].
-    pub table: usize,
-}
-
-impl AccelView {
-    pub const CHARTS: [&'static str; 3] = ["v(t)", "a(t)", "x(t)"];
-    pub const TABLES: [&'static str; 3] = ["splits", "CG height study", "sensitivity"];
-}
-
-/// Which charts the Tyres screen shows: the steady curves, or one of the MF-Swift-style tyre's
-/// transient views (`t` steps through them in this order).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum TyreTransient {
-    /// Fy(α), Fx(κ), Mz(α) and the friction circle of every model.
-    #[default]
-    Off,
-    /// Fy after a slip-angle step and Fx after a slip-ratio step: steady, slip relaxation and
-    /// the rigid ring.
-    StepResponses,
-    /// The ring rolling over the shipped test road, point contact against enveloped.
-    CleatRun,
-}
-
-impl TyreTransient {
-    /// The view `t` goes to from this one.
-    pub fn next(self) -> TyreTransient {
-        match self {
-            TyreTransient::Off => TyreTransient::StepResponses,
-            TyreTransient::StepResponses => TyreTransient::CleatRun,
-            TyreTransient::CleatRun => TyreTransient::Off,
-        }
-    }
-
-    /// What the view is called in the key hints.
-    pub fn name(self) -> &'static str {
-        match self {
-            TyreTransient::Off => "curves",
-            TyreTransient::StepResponses => "steps",
-            TyreTransient::CleatRun => "cleat",
-        }
-    }
-}
-
-/// What the Tyres screen shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TyreView {
-    pub axle: Axle,
-    /// Index into [`LOAD_FACTORS`].
-    pub load: usize,
-    /// Which steady chart the narrow layout shows: index into [`TyreView::CHARTS`].
-    pub chart: usize,
-    /// Which chart of the cleat run a small terminal shows: index into
-    /// [`TyreView::CLEAT_CHARTS`].
-    pub cleat_chart: usize,
-    /// Which stretch of the cleat run the charts show: 0 the whole run, k the k-th obstacle
-    /// (counted round the obstacles the test road has).
-    pub cleat_zoom: usize,
-    /// The details instead of the comparison table: the derivation of Fiala and Brush, or in
-    /// the transient views the rigid ring's parameters.
-    pub details: bool,
-    pub transient: TyreTransient,
-}
-
-impl TyreView {
-    pub const CHARTS: [&'static str; 4] = ["Fy(α)", "Fx(κ)", "Mz(α)", "friction circle"];
-    pub const CLEAT_CHARTS: [&'static str; 3] = ["road", "Fz on the axle", "Fx on the axle"];
-
-    pub fn load_factor(&self) -> f64 {
-        LOAD_FACTORS[self.load]
-    }
-}
-
-impl Default for TyreView {
-    fn default() -> Self {
-        TyreView {
-            axle: Axle::Front,
-            load: 1,
-            chart: 0,
-            cleat_chart: 0,
-            cleat_zoom: 0,
-            details: false,
-            transient: TyreTransient::Off,
-        }
-    }
 }
 
 /// A one-line message in the status bar.
@@ -308,11 +102,9 @@ pub struct App {
     history: History,
     /// Index into [`fields`] of the selected field.
     pub selected: usize,
-    pub screen: Screen,
-    pub tyre_view: TyreView,
-    pub accel_view: AccelView,
-    pub ride_view: RideView,
-    pub handling_view: HandlingView,
+    /// The screens in tab order ([`registry`]), each with its own view, and which is shown.
+    screens: Vec<Box<dyn Screen>>,
+    current: usize,
     pub mode: Mode,
     pub status: Option<Status>,
     engine: Engine,
@@ -333,11 +125,8 @@ impl App {
             setup,
             history: History::default(),
             selected: 0,
-            screen: Screen::Setup,
-            tyre_view: TyreView::default(),
-            accel_view: AccelView::default(),
-            ride_view: RideView::default(),
-            handling_view: HandlingView::default(),
+            screens: registry(),
+            current: 0,
             mode: Mode::Browse,
             status: None,
             engine: Engine::default(),
@@ -348,6 +137,35 @@ impl App {
         };
         app.resolve();
         app
+    }
+
+    /// The screen shown.
+    pub fn screen(&self) -> &dyn Screen {
+        &*self.screens[self.current]
+    }
+
+    /// Every screen, in tab order.
+    pub fn screens(&self) -> &[Box<dyn Screen>] {
+        &self.screens
+    }
+
+    /// The index of the screen shown into [`App::screens`].
+    pub fn current_screen(&self) -> usize {
+        self.current
+    }
+
+    /// The registered screen of type `T`, with its view as it is now.
+    pub fn view<T: Screen>(&self) -> Option<&T> {
+        self.screens
+            .iter()
+            .find_map(|s| (&**s as &dyn Any).downcast_ref::<T>())
+    }
+
+    /// The registered screen of type `T`, to set its view directly.
+    pub fn view_mut<T: Screen>(&mut self) -> Option<&mut T> {
+        self.screens
+            .iter_mut()
+            .find_map(|s| (&mut **s as &mut dyn Any).downcast_mut::<T>())
     }
 
     pub fn field(&self) -> &'static Field {

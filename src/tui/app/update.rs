@@ -2,12 +2,10 @@
 
 use std::path::PathBuf;
 
-use super::{
-    AccelView, Action, App, HandlingView, Mode, Purpose, RideView, Screen, TyreTransient, TyreView,
-};
+use super::{Action, App, Mode, Purpose};
 use crate::setup::{Field, Kind, Value, fields};
-use crate::tyre::analysis::LOAD_FACTORS;
-use crate::tyre::axle::Axle;
+use crate::tui::screens::Fields;
+use crate::tui::ui::help;
 
 impl App {
     pub fn update(&mut self, action: Action) {
@@ -37,11 +35,17 @@ impl App {
                 }
                 _ => {}
             },
-            Mode::Help => {
-                if action == Action::Cancel {
-                    self.mode = Mode::Browse;
+            Mode::Help { scroll } => match action {
+                Action::Scroll(n) => {
+                    let last = help::last_scroll(self) as i64;
+                    let scroll = (scroll as i64).saturating_add(n as i64).clamp(0, last);
+                    self.mode = Mode::Help {
+                        scroll: scroll as usize,
+                    };
                 }
-            }
+                Action::Cancel => self.mode = Mode::Browse,
+                _ => {}
+            },
         }
     }
 
@@ -72,6 +76,7 @@ impl App {
     fn browse(&mut self, action: Action) {
         match action {
             Action::Move(n) => self.move_selection(n),
+            Action::Nudge { .. } | Action::StartEdit if !self.shows_selected() => {}
             Action::Nudge { steps, coarse } => self.nudge(steps, coarse),
             Action::StartEdit => {
                 let buffer = match self.field().value(&self.setup) {
@@ -89,36 +94,36 @@ impl App {
             Action::SaveAs => self.start_prompt(Purpose::SaveAs),
             Action::Export => self.start_prompt(Purpose::Export),
             Action::Tab(step) => {
-                let n = Screen::ALL.len() as i32;
-                let i = Screen::ALL
-                    .iter()
-                    .position(|s| *s == self.screen)
-                    .unwrap_or(0) as i32;
-                self.show(Screen::ALL[(i + step).rem_euclid(n) as usize]);
+                let n = self.screens.len() as i32;
+                self.show((self.current as i32 + step).rem_euclid(n) as usize);
             }
-            Action::GoToScreen(i) => match Screen::ALL.get(i) {
-                Some(s) => self.show(*s),
-                None => self.error(format!("there is no screen {}", i + 1)),
-            },
-            Action::TyreAxle | Action::TyreLoad | Action::TyreTransient | Action::TyreZoom => {
-                self.tyre_action(action)
-            }
-            Action::NextChart | Action::NextTable | Action::NextSpeed => self.view_action(action),
-            Action::Help => self.mode = Mode::Help,
+            Action::GoToScreen(i) if i < self.screens.len() => self.show(i),
+            Action::GoToScreen(i) => self.error(format!("there is no screen {}", i + 1)),
+            Action::View(view) => self.screens[self.current].act(view, &self.setup),
+            Action::Help => self.mode = Mode::Help { scroll: 0 },
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
             Action::Quit => self.quit = true,
             _ => {}
         }
     }
 
-    /// Moves the field cursor: through the screen's compact editor, or through every field.
+    /// Whether the screen shown shows the selected field: the field keys change only what
+    /// can be seen.
+    fn shows_selected(&self) -> bool {
+        self.screen().fields().shows(self.field().key)
+    }
+
+    /// Moves the field cursor: through every field, or through the screen's compact editor.
     fn move_selection(&mut self, n: i32) {
-        let editor = self.screen.editor();
-        if editor.is_empty() {
-            let last = fields().len() as i64 - 1;
-            self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
-            return;
-        }
+        let editor = match self.screen().fields() {
+            Fields::All => {
+                let last = fields().len() as i64 - 1;
+                self.selected = (self.selected as i64 + n as i64).clamp(0, last) as usize;
+                return;
+            }
+            Fields::These(keys) => keys,
+            Fields::None => return,
+        };
         let at = editor
             .iter()
             .position(|k| *k == self.field().key)
@@ -133,72 +138,15 @@ impl App {
         }
     }
 
-    /// Switches screens; a screen with an editor starts on its first field unless the
-    /// selected field is one of its own.
-    fn show(&mut self, screen: Screen) {
-        self.screen = screen;
-        let editor = screen.editor();
-        if let Some(first) = editor.first()
+    /// Switches to screen `index`; a screen with an editor starts on its first field unless
+    /// the selected field is one of its own.
+    fn show(&mut self, index: usize) {
+        self.current = index;
+        if let Fields::These(editor) = self.screen().fields()
+            && let Some(first) = editor.first()
             && !editor.contains(&self.field().key)
         {
             self.select(first);
-        }
-    }
-
-    fn view_action(&mut self, action: Action) {
-        let next = |i: &mut usize, n: usize| *i = (*i + 1) % n;
-        match (self.screen, action) {
-            (Screen::Tyres, Action::NextChart)
-                if self.tyre_view.transient == TyreTransient::CleatRun =>
-            {
-                next(
-                    &mut self.tyre_view.cleat_chart,
-                    TyreView::CLEAT_CHARTS.len(),
-                )
-            }
-            (Screen::Tyres, Action::NextChart) => {
-                next(&mut self.tyre_view.chart, TyreView::CHARTS.len())
-            }
-            (Screen::Tyres, _) => self.tyre_view.details = !self.tyre_view.details,
-            (Screen::Acceleration, Action::NextChart) => {
-                next(&mut self.accel_view.chart, AccelView::CHARTS.len())
-            }
-            (Screen::Acceleration, _) => next(&mut self.accel_view.table, AccelView::TABLES.len()),
-            (Screen::Ride, Action::NextChart) => {
-                next(&mut self.ride_view.chart, RideView::CHARTS.len())
-            }
-            (Screen::Ride, _) => next(&mut self.ride_view.table, RideView::TABLES.len()),
-            (Screen::Handling, Action::NextSpeed) => next(
-                &mut self.handling_view.speed,
-                self.setup.handling.speeds_mps.len().max(1),
-            ),
-            (_, Action::NextSpeed) => self.info("that key works on the Handling screen"),
-            (Screen::Handling, Action::NextChart) => {
-                next(&mut self.handling_view.chart, HandlingView::CHARTS.len())
-            }
-            (Screen::Handling, _) => {
-                next(&mut self.handling_view.table, HandlingView::TABLES.len())
-            }
-            (Screen::Setup, _) => self.info("the Setup screen has no charts or views"),
-        }
-    }
-
-    fn tyre_action(&mut self, action: Action) {
-        if self.screen != Screen::Tyres {
-            self.info("that key works on the Tyres screen");
-            return;
-        }
-        let view = &mut self.tyre_view;
-        match action {
-            Action::TyreAxle => {
-                view.axle = match view.axle {
-                    Axle::Front => Axle::Rear,
-                    Axle::Rear => Axle::Front,
-                }
-            }
-            Action::TyreLoad => view.load = (view.load + 1) % LOAD_FACTORS.len(),
-            Action::TyreZoom => view.cleat_zoom += 1,
-            _ => view.transient = view.transient.next(),
         }
     }
 

@@ -1,14 +1,7 @@
-//! Drawing: the frame (tabs, status, key bar, overlays) and one file per screen.
+//! Drawing the frame around the screen shown: the tab line, the selected field's range, the
+//! status line, the key bar and the overlays (help, prompts, questions).
 
-mod accel;
-mod editor;
-mod handling;
-mod help;
-mod plot;
-mod ride;
-mod setup;
-mod text;
-mod tyres;
+pub mod help;
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -16,8 +9,8 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
-use super::app::{App, Mode, Purpose, Screen};
-use super::keys::{self, Context};
+use super::app::{App, Mode, Purpose};
+use super::keys;
 use super::theme::Theme;
 use crate::setup::Kind;
 use crate::setup::fields::format_number;
@@ -56,30 +49,24 @@ pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
     ])
     .areas(area);
     frame.render_widget(tab_line(app, theme), tabs);
-    match app.screen {
-        Screen::Setup => frame.render_widget(setup::SetupScreen { app, theme }, body),
-        Screen::Acceleration => frame.render_widget(accel::AccelScreen { app, theme }, body),
-        Screen::Ride => frame.render_widget(ride::RideScreen { app, theme }, body),
-        Screen::Handling => frame.render_widget(handling::HandlingScreen { app, theme }, body),
-        Screen::Tyres => frame.render_widget(tyres::TyresScreen { app, theme }, body),
-    }
+    app.screen().render(app, theme, body, frame.buffer_mut());
     frame.render_widget(info_line(app, theme), info);
     frame.render_widget(status_line(app, theme), status);
     frame.render_widget(key_bar(app, theme), bar);
     match &app.mode {
-        Mode::Help => help::render(theme, frame, body),
+        Mode::Help { scroll } => help::render(app, theme, frame, body, *scroll),
         Mode::Prompt {
             purpose,
             buffer,
             error,
         } => prompt(theme, frame, body, *purpose, buffer, error.as_deref()),
-        Mode::ConfirmQuit => question(theme, frame, body, "Quit and discard unsaved changes?"),
+        Mode::ConfirmQuit => question(app, theme, frame, body, "Quit and discard unsaved changes?"),
         Mode::ConfirmOverwrite { .. } => {
             let text = app
                 .status
                 .as_ref()
                 .map_or("Overwrite?", |s| s.text.as_str());
-            question(theme, frame, body, text)
+            question(app, theme, frame, body, text)
         }
         Mode::Browse | Mode::Editing { .. } => {}
     }
@@ -87,9 +74,9 @@ pub fn render(app: &App, theme: &Theme, frame: &mut Frame) {
 
 fn tab_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
     let mut spans = vec![Span::styled(" trackside ", theme.title())];
-    for (i, s) in Screen::ALL.iter().enumerate() {
+    for (i, s) in app.screens().iter().enumerate() {
         let label = format!(" {} {} ", i + 1, s.title());
-        let style = if *s == app.screen {
+        let style = if i == app.current_screen() {
             theme.selected()
         } else {
             theme.dim()
@@ -154,7 +141,7 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
 
 fn key_bar<'a>(app: &App, theme: &Theme) -> Line<'a> {
     let mut spans = vec![Span::raw(" ")];
-    for (keys, word) in keys::bar(keys::context(&app.mode)) {
+    for (keys, word) in keys::bar(app) {
         spans.push(Span::styled(keys, theme.title()));
         spans.push(Span::raw(format!(" {word}  ")));
     }
@@ -191,10 +178,10 @@ fn prompt(
     frame.render_widget(Paragraph::new(lines).block(block), popup);
 }
 
-fn question(theme: &Theme, frame: &mut Frame, area: Rect, text: &str) {
+fn question(app: &App, theme: &Theme, frame: &mut Frame, area: Rect, text: &str) {
     let popup = centered(area, 70, 5);
     frame.render_widget(Clear, popup);
-    let hint: Vec<String> = keys::bar(Context::Question)
+    let hint: Vec<String> = keys::bar(app)
         .iter()
         .map(|(k, w)| format!("{k} {w}"))
         .collect();

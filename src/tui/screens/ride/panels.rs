@@ -6,22 +6,22 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
-use super::super::text::fit;
-use super::{AXLES, METRICS, RideScreen, damper, fixed, mm, row, sig, signed, source_tag};
+use super::RideScreen;
+use super::{AXLES, METRICS, Page, damper, fixed, mm, row, sig, signed, source_tag};
 use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
 use crate::ride::{OUTPUT_UNITS, Solution};
 use crate::setup::fields::format_number;
-use crate::tui::app::RideView;
+use crate::tui::widgets::text::fit;
 
-impl RideScreen<'_> {
+impl Page<'_> {
     /// The panel `d` selects.
     pub(super) fn panel(&self, s: &Solution, area: Rect, wide: bool) -> Paragraph<'static> {
-        let which = self.app.ride_view.table;
-        let next = RideView::TABLES[(which + 1) % RideView::TABLES.len()];
+        let which = self.view.table;
+        let next = RideScreen::TABLES[(which + 1) % RideScreen::TABLES.len()];
         let mut block = Block::bordered()
             .border_set(self.theme.border())
-            .title(format!(" {} (d: {next}) ", RideView::TABLES[which]));
+            .title(format!(" {} (d: {next}) ", RideScreen::TABLES[which]));
         let width = area.width.saturating_sub(2) as usize;
         let lines = match which {
             0 => {

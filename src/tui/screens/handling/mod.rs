@@ -5,6 +5,11 @@
 //! Everything shown is read from the results; the numbers in the tables are the handling
 //! tables' own cells, with their reasons when missing.
 
+mod screen;
+
+use screen::EDITOR;
+pub use screen::HandlingScreen;
+
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
@@ -13,14 +18,14 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 mod charts;
 mod tables;
 
-use super::editor::{analysis_layout, message, unsolved};
-use super::text::fit;
 use crate::handling::Handling;
 use crate::handling::stability::Stability;
 use crate::handling::tables::{NOT_FINITE, NOT_OVERSTEER, NOT_UNDERSTEER};
 use crate::table::Cell;
-use crate::tui::app::{App, HandlingView, Screen};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
+use crate::tui::widgets::text::fit;
 use charts::{gain_chart, step_chart, trim_chart};
 use tables::{Columns, derivatives_table, stability_table, tangent_table};
 
@@ -29,9 +34,12 @@ const DIGITS: usize = 3;
 /// Why a chart at the selected speed is empty when the setup has no analysis speed.
 const NO_SPEED: &str = "no analysis speed";
 
-pub struct HandlingScreen<'a> {
-    pub app: &'a App,
-    pub theme: &'a Theme,
+/// The Handling screen drawn for one frame: the app's setup and results, shown as its view
+/// says.
+struct Page<'a> {
+    app: &'a App,
+    theme: &'a Theme,
+    view: &'a HandlingScreen,
 }
 
 /// Wide enough for long row labels and the tables' notes.
@@ -39,16 +47,16 @@ fn is_wide(area: Rect) -> bool {
     area.width >= 110 && area.height >= 34
 }
 
-impl Widget for HandlingScreen<'_> {
+impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, Screen::Handling, area, buf);
+        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
         let Some(results) = &app.results else {
             message(self.theme, unsolved(app, "handling analysis")).render(rest, buf);
             return;
         };
         let h = &*results.handling;
-        let v = selected_speed(h, app.handling_view.speed);
+        let v = selected_speed(h, self.view.speed);
         self.header(h, v, header.width).render(header, buf);
         if h.trio.is_empty() {
             let why = h.unavailable.as_deref().unwrap_or(NOT_FINITE);
@@ -61,7 +69,7 @@ impl Widget for HandlingScreen<'_> {
             Constraint::Length(if wide { 64 } else { 44 }),
         ])
         .areas(rest);
-        match app.handling_view.chart % HandlingView::CHARTS.len() {
+        match self.view.chart % HandlingScreen::CHARTS.len() {
             // A wide terminal has room for the step steer at every analysis speed (up to 3).
             0 if wide && h.speeds_mps.len() > 1 => {
                 let speeds = &h.speeds_mps[..h.speeds_mps.len().min(3)];
@@ -74,7 +82,7 @@ impl Widget for HandlingScreen<'_> {
             1 => gain_chart(h).render(theme, chart, buf),
             _ => trim_chart(h, v).render(theme, chart, buf),
         }
-        let which = app.handling_view.table % HandlingView::TABLES.len();
+        let which = self.view.table % HandlingScreen::TABLES.len();
         let layout = Columns::new(table.width, wide, which);
         let lines = match which {
             0 => derivatives_table(h, v, layout, theme),
@@ -88,7 +96,7 @@ impl Widget for HandlingScreen<'_> {
     }
 }
 
-impl HandlingScreen<'_> {
+impl Page<'_> {
     /// Balance, K, V_char or V_crit, the axle stiffnesses and the selected speed; the less
     /// important parts are left out when the line is too long.
     fn header(&self, h: &Handling, speed: Option<f64>, width: u16) -> Line<'static> {
@@ -115,7 +123,7 @@ impl HandlingScreen<'_> {
     }
 
     fn block(&self, which: usize) -> Block<'static> {
-        let tables = HandlingView::TABLES;
+        let tables = HandlingScreen::TABLES;
         Block::bordered()
             .border_set(self.theme.border())
             .title(format!(

@@ -5,6 +5,11 @@
 //!
 //! Everything drawn comes from `results.ride`; dampers are shown in N·s/mm.
 
+mod screen;
+
+use screen::EDITOR;
+pub use screen::RideScreen;
+
 mod charts;
 mod panels;
 
@@ -13,18 +18,21 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
-use super::editor::{analysis_layout, message, unsolved};
-use super::text::fit;
 use crate::ride::ranking::Source;
 use crate::ride::{Method, Ride, Solution};
 use crate::setup::fields::format_number;
 use crate::table::format_significant;
-use crate::tui::app::{App, Screen};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
+use crate::tui::widgets::text::fit;
 
-pub struct RideScreen<'a> {
-    pub app: &'a App,
-    pub theme: &'a Theme,
+/// The Ride screen drawn for one frame: the app's setup and results, shown as its view
+/// says.
+struct Page<'a> {
+    app: &'a App,
+    theme: &'a Theme,
+    view: &'a RideScreen,
 }
 
 /// The four cost metrics in the ranking's order: name, short tag, chart glyph (the name's
@@ -119,10 +127,10 @@ fn first_fitting(options: &[String], width: usize, ellipsis: &str) -> String {
         .unwrap_or_else(|| fit(options.last().map_or("", String::as_str), width, ellipsis))
 }
 
-impl Widget for RideScreen<'_> {
+impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, Screen::Ride, area, buf);
+        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
         let Some(results) = &app.results else {
             message(self.theme, unsolved(app, "ride analysis")).render(rest, buf);
             return;
@@ -148,7 +156,7 @@ impl Widget for RideScreen<'_> {
     }
 }
 
-impl RideScreen<'_> {
+impl Page<'_> {
     /// Road, speed, method, the winner and its cost J, and whether its travel fits; the road's
     /// details are left out when the line is short.
     fn header(&self, ride: &Ride, s: Option<&Solution>, width: u16) -> Line<'static> {

@@ -7,16 +7,16 @@ use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
-use super::super::plot::{Plot, Series, Y_LABELS};
-use super::{DAMPER_NAMES, METRICS, RideScreen, damper, first_fitting, sig};
+use super::RideScreen;
+use super::{DAMPER_NAMES, METRICS, Page, damper, first_fitting, sig};
 use crate::ride::Solution;
-use crate::tui::app::RideView;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::plot::{Plot, Series, Y_LABELS};
 
-impl RideScreen<'_> {
+impl Page<'_> {
     /// The chart `c` selects.
     pub(super) fn chart(&self, s: &Solution) -> Chart {
-        match self.app.ride_view.chart {
+        match self.view.chart {
             axle @ (0 | 1) => self.sweep(s, axle),
             _ => self.transfer(s),
         }
@@ -137,9 +137,9 @@ pub(super) struct Chart {
 impl Chart {
     /// The plot, with the legend written over its bottom border (the plot's own legend row
     /// holds the marks' labels).
-    pub(super) fn draw(mut self, screen: &RideScreen, area: Rect, buf: &mut Buffer) {
+    pub(super) fn draw(mut self, screen: &Page, area: Rect, buf: &mut Buffer) {
         let theme = screen.theme;
-        let next = RideView::CHARTS[(screen.app.ride_view.chart + 1) % RideView::CHARTS.len()];
+        let next = RideScreen::CHARTS[(screen.view.chart + 1) % RideScreen::CHARTS.len()];
         let room = area.width.saturating_sub(4) as usize;
         let title = first_fitting(&self.titles, room, theme.ellipsis());
         let hint = format!(" (c: {next})");

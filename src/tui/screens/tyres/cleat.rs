@@ -8,12 +8,12 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
-use super::super::editor::message;
-use super::super::plot::{Plot, Series};
+use super::TyresScreen;
 use super::{GLYPHS, number, wrapped_rows};
 use crate::ride::road::Profile;
-use crate::tui::app::TyreView;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::message;
+use crate::tui::widgets::plot::{Plot, Series};
 use crate::tyre::analysis::Transient;
 use crate::tyre::cleat::{CleatRun, RUN_FROM_M, RUN_TO_M};
 use crate::tyre::envelope::EffectiveRoad;
@@ -36,7 +36,13 @@ const ENVELOPED: &str = "enveloped";
 const ZOOM_BEFORE_M: f64 = 0.5;
 const ZOOM_AFTER_M: f64 = 1.5;
 
-pub(super) fn render(theme: &Theme, t: &Transient, view: &TyreView, area: Rect, buf: &mut Buffer) {
+pub(super) fn render(
+    theme: &Theme,
+    t: &Transient,
+    view: &TyresScreen,
+    area: Rect,
+    buf: &mut Buffer,
+) {
     let (structure, run) = match &t.ring {
         Err(why) => {
             let text = format!("No cleat run: the file makes no rigid ring: {why}.");
@@ -88,8 +94,8 @@ pub(super) fn render(theme: &Theme, t: &Transient, view: &TyreView, area: Rect, 
                 .render(place, buf);
         }
     } else {
-        let which = chart % TyreView::CLEAT_CHARTS.len();
-        let next = TyreView::CLEAT_CHARTS[(which + 1) % TyreView::CLEAT_CHARTS.len()];
+        let which = chart % TyresScreen::CLEAT_CHARTS.len();
+        let next = TyresScreen::CLEAT_CHARTS[(which + 1) % TyresScreen::CLEAT_CHARTS.len()];
         curves
             .plot(theme, which, &marks, Some(&stretch), Some(next))
             .render(charts, buf);
@@ -138,7 +144,7 @@ impl Curves {
         }
     }
 
-    /// Chart `which` (an index into [`TyreView::CLEAT_CHARTS`]); `stretch`, when given, says
+    /// Chart `which` (an index into [`TyresScreen::CLEAT_CHARTS`]); `stretch`, when given, says
     /// which stretch of road it shows; `next`, when the charts show one at a time, names the
     /// one `c` shows next.
     fn plot<'a>(

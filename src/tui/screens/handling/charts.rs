@@ -6,11 +6,11 @@ use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::super::plot::{Plot, Series};
 use super::{NO_SPEED, number};
 use crate::handling::tables::{NO_STEADY_STATE, NO_TYRE_CURVE, NOT_FINITE, NOT_SIMULATED};
 use crate::handling::{CaseKind, Handling, StepCase};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::plot::{Plot, Series};
 
 /// The step-steer chart runs to this many times the slowest settling time of the trio, so the
 /// transient fills the chart rather than its first tenth.

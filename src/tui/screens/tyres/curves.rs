@@ -5,9 +5,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::Widget;
 
-use super::super::plot::{Plot, Series};
 use super::GLYPHS;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::plot::{Plot, Series};
 use crate::tyre::analysis::{Curve, LoadCase};
 
 /// Draws the four charts in a 2 × 2 grid when `wide`, else chart `chart`.

@@ -10,7 +10,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use super::text::{fit, fit_left};
 use crate::setup::Field;
 use crate::setup::fields::field;
-use crate::tui::app::{App, Mode, Screen};
+use crate::tui::app::{App, Mode};
 use crate::tui::theme::Theme;
 
 pub struct Editor<'a> {
@@ -23,16 +23,15 @@ pub struct Editor<'a> {
 const COLUMN_WIDTH: u16 = 26;
 const VALUE_WIDTH: usize = 9;
 
-/// The frame of an analysis screen: a header line, the screen's compact editor (drawn here)
-/// and the rest; returns the header and the rest.
+/// The frame of an analysis screen: a header line, the compact editor of the setup `keys`
+/// (drawn here) and the rest; returns the header and the rest.
 pub fn analysis_layout(
     app: &App,
     theme: &Theme,
-    screen: Screen,
+    keys: &'static [&'static str],
     area: Rect,
     buf: &mut Buffer,
 ) -> [Rect; 2] {
-    let keys = screen.editor();
     let [header, editor, rest] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(Editor::height(keys, area.width)),

@@ -2,13 +2,13 @@
 
 use ratatui::text::Line;
 
-use super::super::text::fit;
 use super::{DIGITS, number};
 use crate::handling::derivatives::DESCRIBE;
 use crate::handling::tables::NOT_FINITE;
 use crate::handling::{Case, Handling};
 use crate::table::{Cell, Table};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::text::fit;
 
 /// Significant figures of the tangent speeds, which differ in the fourth.
 const TANGENT_DIGITS: usize = 4;

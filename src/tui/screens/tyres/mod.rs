@@ -3,6 +3,10 @@
 //! the MF-Swift-style tyre's transient views (`t`): the step responses and the cleat run, over
 //! the comparison or the rigid ring's parameters (`d`).
 
+mod screen;
+
+pub use screen::{TyreTransient, TyresScreen};
+
 mod cleat;
 mod curves;
 mod ring;
@@ -15,17 +19,20 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
-use super::editor::message;
-use super::text::fit;
 use crate::table::Cell;
-use crate::tui::app::{App, TyreTransient, TyreView};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::message;
+use crate::tui::widgets::text::fit;
 use crate::tyre::analysis::{LoadCase, TyreAnalysis};
 use crate::tyre::axle::{AxleTyres, CURVE_SPEED_MPS};
 
-pub struct TyresScreen<'a> {
-    pub app: &'a App,
-    pub theme: &'a Theme,
+/// The Tyres screen drawn for one frame: the app's setup and results, shown as its view
+/// says.
+struct Page<'a> {
+    app: &'a App,
+    theme: &'a Theme,
+    view: &'a TyresScreen,
 }
 
 /// Glyphs of the models in ASCII charts and legends, in model order.
@@ -80,7 +87,7 @@ fn note_on_border(theme: &Theme, options: &[String], style: Style, area: Rect, b
     buf.set_stringn(area.x + 2, row, format!(" {text} "), room, style);
 }
 
-impl Widget for TyresScreen<'_> {
+impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
         let Some(results) = &app.results else {
@@ -92,7 +99,7 @@ impl Widget for TyresScreen<'_> {
             return;
         };
         let analysis = &results.tyres;
-        let view = app.tyre_view;
+        let view = *self.view;
         let Some(case) = analysis.case(view.axle, view.load_factor()) else {
             return;
         };
@@ -137,7 +144,7 @@ impl Widget for TyresScreen<'_> {
     }
 }
 
-impl TyresScreen<'_> {
+impl Page<'_> {
     /// The axle, load, pressure, speed and file, and the keys (`c` when `one_chart` is shown
     /// at a time); the camber and then the file are left out when that makes the keys fit
     /// `width`.
@@ -145,7 +152,7 @@ impl TyresScreen<'_> {
         &self,
         analysis: &TyreAnalysis,
         case: &LoadCase,
-        view: TyreView,
+        view: TyresScreen,
         one_chart: bool,
         width: u16,
     ) -> Line<'static> {
@@ -219,7 +226,7 @@ fn join_to_fit(mut parts: Vec<(u8, String)>, room: usize) -> String {
 
 /// The keys of the Tyres screen, each with what it shows next; `c` only when `one_chart` is
 /// shown at a time, `z` only in the cleat run.
-fn hints(view: TyreView, one_chart: bool) -> String {
+fn hints(view: TyresScreen, one_chart: bool) -> String {
     let details = match (view.details, view.transient) {
         (true, _) => "comparison",
         (false, TyreTransient::Off) => "derivation",

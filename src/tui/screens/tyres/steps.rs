@@ -6,10 +6,10 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::Widget;
 
-use super::super::editor::message;
-use super::super::plot::{Plot, Series, Y_LABELS};
 use super::{GLYPHS, note_on_border, number, wrapped_rows};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::message;
+use crate::tui::widgets::plot::{Plot, Series, Y_LABELS};
 use crate::tyre::analysis::{TRANSIENT_ALPHA_DEG, TRANSIENT_KAPPA, Transient};
 use crate::tyre::ring::MAX_SAMPLES;
 use crate::tyre::transient::{StepResponse, TransientPoint};

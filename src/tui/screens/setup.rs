@@ -9,14 +9,34 @@ use crate::report::DIGITS;
 use crate::setup::{Kind, fields};
 use crate::table::Cell;
 use crate::tui::app::App;
+use crate::tui::screens::{Fields, Screen};
 use crate::tui::theme::Theme;
 
-use super::editor::{field_line, value_text};
-use super::text::fit;
+use crate::tui::widgets::editor::{field_line, value_text};
+use crate::tui::widgets::text::fit;
 
-pub struct SetupScreen<'a> {
-    pub app: &'a App,
-    pub theme: &'a Theme,
+/// The Setup screen: it shows every field, so it has no view of its own and no keys beyond
+/// the field keys.
+pub struct SetupScreen;
+
+impl Screen for SetupScreen {
+    fn title(&self) -> &'static str {
+        "Setup"
+    }
+
+    fn fields(&self) -> Fields {
+        Fields::All
+    }
+
+    fn render(&self, app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+        Page { app, theme }.render(area, buf);
+    }
+}
+
+/// The Setup screen drawn for one frame.
+struct Page<'a> {
+    app: &'a App,
+    theme: &'a Theme,
 }
 
 /// One line of the field list.
@@ -28,7 +48,7 @@ enum Row {
 const VALUE_WIDTH: usize = 9;
 const UNIT_WIDTH: usize = 8;
 
-impl Widget for SetupScreen<'_> {
+impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let [left, right] =
             Layout::horizontal([Constraint::Percentage(54), Constraint::Percentage(46)])
@@ -38,7 +58,7 @@ impl Widget for SetupScreen<'_> {
     }
 }
 
-impl SetupScreen<'_> {
+impl Page<'_> {
     fn render_fields(&self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
         let block = Block::bordered()

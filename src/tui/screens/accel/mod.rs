@@ -2,23 +2,31 @@
 //! marks and what limited the drive along the run, the CG-height study, the sensitivity table
 //! and a compact editor for the inputs that matter here.
 
+mod screen;
+
+pub use screen::AccelScreen;
+use screen::EDITOR;
+
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use super::editor::{analysis_layout, message, unsolved};
-use super::plot::{Plot, Series};
-use super::text::fit;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
 use crate::setup::choice::{self, Choice};
 use crate::table::format_significant;
-use crate::tui::app::{AccelView, App, Screen};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
+use crate::tui::widgets::plot::{Plot, Series};
+use crate::tui::widgets::text::fit;
 
-pub struct AccelScreen<'a> {
-    pub app: &'a App,
-    pub theme: &'a Theme,
+/// The Acceleration screen drawn for one frame: the app's setup and results, shown as its view
+/// says.
+struct Page<'a> {
+    app: &'a App,
+    theme: &'a Theme,
+    view: &'a AccelScreen,
 }
 
 const KMH: f64 = 3.6;
@@ -38,10 +46,10 @@ fn limit_glyph(limit: Limit) -> (char, usize) {
     }
 }
 
-impl Widget for AccelScreen<'_> {
+impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, Screen::Acceleration, area, buf);
+        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
         let Some(results) = &app.results else {
             message(theme, unsolved(app, "acceleration run")).render(rest, buf);
             return;
@@ -62,10 +70,10 @@ impl Widget for AccelScreen<'_> {
             self.chart(accel, &traces, 1).render(a, buf);
             self.chart(accel, &traces, 2).render(x, buf);
         } else {
-            self.chart(accel, &traces, app.accel_view.chart)
+            self.chart(accel, &traces, self.view.chart)
                 .render(charts, buf);
         }
-        match app.accel_view.table {
+        match self.view.table {
             0 => self.splits(accel, table.width),
             1 => self.cg_study(studies, table, wide),
             _ => self.sensitivity(studies, table.width),
@@ -109,7 +117,7 @@ impl Traces {
     }
 }
 
-impl AccelScreen<'_> {
+impl Page<'_> {
     fn header(&self, s: &Splits) -> Line<'static> {
         let t = |v: Option<f64>| v.map_or("not reached".into(), |v| format!("{v:.3} s"));
         let mut text = format!(
@@ -174,8 +182,8 @@ impl AccelScreen<'_> {
             .border_set(self.theme.border())
             .title(format!(
                 " {} (d: {}) ",
-                AccelView::TABLES[which],
-                AccelView::TABLES[(which + 1) % AccelView::TABLES.len()]
+                AccelScreen::TABLES[which],
+                AccelScreen::TABLES[(which + 1) % AccelScreen::TABLES.len()]
             ))
     }
 

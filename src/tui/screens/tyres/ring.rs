@@ -12,10 +12,10 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
-use super::super::editor::message;
-use super::super::text::fit;
 use super::{number, wrapped_rows};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::editor::message;
+use crate::tui::widgets::text::fit;
 use crate::tyre::analysis::LoadCase;
 use crate::tyre::structure::{Parameter, Source, Structure};
 

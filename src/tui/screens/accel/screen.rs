@@ -1,0 +1,89 @@
+//! The Acceleration screen's view (which chart, which table), its keys and its editor.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::widgets::Widget;
+
+use super::Page;
+use crate::setup::Setup;
+use crate::tui::app::{Action, App};
+use crate::tui::keys::{Binding, Context, bind, ch};
+use crate::tui::screens::{Fields, Screen, ViewAction};
+use crate::tui::theme::Theme;
+
+/// The setup keys of the screen's compact editor.
+pub const EDITOR: &[&str] = &[
+    "vehicle.mass_kg",
+    "vehicle.cg_height_m",
+    "aero.downforce_coefficient",
+    "aero.drag_coefficient",
+    "aero.front_balance_fraction",
+    "powertrain.layout",
+    "powertrain.gear_ratios",
+    "powertrain.final_drive_ratio",
+    "powertrain.shift_time_s",
+    "driver.target_slip_ratio",
+    "powertrain.front_torque_fraction",
+    "powertrain.power_cap_kw",
+];
+
+/// What the Acceleration screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct AccelScreen {
+    /// Index into [`AccelScreen::CHARTS`]: the one chart of a narrow terminal, the lower of
+    /// the two (under v(t)) of a wide one.
+    pub chart: usize,
+    /// Index into [`AccelScreen::TABLES`].
+    pub table: usize,
+}
+
+impl AccelScreen {
+    pub const CHARTS: [&'static str; 3] = ["v(t)", "a(t)", "x(t)"];
+    pub const TABLES: [&'static str; 3] = ["splits", "CG height study", "sensitivity"];
+}
+
+static CHART: Binding = bind(
+    Context::Browse,
+    &[ch('c')],
+    "c",
+    "next chart: v(t), a(t), x(t) (below 110x34)",
+    Action::View(ViewAction::NextChart),
+);
+static TABLE: Binding = bind(
+    Context::Browse,
+    &[ch('d')],
+    "d",
+    "next table: splits, CG study, sensitivity",
+    Action::View(ViewAction::NextTable),
+);
+
+impl Screen for AccelScreen {
+    fn title(&self) -> &'static str {
+        "Acceleration"
+    }
+
+    fn fields(&self) -> Fields {
+        Fields::These(EDITOR)
+    }
+
+    fn keys(&self) -> Vec<&'static Binding> {
+        vec![&CHART, &TABLE]
+    }
+
+    fn act(&mut self, action: ViewAction, _setup: &Setup) {
+        match action {
+            ViewAction::NextChart => self.chart = (self.chart + 1) % Self::CHARTS.len(),
+            ViewAction::NextTable => self.table = (self.table + 1) % Self::TABLES.len(),
+            _ => {}
+        }
+    }
+
+    fn render(&self, app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+        Page {
+            app,
+            theme,
+            view: self,
+        }
+        .render(area, buf);
+    }
+}

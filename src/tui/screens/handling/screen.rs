@@ -1,0 +1,100 @@
+//! The Handling screen's view (which chart, which table, which speed), its keys and its editor.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::widgets::Widget;
+
+use super::Page;
+use crate::setup::Setup;
+use crate::tui::app::{Action, App};
+use crate::tui::keys::{Binding, Context, bind, ch};
+use crate::tui::screens::{Fields, Screen, ViewAction};
+use crate::tui::theme::Theme;
+
+/// The setup keys of the screen's compact editor.
+pub const EDITOR: &[&str] = &[
+    "vehicle.mass_kg",
+    "vehicle.front_weight_fraction",
+    "vehicle.wheelbase_m",
+    "vehicle.yaw_inertia_kgm2",
+    "tyres.model",
+    "tyres.pressure_bar",
+    "environment.grip_scale",
+    "handling.cornering_stiffness",
+    "handling.front_cornering_stiffness_n_per_rad",
+    "handling.rear_cornering_stiffness_n_per_rad",
+    "handling.step_steer_rad",
+    "handling.speeds_mps",
+];
+
+/// What the Handling screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct HandlingScreen {
+    /// Index into [`HandlingScreen::CHARTS`].
+    pub chart: usize,
+    /// Index into [`HandlingScreen::TABLES`].
+    pub table: usize,
+    /// Index into the setup's analysis speeds, for the step-steer chart.
+    pub speed: usize,
+}
+
+impl HandlingScreen {
+    pub const CHARTS: [&'static str; 3] = ["step steer", "responses against speed", "trim"];
+    pub const TABLES: [&'static str; 3] =
+        ["derivatives", "stability and step steer", "tangent speed"];
+}
+
+static CHART: Binding = bind(
+    Context::Browse,
+    &[ch('c')],
+    "c",
+    "next chart: step steer, responses, trim",
+    Action::View(ViewAction::NextChart),
+);
+static TABLE: Binding = bind(
+    Context::Browse,
+    &[ch('d')],
+    "d",
+    "next table: derivatives, stability, tangent speed",
+    Action::View(ViewAction::NextTable),
+);
+static SPEED: Binding = bind(
+    Context::Browse,
+    &[ch('v')],
+    "v",
+    "next analysis speed",
+    Action::View(ViewAction::NextSpeed),
+);
+
+impl Screen for HandlingScreen {
+    fn title(&self) -> &'static str {
+        "Handling"
+    }
+
+    fn fields(&self) -> Fields {
+        Fields::These(EDITOR)
+    }
+
+    fn keys(&self) -> Vec<&'static Binding> {
+        vec![&CHART, &TABLE, &SPEED]
+    }
+
+    fn act(&mut self, action: ViewAction, setup: &Setup) {
+        let next = |i: &mut usize, n: usize| *i = (*i + 1) % n;
+        match action {
+            ViewAction::NextChart => next(&mut self.chart, Self::CHARTS.len()),
+            ViewAction::NextTable => next(&mut self.table, Self::TABLES.len()),
+            ViewAction::NextSpeed => next(&mut self.speed, setup.handling.speeds_mps.len().max(1)),
+            _ => {}
+        }
+    }
+
+    fn render(&self, app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+        Page {
+            app,
+            theme,
+            view: self,
+        }
+        .render(area, buf);
+    }
+}

@@ -1,0 +1,99 @@
+//! The workbench's screens, one module each, and the one list they are registered in: the
+//! tabs, the digit keys and the tab order all come from [`registry`].
+//!
+//! A screen owns what it shows (its view state: which chart, which table, which axle), the
+//! keys that change that view and what they do, and its drawing. What every screen shares
+//! (the tab line, the field info, the status line, the key bar, help) is drawn around it by
+//! `tui::ui`.
+
+pub mod accel;
+pub mod handling;
+pub mod ride;
+pub mod setup;
+pub mod tyres;
+
+use std::any::Any;
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+use super::app::App;
+use super::keys::Binding;
+use super::theme::Theme;
+use crate::setup::Setup;
+
+/// The screens in tab order. A screen is listed once its analysis exists.
+pub fn registry() -> Vec<Box<dyn Screen>> {
+    vec![
+        Box::new(setup::SetupScreen),
+        Box::new(accel::AccelScreen::default()),
+        Box::new(ride::RideScreen::default()),
+        Box::new(handling::HandlingScreen::default()),
+        Box::new(tyres::TyresScreen::default()),
+    ]
+}
+
+/// One tab of the workbench.
+pub trait Screen: Any {
+    /// The name in the tab line and in help.
+    fn title(&self) -> &'static str;
+
+    /// The setup fields the screen shows, which the field keys (move, nudge, type a value)
+    /// reach while it is shown.
+    fn fields(&self) -> Fields;
+
+    /// The screen's own keys in its current state, each changing something it shows; they
+    /// are dispatched, listed in help and put in the key bar like the table's own.
+    fn keys(&self) -> Vec<&'static Binding> {
+        Vec::new()
+    }
+
+    /// What one of the screen's own keys asks of its view; the setup is there for views that
+    /// count what it holds (the analysis speeds).
+    fn act(&mut self, _action: ViewAction, _setup: &Setup) {}
+
+    /// Draws the screen into the frame's body.
+    fn render(&self, app: &App, theme: &Theme, area: Rect, buf: &mut Buffer);
+}
+
+/// Which setup fields a screen shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fields {
+    /// Every field (the Setup screen).
+    All,
+    /// The keys of the screen's compact editor.
+    These(&'static [&'static str]),
+    /// None: the field keys are not bound there.
+    None,
+}
+
+impl Fields {
+    /// Whether the screen shows any field, and so offers the field keys.
+    pub fn any(self) -> bool {
+        self != Fields::None
+    }
+
+    /// Whether the screen shows the field with this key.
+    pub fn shows(self, key: &str) -> bool {
+        match self {
+            Fields::All => true,
+            Fields::These(keys) => keys.contains(&key),
+            Fields::None => false,
+        }
+    }
+}
+
+/// What a screen's own key asks of its view; each screen binds the ones it offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ViewAction {
+    NextChart,
+    NextTable,
+    /// Handling: the next analysis speed.
+    NextSpeed,
+    /// Tyres: the other axle, the next load, the next transient view, the cleat run's next
+    /// stretch of road.
+    OtherAxle,
+    NextLoad,
+    NextTransient,
+    NextStretch,
+}
