@@ -156,9 +156,13 @@ impl Widget for Page<'_> {
     }
 }
 
+/// The fewest columns the road's name keeps in the header before the speed and method go.
+const MIN_ROAD_COLUMNS: usize = 12;
+
 impl Page<'_> {
-    /// Road, speed, method, the winner and its cost J, and whether its travel fits; the road's
-    /// details are left out when the line is short.
+    /// Road, speed, method, the cost J at the setup's dampers, of the winner and of J's own
+    /// optimum, and whether the winner's travel fits; the road's details, then the method and
+    /// the speed, are left out when the line is short.
     fn header(&self, ride: &Ride, s: Option<&Solution>, width: u16) -> Line<'static> {
         let theme = self.theme;
         let speed = format!("{} km/h", format_number(self.app.setup.ride.speed_kmh));
@@ -169,13 +173,29 @@ impl Page<'_> {
                     (Method::TimeDomain, None) => "time domain",
                     (Method::TimeDomain, Some(_)) => "time domain, enveloped",
                 };
-                let best = format!("case {} J {}", s.best.number, fixed(s.best.cost, 4));
+                let costs = format!(
+                    "J setup {} · case {} {} · optimum {}",
+                    fixed(s.baseline.cost, 4),
+                    s.best.number,
+                    fixed(s.best.cost, 4),
+                    fixed(s.j_optimum.metrics.cost, 4)
+                );
                 let verdict = if s.travel.pass() {
                     Span::styled("PASS", theme.title())
                 } else {
                     Span::styled("FAIL", theme.error())
                 };
-                (format!(" · {speed} · {method} · {best} · travel "), verdict)
+                let choices = [
+                    format!(" · {speed} · {method} · {costs} · travel "),
+                    format!(" · {speed} · {costs} · travel "),
+                    format!(" · {costs} · travel "),
+                ];
+                let fits = |m: &&String| {
+                    m.chars().count() + verdict.content.chars().count() + MIN_ROAD_COLUMNS
+                        <= width as usize
+                };
+                let middle = choices.iter().find(fits).unwrap_or(&choices[2]).clone();
+                (middle, verdict)
             }
             None => (
                 format!(" · {speed} · "),
