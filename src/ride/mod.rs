@@ -99,6 +99,8 @@ pub struct Metrics {
     pub rms: [f64; OUTPUTS],
     /// The cost J of these dampers against the ranking's minima and weights.
     pub cost: f64,
+    /// The weighted RMS ([`weighted_rms`]): comparable between setups, unlike J.
+    pub weighted_rms: f64,
 }
 
 /// The minimum of the cost J itself over (C_f, C_r) in the search box, searched from the best
@@ -334,9 +336,9 @@ impl Ride {
                 "rms": outputs(&s.j_optimum.metrics.rms),
             },
             "cost_basis": COST_BASIS,
-            "weighted_rms": weighted_rms(&s.baseline.rms, s.ranking.weights),
+            "weighted_rms": s.baseline.weighted_rms,
             "weighted_rms_best": weighted_rms(&s.best.rms, s.ranking.weights),
-            "weighted_rms_j_optimum": weighted_rms(&s.j_optimum.metrics.rms, s.ranking.weights),
+            "weighted_rms_j_optimum": s.j_optimum.metrics.weighted_rms,
             "weighted_rms_basis": WEIGHTED_RMS_BASIS,
             "theory": {
                 "zeta": s.theory.zeta,
@@ -388,6 +390,7 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
             ranking.minima,
             inputs.weights,
         ),
+        weighted_rms: weighted_rms(&rms, inputs.weights),
     };
     let baseline = metrics(inputs.dampers(), evaluator.rms(&car, inputs.dampers()));
     let (j_dampers, _, j_bounds) = optimise::minimise_from(search, best.dampers, best.cost, |d| {

@@ -214,7 +214,7 @@ fn cost_rows(s: &Solution) -> Vec<Vec<Cell>> {
             num(m.dampers[0]),
             num(m.dampers[1]),
             num(m.cost),
-            num(weighted_rms(&m.rms, w)),
+            num(m.weighted_rms),
             Cell::from(edge),
         ]
     };
@@ -222,6 +222,7 @@ fn cost_rows(s: &Solution) -> Vec<Vec<Cell>> {
         dampers: s.best.dampers,
         rms: s.best.rms,
         cost: s.best.cost,
+        weighted_rms: weighted_rms(&s.best.rms, w),
     };
     let edge = if s.j_optimum.on_edge { "yes" } else { "no" };
     vec![

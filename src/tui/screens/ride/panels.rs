@@ -29,7 +29,7 @@ impl Page<'_> {
                 self.matrix(s, width, wide)
             }
             1 => self.list(&s.ranking, area.height.saturating_sub(3) as usize, wide),
-            2 => self.winner(s, width),
+            2 => self.winner(s, width, area.height.saturating_sub(2) as usize),
             _ => self.modes(s),
         };
         Paragraph::new(lines).block(block)
@@ -202,8 +202,9 @@ impl Page<'_> {
         lines
     }
 
-    /// The winner's cost terms (the portfolio's case-20 table) and its travel check.
-    fn winner(&self, s: &Solution, width: usize) -> Vec<Line<'static>> {
+    /// The winner's cost terms (the portfolio's case-20 table) and its travel check; where
+    /// `rows` leave room, J's own optimum and what J is measured against, below the terms.
+    fn winner(&self, s: &Solution, width: usize, rows: usize) -> Vec<Line<'static>> {
         let (theme, r, best) = (self.theme, &s.ranking, &s.best);
         let e = theme.ellipsis();
         let widths = [13, 7, 7, 7, 5, 7];
@@ -244,8 +245,34 @@ impl Page<'_> {
             fixed(best.cost, 4),
         ];
         lines.push(Line::styled(row(&total, &widths, e), theme.title()));
+        let optimum = &s.j_optimum.metrics;
+        let mut cost_notes = vec![Line::styled(
+            fit(
+                &format!(
+                    "J optimum: Cf {} Cr {} N·s/mm, J {}",
+                    damper(optimum.dampers[0]),
+                    damper(optimum.dampers[1]),
+                    fixed(optimum.cost, 4)
+                ),
+                width,
+                e,
+            ),
+            theme.title(),
+        )];
+        cost_notes.push(Line::styled(
+            fit(
+                &format!(
+                    "J is against this car's own minima; to compare cars, weighted RMS {}",
+                    sig(s.baseline.weighted_rms, 4)
+                ),
+                width,
+                e,
+            ),
+            theme.dim(),
+        ));
+        let mut travel = Vec::new();
         let widths = [10, 6, 6, 8, 10];
-        lines.push(self.heading(&["travel mm", "RMS", "3σ", "largest", "clearance"], &widths));
+        travel.push(self.heading(&["travel mm", "RMS", "3σ", "largest", "clearance"], &widths));
         for (axle, a) in [("front", &s.travel.front), ("rear", &s.travel.rear)] {
             let cells = [
                 axle.to_string(),
@@ -259,12 +286,15 @@ impl Page<'_> {
             } else {
                 Span::styled(" FAIL", theme.error())
             };
-            lines.push(Line::from(vec![
+            travel.push(Line::from(vec![
                 Span::raw(row(&cells, &widths, e)),
                 verdict,
             ]));
         }
-        lines.push(Line::styled(fit(&s.travel.run, width, e), theme.dim()));
+        travel.push(Line::styled(fit(&s.travel.run, width, e), theme.dim()));
+        let room = rows.saturating_sub(lines.len() + travel.len());
+        lines.extend(cost_notes.into_iter().take(room));
+        lines.extend(travel);
         lines
     }
 
