@@ -25,7 +25,8 @@ fn pac2002_relaxation_lengths_at_the_nominal_load_are_the_closed_form() {
     let text = std::fs::read_to_string(&path).unwrap();
     let tyre = MagicFormula::from_file(&PropertyFile::read(&path).unwrap()).unwrap();
     let (fz0, r0) = (key(&text, "FNOMIN"), key(&text, "UNLOADED_RADIUS"));
-    let lengths = relaxation_lengths(&tyre, &common::rolling(fz0 * key(&text, "LFZO"), 20.0)).unwrap();
+    let lengths =
+        relaxation_lengths(&tyre, &common::rolling(fz0 * key(&text, "LFZO"), 20.0)).unwrap();
     // At Fz = Fz0': dfz = 0, so σκ = PTX1·R0·LSGKP and σα = PTY1·sin(2·atan(1/PTY2))·R0·LFZO·LSGAL.
     let sigma_kappa = key(&text, "PTX1") * r0 * key(&text, "LSGKP");
     let sigma_alpha = key(&text, "PTY1")
