@@ -193,7 +193,8 @@ fn key_event() -> impl Strategy<Value = Event> {
         Just(KeyCode::Home),
         Just(KeyCode::End),
         Just(KeyCode::PageDown),
-        "[0-9a-z?]".prop_map(|s| KeyCode::Char(s.chars().next().unwrap_or('a'))),
+        // Every letter but `e`: an export writes CSV folders wherever the test runs.
+        "[0-9a-df-z?]".prop_map(|s| KeyCode::Char(s.chars().next().unwrap_or('a'))),
     ];
     let modifiers = prop_oneof![
         4 => Just(KeyModifiers::NONE),

@@ -324,9 +324,16 @@ fn the_ride_screen_says_the_road_is_enveloped() {
     ]);
     let mut app = App::new(setup::load(&common::setup_path("fs-ev.toml"), &sets).unwrap());
     show::<RideScreen>(&mut app);
-    for (w, h) in [(80, 24), (120, 40)] {
+    // At 120 columns the method says so; at 80 the road's kind does, beside the costs.
+    let header = |w, h| {
         let text = screen(&app, w, h);
-        let header = text.lines().find(|l| l.contains(" km/h · ")).unwrap();
-        assert!(header.contains("time domain, enveloped"), "{header}");
-    }
+        text.lines().nth(1).unwrap_or_default().to_string()
+    };
+    let wide = header(120, 40);
+    assert!(wide.contains(" km/h · time domain, enveloped · "), "{wide}");
+    let narrow = header(80, 24);
+    assert!(
+        narrow.starts_with(" profile, enveloped · J setup "),
+        "{narrow}"
+    );
 }

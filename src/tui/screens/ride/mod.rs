@@ -185,10 +185,17 @@ impl Page<'_> {
                 } else {
                     Span::styled("FAIL", theme.error())
                 };
+                let compact = format!(
+                    "J setup {} · case {} {} · opt. {}",
+                    fixed(s.baseline.cost, 4),
+                    s.best.number,
+                    fixed(s.best.cost, 4),
+                    fixed(s.j_optimum.metrics.cost, 4)
+                );
                 let choices = [
                     format!(" · {speed} · {method} · {costs} · travel "),
                     format!(" · {speed} · {costs} · travel "),
-                    format!(" · {costs} · travel "),
+                    format!(" · {compact} · travel "),
                 ];
                 let fits = |m: &&String| {
                     m.chars().count() + verdict.content.chars().count() + MIN_ROAD_COLUMNS
@@ -211,11 +218,17 @@ impl Page<'_> {
             .flat_map(|s| s.road_notes())
             .map(|n| format!("; {n}"))
             .collect();
-        let options = [
+        // Where even the short road does not fit, the road's kind, and whether the tyres
+        // envelop it, say the most in the fewest columns.
+        let kind = ride.road.split(' ').next().unwrap_or_default();
+        let mut options = vec![
             format!("{}{notes}", ride.road),
             format!("{short}{notes}"),
             short,
         ];
+        if s.is_some_and(|s| s.enveloped.is_some()) {
+            options.push(format!("{kind}, enveloped"));
+        }
         let road = first_fitting(&options, room, theme.ellipsis());
         Line::from(vec![
             Span::styled(format!(" {road}{middle}"), theme.title()),
