@@ -1,6 +1,8 @@
 //! `cargo bench --bench tyres`: one MF 6.1 combined-slip evaluation, and all four models over a
 //! 10 000-point grid (issue 3 budgets: ≤ 200 ns per call, ≤ 5 ms for the grid); the cleat run of
-//! the transient tyre (issue 7: 1 s simulated ≤ 5 ms).
+//! the transient tyre (issue 7: 1 s simulated ≤ 5 ms); and the cost per call of every model of
+//! the Tyres comparison, which the solve does not measure (it has no clock), so `report` and
+//! `export` repeat exactly.
 
 use std::hint::black_box;
 use std::sync::Arc;
@@ -99,5 +101,95 @@ fn bench_tyres(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, bench_tyres);
+/// The 20 × 25 grid of combined slips (κ and α within ±0.2) about `at_rest` that the cost per
+/// call is the mean over.
+fn cost_grid(at_rest: &Operating) -> Vec<Operating> {
+    let sweep =
+        |half: f64, n: usize| (0..n).map(move |i| -half + 2.0 * half * i as f64 / (n - 1) as f64);
+    sweep(0.2, 20)
+        .flat_map(|k| {
+            sweep(0.2, 25).map(move |a| Operating {
+                kappa: k,
+                alpha_rad: a,
+                ..*at_rest
+            })
+        })
+        .collect()
+}
+
+/// The Tyres comparison's cost column: one call of each model of the default setup's front
+/// axle at its static load, cycling through the cost grid; the MF-Swift-style tyre's one lag
+/// step with the Magic Formula at the lagged slips, and one step of its rigid ring.
+fn bench_costs(c: &mut Criterion) {
+    use trackside::tyre::axle::CURVE_SPEED_MPS;
+    use trackside::tyre::relaxation::{Deflection, relaxation_lengths};
+    let file = setup::builtin(&[]).unwrap();
+    let axle = AxleTyres::new(&file.setup, Axle::Front);
+    let at_rest = Operating {
+        fz_n: axle.static_load_n,
+        kappa: 0.0,
+        alpha_rad: 0.0,
+        gamma_rad: 0.0,
+        vx_mps: CURVE_SPEED_MPS,
+        pressure_pa: Some(axle.pressure_pa),
+    };
+    let grid = cost_grid(&at_rest);
+    let mut group = c.benchmark_group("cost per call");
+    for model in axle.models() {
+        let mut i = 0;
+        group.bench_function(model.name(), |b| {
+            b.iter(|| {
+                i = (i + 1) % grid.len();
+                model.forces(black_box(&grid[i]))
+            })
+        });
+    }
+    let mf = axle
+        .mf
+        .clone()
+        .expect("the built-in setup has a property file");
+    let lengths = relaxation_lengths(&mf, &at_rest).unwrap();
+    let v = at_rest.vx_mps;
+    let (mut i, mut state) = (0, Deflection::default());
+    group.bench_function("MF-Swift-style: lag step and MF", |b| {
+        b.iter(|| {
+            i = (i + 1) % grid.len();
+            let op = &grid[i];
+            state =
+                black_box(state).advance(&lengths, 1e-3, v, op.kappa * v, op.alpha_rad.tan() * v);
+            let (kappa, alpha_rad) = state.slips(&lengths);
+            mf.combined_forces(&Operating {
+                kappa,
+                alpha_rad,
+                ..*op
+            })
+        })
+    });
+    group.finish();
+    // The ring's step: 0.1 s of rolling on a flat road at the ride speed, over its step count.
+    let rolling = Operating {
+        vx_mps: file.setup.ride.speed_kmh / 3.6,
+        ..at_rest
+    };
+    let ring = trackside::tyre::structure::structure(&mf, &rolling)
+        .unwrap()
+        .ring;
+    let speed = rolling.vx_mps.abs().max(1.0);
+    let roll = || {
+        ring.roll(
+            speed,
+            speed / ring.rolling_radius_m,
+            0.1,
+            |_| (0.0, 0.0),
+            trackside::tyre::transient::contact_force(&mf, &rolling),
+        )
+    };
+    let steps = roll().map_or(0, |run| run.steps);
+    c.bench_function(
+        &format!("MF-Swift-style rigid ring: 0.1 s rolling = {steps} steps"),
+        |b| b.iter(|| black_box(roll())),
+    );
+}
+
+criterion_group!(benches, bench_tyres, bench_costs);
 criterion_main!(benches);

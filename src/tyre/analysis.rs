@@ -1,18 +1,16 @@
 //! The Tyres analysis (portfolio §4.6 with numbers): every model of each axle evaluated at
-//! 0.5, 1 and 1.5 × the static wheel load, their curves, peaks and stiffnesses, and what one
-//! evaluation costs.
-
-use std::hint::black_box;
-use std::time::Instant;
+//! 0.5, 1 and 1.5 × the static wheel load, their curves, peaks and stiffnesses. No clock: what
+//! one evaluation costs is a `cargo bench --bench tyres` figure (README, Performance), so the
+//! analysis repeats exactly.
 
 use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
 use super::cleat::{CleatRun, cleat_run};
 use super::matched::{ALPHA_RANGE_RAD, pure_slip};
 use super::mf::MagicFormula;
 use super::peak::peak;
-use super::relaxation::{Deflection, RelaxationLengths, relaxation_lengths};
+use super::relaxation::{RelaxationLengths, relaxation_lengths};
 use super::structure::{Structure, structure};
-use super::transient::{StepInput, StepResponse, contact_force, ring_kappa_step, step_response};
+use super::transient::{StepInput, StepResponse, ring_kappa_step, step_response};
 use super::{Forces, Operating, Tyre, tables};
 use crate::table::Table;
 
@@ -45,8 +43,6 @@ pub struct Summary {
     pub slip_stiffness_n: f64,
     /// Largest |Mz| over the slip-angle sweep; `None` for a model without Mz.
     pub peak_mz_nm: Option<f64>,
-    /// Measured cost of one combined-slip evaluation, ns (measured at the static load).
-    pub cost_ns: f64,
     /// The relaxation lengths of a transient model; `None` for a steady-state one.
     pub relaxation: Option<RelaxationLengths>,
 }
@@ -150,8 +146,7 @@ impl TyreAnalysis {
         });
         // A panic inside the analysis is a bug; surface it rather than hide it.
         let rear = rear.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        let mut cases: Vec<LoadCase> = front.into_iter().chain(rear).collect();
-        share_costs(&mut cases);
+        let cases: Vec<LoadCase> = front.into_iter().chain(rear).collect();
         let mut analysis = TyreAnalysis {
             axles,
             cases,
@@ -181,29 +176,6 @@ impl TyreAnalysis {
             .iter()
             .find(|a| a.axle == axle)
             .unwrap_or(&self.axles[0])
-    }
-}
-
-/// Gives every load case the cost measured at its axle's static load.
-fn share_costs(cases: &mut [LoadCase]) {
-    let measured: Vec<(Axle, &'static str, f64)> = cases
-        .iter()
-        .filter(|c| c.load_factor == 1.0)
-        .flat_map(|c| {
-            c.summaries
-                .iter()
-                .map(move |s| (c.axle, s.model, s.cost_ns))
-        })
-        .collect();
-    for case in cases.iter_mut() {
-        for s in &mut case.summaries {
-            if let Some((_, _, cost)) = measured
-                .iter()
-                .find(|(a, m, _)| *a == case.axle && *m == s.model)
-            {
-                s.cost_ns = *cost;
-            }
-        }
     }
 }
 
@@ -267,10 +239,7 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
     let fx_kappa = curves("kappa", &|p| Some((p.kappa, p.forces.fx_n)));
     let mz_alpha = curves("alpha", &|p| p.forces.mz_nm.map(|mz| (p.alpha_deg, mz)));
     let circle = curves("friction_circle", &|p| Some((p.forces.fy_n, p.forces.fx_n)));
-    let mut summaries: Vec<Summary> = models
-        .iter()
-        .map(|t| summary(t, &at(0.0, 0.0), load_factor == 1.0))
-        .collect();
+    let mut summaries: Vec<Summary> = models.iter().map(|t| summary(t, &at(0.0, 0.0))).collect();
     let rolling = Operating {
         vx_mps: axle.transient_speed_mps,
         ..at(0.0, 0.0)
@@ -280,19 +249,10 @@ fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
         None => Err("no property file: the relaxation lengths come from one".into()),
     };
     // With a property file the Magic Formula is the first model.
-    if let (Ok(t), Some(mf), Some(steady)) = (&transient, &axle.mf, summaries.first()) {
-        // The transient tyre's steady state is the Magic Formula's; its cost is one lag step
-        // and one evaluation, plus one step of the ring when the file makes one.
+    if let (Ok(t), Some(steady)) = (&transient, summaries.first()) {
+        // The transient tyre's steady state is the Magic Formula's.
         let relaxed = Summary {
             model: SWIFT_STYLE,
-            cost_ns: if load_factor == 1.0 {
-                relaxed_cost_ns(mf, &t.lengths, &at(0.0, 0.0))
-                    + t.ring
-                        .as_ref()
-                        .map_or(0.0, |r| ring_step_cost_ns(mf, r, &rolling))
-            } else {
-                f64::NAN
-            },
             relaxation: Some(t.lengths),
             ..steady.clone()
         };
@@ -347,45 +307,8 @@ fn transient(
     })
 }
 
-/// Measured time of one relaxed evaluation (a lag step and the Magic Formula at the lagged
-/// slips), over the same grid as [`cost_ns`].
-fn relaxed_cost_ns(mf: &MagicFormula, lengths: &RelaxationLengths, at_rest: &Operating) -> f64 {
-    let grid = cost_grid(at_rest);
-    let v = at_rest.vx_mps;
-    let start = Instant::now();
-    let mut state = Deflection::default();
-    for op in &grid {
-        state = black_box(state).advance(lengths, 1e-3, v, op.kappa * v, op.alpha_rad.tan() * v);
-        let (kappa, alpha_rad) = state.slips(lengths);
-        black_box(mf.combined_forces(&Operating {
-            kappa,
-            alpha_rad,
-            ..*op
-        }));
-    }
-    start.elapsed().as_nanos() as f64 / grid.len() as f64
-}
-
-/// Measured time of one step of the rigid ring (four Magic Formula Fx evaluations of RK4 and
-/// the ring's own arithmetic), over 0.1 s of rolling on a flat road.
-fn ring_step_cost_ns(mf: &MagicFormula, ring: &RingTransient, rolling: &Operating) -> f64 {
-    let r = &ring.structure.ring;
-    let speed = rolling.vx_mps.abs().max(1.0);
-    let start = Instant::now();
-    let run = r.roll(
-        speed,
-        speed / r.rolling_radius_m,
-        0.1,
-        |_| (0.0, 0.0),
-        contact_force(mf, rolling),
-    );
-    let steps = black_box(run).map_or(0, |run| run.steps);
-    start.elapsed().as_nanos() as f64 / steps.max(1) as f64
-}
-
-/// Peaks, stiffnesses and (when `timed`) the cost of one model about the free-rolling point
-/// `at_rest`. The cost does not depend on the load, so it is measured at the static load only.
-fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
+/// Peaks and stiffnesses of one model about the free-rolling point `at_rest`.
+fn summary(tyre: &Tyre, at_rest: &Operating) -> Summary {
     let at = |alpha_rad: f64| {
         tyre.forces(&Operating {
             kappa: 0.0,
@@ -406,34 +329,6 @@ fn summary(tyre: &Tyre, at_rest: &Operating, timed: bool) -> Summary {
         cornering_stiffness_n_per_rad: pure.cornering_stiffness_n_per_rad,
         slip_stiffness_n: pure.slip_stiffness_n,
         peak_mz_nm,
-        cost_ns: if timed {
-            cost_ns(tyre, at_rest)
-        } else {
-            f64::NAN
-        },
         relaxation: None,
     }
-}
-
-/// Measured time of one combined-slip evaluation: the mean over a 20 × 25 grid.
-fn cost_ns(tyre: &Tyre, at_rest: &Operating) -> f64 {
-    let grid = cost_grid(at_rest);
-    let start = Instant::now();
-    for op in &grid {
-        black_box(tyre.forces(black_box(op)));
-    }
-    start.elapsed().as_nanos() as f64 / grid.len() as f64
-}
-
-/// The 20 × 25 grid of slips the costs are measured over.
-fn cost_grid(at_rest: &Operating) -> Vec<Operating> {
-    sweep(0.2, 20)
-        .flat_map(|k| {
-            sweep(0.2, 25).map(move |a| Operating {
-                kappa: k,
-                alpha_rad: a,
-                ..*at_rest
-            })
-        })
-        .collect()
 }

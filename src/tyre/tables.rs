@@ -82,6 +82,9 @@ fn inputs(axle: &AxleTyres, model: &str) -> usize {
     }
 }
 
+/// Where the cost per call of each model is measured: outside the solve, which has no clock.
+pub const COST_MEASURED_BY: &str = "measured by `cargo bench --bench tyres`, see README";
+
 /// One row per model, axle and load.
 pub fn comparison(analysis: &TyreAnalysis) -> Table {
     let columns = vec![
@@ -160,12 +163,9 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
                 missing: "model has no Mz".into(),
             },
         },
-        if s.cost_ns.is_finite() {
-            Cell::Count(s.cost_ns.round() as u64)
-        } else {
-            Cell::Missing {
-                missing: "not measured".into(),
-            }
+        // A clock inside the solve would make the table differ from run to run.
+        Cell::Missing {
+            missing: COST_MEASURED_BY.into(),
         },
         relaxation(s, |r| r.sigma_kappa_m),
         relaxation(s, |r| r.sigma_alpha_m),

@@ -61,10 +61,9 @@ pub fn screen(app: &App, width: u16, height: u16) -> String {
 pub fn snapshot(name: &str, app: &App) {
     for (w, h) in [(80, 24), (120, 40)] {
         let text = screen(app, w, h);
-        // Times are measured, so they change from run to run.
+        // The solve time is measured, so it changes from run to run.
         let filters = vec![
             (r"solved in \d+\.\d\d ms", "solved in [t] ms"),
-            (r"\s+\d+(?:ns|µs)", "  [t]ns"),
             // A setup loaded by path shows it: keep only the part inside the project.
             (r" /\S*/setups/", " setups/"),
         ];

@@ -24,12 +24,12 @@ pub(super) fn derivation_height(axle: &AxleTyres, area: Rect) -> u16 {
     (rows as u16).min(area.height.saturating_sub(7))
 }
 
-/// Peaks, stiffnesses, cost and (when `wide`) friction and capabilities of every model.
+/// Peaks, stiffnesses and (when `wide`) friction and capabilities of every model.
 pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragraph<'static> {
     let n = |v: f64| number(v, 4);
     let mut head = format!(
-        "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>7}",
-        "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|", "cost"
+        "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}",
+        "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|"
     );
     if wide {
         head.push_str(&format!(
@@ -42,9 +42,8 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
         let mz = s
             .peak_mz_nm
             .map_or_else(|| "none".to_string(), |v| number(v, 3));
-        let cost = cost_text(s.cost_ns);
         let mut row = format!(
-            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}{:>7}",
+            "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}",
             s.model,
             n(s.peak_fx_n),
             number(s.kappa_at_peak_fx, 2),
@@ -53,7 +52,6 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
             n(s.cornering_stiffness_n_per_rad),
             n(s.slip_stiffness_n),
             mz,
-            cost,
         );
         if wide {
             let t = crate::tyre::tables::traits(s.model);
@@ -70,7 +68,7 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
     Paragraph::new(lines).block(
         Block::bordered()
             .border_set(theme.border())
-            .title(" Comparison at this load (cost: measured per call) "),
+            .title(" Comparison at this load (cost per call: cargo bench --bench tyres) "),
     )
 }
 
@@ -121,15 +119,5 @@ fn defaulted_text(axle: &AxleTyres) -> String {
             mf.defaulted.join(" ")
         ),
         None => "no property file: Fiala and Brush are matched to the simple MF".into(),
-    }
-}
-
-/// A measured cost that fits its column: ns below 10 µs, µs above (a loaded machine can take
-/// that long).
-fn cost_text(ns: f64) -> String {
-    match ns {
-        ns if !ns.is_finite() => "n/a".into(),
-        ns if ns < 1e4 => format!("{ns:.0}ns"),
-        ns => format!("{:.0}µs", ns / 1e3),
     }
 }
