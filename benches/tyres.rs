@@ -92,13 +92,32 @@ fn bench_tyres(c: &mut Criterion) {
         "cleat run, 2 × 1 s simulated (point contact and enveloped, enveloping included)",
         |b| b.iter(|| trackside::tyre::cleat::cleat_run(&mf, &ring, black_box(&rolling))),
     );
-    c.bench_function(
-        "tyre analysis of the default setup (Tyres screen re-solve)",
-        |b| {
-            let inputs = trackside::tyre::axle::TyreInputs::of(&file.setup);
-            b.iter(|| trackside::tyre::analysis::TyreAnalysis::new(black_box(&inputs)))
-        },
-    );
+    // The stages of the Tyres analysis a tyre edit re-runs, one by one.
+    use trackside::tyre::{analysis, axle, cleat_runs, comparison, responses};
+    let inputs = axle::TyreInputs::of(&file.setup);
+    let axles = Arc::new(axle::AxleSet::of(&inputs));
+    let transient = responses::TransientInputs::of(&file.setup, &axles);
+    let steps = responses::StepResponses::of(&transient);
+    let cleat = cleat_runs::CleatInputs::of(transient.clone(), &steps);
+    let cleats = cleat_runs::CleatRuns::of(&cleat);
+    let steady = comparison::SteadyTyres::of(&axles);
+    c.bench_function("tyre stage: the axle tyres (matching)", |b| {
+        b.iter(|| axle::AxleSet::of(black_box(&inputs)))
+    });
+    c.bench_function("tyre stage: the steady comparison (curves, tables)", |b| {
+        b.iter(|| comparison::SteadyTyres::of(black_box(&axles)))
+    });
+    c.bench_function("tyre stage: the step responses (relaxation, ring)", |b| {
+        b.iter(|| responses::StepResponses::of(black_box(&transient)))
+    });
+    c.bench_function("tyre stage: the cleat runs (two axles, two threads)", |b| {
+        b.iter(|| cleat_runs::CleatRuns::of(black_box(&cleat)))
+    });
+    c.bench_function("tyre stage: putting the analysis together", |b| {
+        b.iter(|| {
+            analysis::TyreAnalysis::assemble(Arc::clone(&axles), &steady, &steps, &cleats, 16.7)
+        })
+    });
 }
 
 /// The 20 × 25 grid of combined slips (κ and α within ±0.2) about `at_rest` that the cost per

@@ -10,8 +10,6 @@ use trackside::ride::time::MAX_RUN_STEPS;
 use trackside::ride::{Ride, RideInputs};
 use trackside::setup::{self, Override};
 use trackside::tyre::Operating;
-use trackside::tyre::analysis::TyreAnalysis;
-use trackside::tyre::axle::TyreInputs;
 use trackside::tyre::cleat::cleat_run;
 use trackside::tyre::mf::MagicFormula;
 use trackside::tyre::ring::{MAX_SAMPLES, MAX_STEPS};
@@ -109,7 +107,7 @@ fn overrides(sets: &[&str]) -> Vec<Override> {
 #[test]
 fn the_built_in_car_at_1_kmh_thins_its_ring_runs_and_says_so() {
     let file = setup::builtin(&overrides(&["ride.speed_kmh=1"])).unwrap();
-    let analysis = TyreAnalysis::new(&TyreInputs::of(&file.setup));
+    let analysis = trackside::solve::solve(&file.setup).tyres;
     let table = |id: &str| analysis.tables.iter().find(|t| t.id == id).unwrap();
     let cleat = table("tyre_cleat");
     // Two axles, point contact and enveloped.

@@ -1,17 +1,22 @@
 //! The Tyres analysis (portfolio §4.6 with numbers): every model of each axle evaluated at
-//! 0.5, 1 and 1.5 × the static wheel load, their curves, peaks and stiffnesses. No clock: what
-//! one evaluation costs is a `cargo bench --bench tyres` figure (README, Performance), so the
-//! analysis repeats exactly.
+//! 0.5, 1 and 1.5 × the static wheel load, their curves, peaks and stiffnesses, and the
+//! MF-Swift-style tyre's transient views. The solve computes it in stages, each cached on what
+//! it reads (the axle tyres, [`super::comparison`], [`super::responses`],
+//! [`super::cleat_runs`]); this module puts them together. No clock: what one evaluation costs
+//! is a `cargo bench --bench tyres` figure (README, Performance), so the analysis repeats
+//! exactly.
 
-use super::axle::{Axle, AxleTyres, CURVE_SPEED_MPS, TyreInputs};
-use super::cleat::{CleatRun, cleat_run};
-use super::matched::{ALPHA_RANGE_RAD, pure_slip};
-use super::mf::MagicFormula;
-use super::peak::peak;
-use super::relaxation::{RelaxationLengths, relaxation_lengths};
-use super::structure::{Structure, structure};
-use super::transient::{StepInput, StepResponse, ring_kappa_step, step_response};
-use super::{Forces, Operating, Tyre, tables};
+use std::sync::Arc;
+
+use super::axle::{Axle, AxleSet, AxleTyres};
+use super::cleat::CleatRun;
+use super::cleat_runs::CleatRuns;
+use super::comparison::{SteadyCase, SteadyTyres};
+use super::relaxation::RelaxationLengths;
+use super::responses::{StepCase, StepResponses, Steps};
+use super::structure::Structure;
+use super::transient::StepResponse;
+use super::{Forces, tables};
 use crate::table::Table;
 
 /// The loads the curves are drawn at, as multiples of the static wheel load.
@@ -22,7 +27,6 @@ pub const CIRCLE_ALPHAS_DEG: [f64; 3] = [2.0, 5.0, 10.0];
 pub const ALPHA_SWEEP_DEG: f64 = 15.0;
 pub const KAPPA_SWEEP: f64 = 0.3;
 pub const CIRCLE_KAPPA_SWEEP: f64 = 0.5;
-const SWEEP_POINTS: usize = 61;
 /// The steps of the transient view: 2° of slip angle and 0.03 of slip ratio, inside the linear
 /// range of an FS slick so the 63 % distance shows the relaxation length.
 pub const TRANSIENT_ALPHA_DEG: f64 = 2.0;
@@ -121,47 +125,49 @@ impl LoadCase {
     }
 }
 
-/// The whole analysis.
+/// The whole analysis, put together from the solve's stages: the axle tyres, the steady
+/// comparison, the step responses and the cleat runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreAnalysis {
-    pub axles: Vec<AxleTyres>,
+    pub axles: Arc<AxleSet>,
     pub cases: Vec<LoadCase>,
+    /// The speed of the transient views and the cleat run: the setup's ride speed, m/s.
+    pub transient_speed_mps: f64,
     /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
-    /// `tyre_transient`, `tyre_cleat`, `tyre_ring`.
-    pub tables: Vec<Table>,
+    /// `tyre_transient`, `tyre_cleat`, `tyre_ring`; shared with the stages that built them.
+    pub tables: Vec<Arc<Table>>,
 }
 
 impl TyreAnalysis {
-    pub fn new(inputs: &TyreInputs) -> TyreAnalysis {
-        let axles: Vec<AxleTyres> = Axle::BOTH
+    /// The analysis of `axles` from its stages' outputs, at the transient speed `speed_mps`.
+    pub fn assemble(
+        axles: Arc<AxleSet>,
+        steady: &SteadyTyres,
+        steps: &StepResponses,
+        cleats: &CleatRuns,
+        speed_mps: f64,
+    ) -> TyreAnalysis {
+        let cases: Vec<LoadCase> = steady
+            .cases
             .iter()
-            .map(|&a| AxleTyres::from_inputs(inputs, a))
+            .zip(&steps.cases)
+            .map(|(s, t)| load_case(s, t, cleats))
             .collect();
-        // The rear axle's cases (their cleat run and ring steps are most of the cost) on a
-        // second thread.
-        let axle_cases = |axle: &AxleTyres| LOAD_FACTORS.map(|f| load_case(axle, f));
-        let (front, rear) = std::thread::scope(|scope| {
-            let rear = scope.spawn(|| axle_cases(&axles[1]));
-            (axle_cases(&axles[0]), rear.join())
-        });
-        // A panic inside the analysis is a bug; surface it rather than hide it.
-        let rear = rear.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        let cases: Vec<LoadCase> = front.into_iter().chain(rear).collect();
-        let mut analysis = TyreAnalysis {
+        let comparison = Arc::new(tables::comparison(&axles, &cases));
+        TyreAnalysis {
+            tables: vec![
+                comparison,
+                Arc::clone(&steady.curves),
+                Arc::clone(&steady.derivation),
+                Arc::clone(&steady.property_files),
+                Arc::clone(&steps.transient),
+                Arc::clone(&cleats.table),
+                Arc::clone(&steps.ring),
+            ],
             axles,
             cases,
-            tables: Vec::new(),
-        };
-        analysis.tables = vec![
-            tables::comparison(&analysis),
-            tables::curves(&analysis),
-            tables::derivation(&analysis),
-            tables::property_files(&analysis),
-            tables::transient(&analysis),
-            tables::cleat(&analysis),
-            tables::ring(&analysis),
-        ];
-        analysis
+            transient_speed_mps: speed_mps,
+        }
     }
 
     /// The case of `axle` at `load_factor`.
@@ -172,163 +178,54 @@ impl TyreAnalysis {
     }
 
     pub fn axle(&self, axle: Axle) -> &AxleTyres {
-        self.axles
-            .iter()
-            .find(|a| a.axle == axle)
-            .unwrap_or(&self.axles[0])
+        self.axles.axle(axle)
     }
 }
 
-/// Evenly spaced points from −`half` to `half`.
-fn sweep(half: f64, points: usize) -> impl Iterator<Item = f64> {
-    (0..points).map(move |i| -half + 2.0 * half * i as f64 / (points - 1) as f64)
-}
-
-fn load_case(axle: &AxleTyres, load_factor: f64) -> LoadCase {
-    let fz_n = axle.static_load_n * load_factor;
-    let at = |kappa: f64, alpha_rad: f64| Operating {
-        fz_n,
-        kappa,
-        alpha_rad,
-        gamma_rad: 0.0,
-        vx_mps: CURVE_SPEED_MPS,
-        pressure_pa: Some(axle.pressure_pa),
-    };
-    let models = axle.models();
-    let mut points = Vec::new();
-    for t in &models {
-        let mut add = |sweep: &'static str, kappa: f64, alpha_deg: f64| {
-            let forces = t.forces(&at(kappa, alpha_deg.to_radians()));
-            points.push(CurvePoint {
-                model: t.name(),
-                sweep,
-                kappa,
-                alpha_deg,
-                forces,
-            });
-        };
-        sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS).for_each(|a| add("alpha", 0.0, a));
-        sweep(KAPPA_SWEEP, SWEEP_POINTS).for_each(|k| add("kappa", k, 0.0));
-        for alpha in CIRCLE_ALPHAS_DEG {
-            sweep(CIRCLE_KAPPA_SWEEP, 51).for_each(|k| add("friction_circle", k, alpha));
-        }
-    }
-    // One curve per model (and circle slip angle) from the points of `sweep`.
-    let curves = |sweep: &str, xy: &dyn Fn(&CurvePoint) -> Option<(f64, f64)>| -> Vec<Curve> {
-        let mut curves: Vec<Curve> = Vec::new();
-        for p in points.iter().filter(|p| p.sweep == sweep) {
-            let Some(point) = xy(p) else { continue };
-            // A friction-circle curve holds one slip angle; the others one model.
-            let alpha_deg = if sweep == "friction_circle" {
-                p.alpha_deg
-            } else {
-                0.0
-            };
-            match curves.last_mut() {
-                Some(c) if c.model == p.model && c.alpha_deg == alpha_deg => c.points.push(point),
-                _ => curves.push(Curve {
-                    model: p.model,
-                    alpha_deg,
-                    points: vec![point],
-                }),
-            }
-        }
-        curves
-    };
-    let fy_alpha = curves("alpha", &|p| Some((p.alpha_deg, p.forces.fy_n)));
-    let fx_kappa = curves("kappa", &|p| Some((p.kappa, p.forces.fx_n)));
-    let mz_alpha = curves("alpha", &|p| p.forces.mz_nm.map(|mz| (p.alpha_deg, mz)));
-    let circle = curves("friction_circle", &|p| Some((p.forces.fy_n, p.forces.fx_n)));
-    let mut summaries: Vec<Summary> = models.iter().map(|t| summary(t, &at(0.0, 0.0))).collect();
-    let rolling = Operating {
-        vx_mps: axle.transient_speed_mps,
-        ..at(0.0, 0.0)
-    };
-    let transient = match &axle.mf {
-        Some(mf) => transient(mf, &rolling, load_factor == 1.0),
-        None => Err("no property file: the relaxation lengths come from one".into()),
-    };
-    // With a property file the Magic Formula is the first model.
-    if let (Ok(t), Some(steady)) = (&transient, summaries.first()) {
-        // The transient tyre's steady state is the Magic Formula's.
-        let relaxed = Summary {
+/// One axle at one load: the steady models, then (with a transient tyre) the MF-Swift-style
+/// row, whose steady state is the Magic Formula's, and the transient views.
+fn load_case(steady: &SteadyCase, steps: &StepCase, cleats: &CleatRuns) -> LoadCase {
+    let transient = steps
+        .steps
+        .as_ref()
+        .map(|t| transient(t, steady, cleats))
+        .map_err(String::clone);
+    let mut summaries = steady.summaries.clone();
+    if let (Ok(t), Some(mf)) = (&transient, summaries.first()) {
+        summaries.push(Summary {
             model: SWIFT_STYLE,
             relaxation: Some(t.lengths),
-            ..steady.clone()
-        };
-        summaries.push(relaxed);
+            ..mf.clone()
+        });
     }
     LoadCase {
-        axle: axle.axle,
-        load_factor,
-        fz_n,
+        axle: steady.axle,
+        load_factor: steady.load_factor,
+        fz_n: steady.fz_n,
         summaries,
-        fy_alpha,
-        fx_kappa,
-        mz_alpha,
-        circle,
-        points,
+        fy_alpha: steady.fy_alpha.clone(),
+        fx_kappa: steady.fx_kappa.clone(),
+        mz_alpha: steady.mz_alpha.clone(),
+        circle: steady.circle.clone(),
+        points: steady.points.clone(),
         transient,
     }
 }
 
-/// The relaxation lengths and both step responses at the free-rolling point `at_rest`, the
-/// ring's step, and (when `with_cleat`) the cleat run.
-fn transient(
-    mf: &MagicFormula,
-    at_rest: &Operating,
-    with_cleat: bool,
-) -> Result<Transient, String> {
-    let lengths = relaxation_lengths(mf, at_rest)?;
-    let alpha_rad = TRANSIENT_ALPHA_DEG.to_radians();
-    let ring = structure(mf, at_rest).and_then(|structure| {
-        Ok(RingTransient {
-            kappa_step: ring_kappa_step(mf, at_rest, &structure, TRANSIENT_KAPPA)?,
-            cleat: if with_cleat {
-                cleat_run(mf, &structure, at_rest)
+/// The step responses at one load with the ring's cleat run, which is at the static load only.
+fn transient(steps: &Steps, steady: &SteadyCase, cleats: &CleatRuns) -> Transient {
+    Transient {
+        lengths: steps.lengths,
+        alpha_step: steps.alpha_step.clone(),
+        kappa_step: steps.kappa_step.clone(),
+        ring: steps.ring.clone().map(|ring| RingTransient {
+            structure: ring.structure,
+            kappa_step: ring.kappa_step,
+            cleat: if steady.load_factor == 1.0 {
+                cleats.of_axle(steady.axle)
             } else {
                 Err("the cleat run is at the static load (f)".into())
             },
-            structure,
-        })
-    });
-    Ok(Transient {
-        lengths,
-        ring,
-        alpha_step: step_response(mf, at_rest, &lengths, StepInput::SlipAngle { alpha_rad }),
-        kappa_step: step_response(
-            mf,
-            at_rest,
-            &lengths,
-            StepInput::SlipRatio {
-                kappa: TRANSIENT_KAPPA,
-            },
-        ),
-    })
-}
-
-/// Peaks and stiffnesses of one model about the free-rolling point `at_rest`.
-fn summary(tyre: &Tyre, at_rest: &Operating) -> Summary {
-    let at = |alpha_rad: f64| {
-        tyre.forces(&Operating {
-            kappa: 0.0,
-            alpha_rad,
-            ..*at_rest
-        })
-    };
-    let pure = pure_slip(tyre, at_rest);
-    let peak_mz_nm = at(0.01)
-        .mz_nm
-        .map(|_| peak(|a| at(a).mz_nm.unwrap_or(0.0).abs(), 0.0, ALPHA_RANGE_RAD).1);
-    Summary {
-        model: tyre.name(),
-        peak_fx_n: pure.peak_fx_n,
-        kappa_at_peak_fx: pure.kappa_at_peak_fx,
-        peak_fy_n: pure.peak_fy_n,
-        alpha_at_peak_fy_rad: pure.alpha_at_peak_fy_rad,
-        cornering_stiffness_n_per_rad: pure.cornering_stiffness_n_per_rad,
-        slip_stiffness_n: pure.slip_stiffness_n,
-        peak_mz_nm,
-        relaxation: None,
+        }),
     }
 }

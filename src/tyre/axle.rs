@@ -44,8 +44,6 @@ pub struct AxleTyres {
     pub static_load_n: f64,
     /// Inflation pressure from the setup, Pa.
     pub pressure_pa: f64,
-    /// Speed of the transient views and the cleat run, m/s.
-    pub transient_speed_mps: f64,
     pub mf: Option<Arc<MagicFormula>>,
     pub simple: SimpleMf,
     /// The tyre Fiala and Brush were matched to, and what was measured on it.
@@ -55,7 +53,7 @@ pub struct AxleTyres {
     pub model: TyreModel,
 }
 
-/// What the tyre analysis reads from a setup: the tyres, the wheel loads, and the sizes and
+/// What the axle tyres read from a setup: the tyres, the wheel loads, and the sizes and
 /// stiffnesses a model without a property file takes from the setup. The solve cache keys on it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreInputs {
@@ -65,8 +63,6 @@ pub struct TyreInputs {
     pub wheels: PerAxle<Wheel>,
     /// Both tyres of the front and of the rear axle, N/m.
     pub axle_tyre_stiffness_n_per_m: [f64; 2],
-    /// The speed of the transient views and the cleat run: the setup's ride speed, m/s.
-    pub transient_speed_mps: f64,
 }
 
 impl TyreInputs {
@@ -80,7 +76,6 @@ impl TyreInputs {
                 setup.suspension.front.tyre_stiffness_n_per_m,
                 setup.suspension.rear.tyre_stiffness_n_per_m,
             ],
-            transient_speed_mps: setup.ride.speed_kmh / 3.6,
         }
     }
 }
@@ -159,7 +154,6 @@ impl AxleTyres {
             axle,
             static_load_n,
             pressure_pa,
-            transient_speed_mps: inputs.transient_speed_mps,
             mf: tyre.property.clone(),
             simple,
             reference,
@@ -188,6 +182,34 @@ impl AxleTyres {
             (TyreModel::Brush, _) => Tyre::Brush(self.matched.brush),
             _ => Tyre::Simple(self.simple),
         }
+    }
+}
+
+/// Both axles' tyres, matched: a stage of its own in the solve, so the analyses that run on
+/// the setup's tyres (acceleration, handling) never wait for the tyre comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleSet {
+    /// Front, then rear.
+    pub axles: [AxleTyres; 2],
+}
+
+impl AxleSet {
+    pub fn of(inputs: &TyreInputs) -> AxleSet {
+        AxleSet {
+            axles: Axle::BOTH.map(|a| AxleTyres::from_inputs(inputs, a)),
+        }
+    }
+
+    pub fn axle(&self, axle: Axle) -> &AxleTyres {
+        match axle {
+            Axle::Front => &self.axles[0],
+            Axle::Rear => &self.axles[1],
+        }
+    }
+
+    /// The setup's chosen model of the front and the rear axle.
+    pub fn chosen(&self) -> [Tyre; 2] {
+        self.axles.each_ref().map(AxleTyres::chosen)
     }
 }
 

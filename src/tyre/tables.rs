@@ -1,9 +1,11 @@
 //! The Tyres analysis as tables: `tyre_comparison`, `tyre_curves`, `tyre_derivation`,
 //! `tyre_property_files`, `tyre_transient`, `tyre_cleat` and `tyre_ring` (one CSV each).
 
-use super::analysis::{LoadCase, SWIFT_STYLE, Summary, TyreAnalysis};
-use super::axle::AxleTyres;
-use super::cleat::{CLEAT_ROAD, RUN_FROM_M};
+use super::analysis::{LoadCase, SWIFT_STYLE, Summary};
+use super::axle::{Axle, AxleSet, AxleTyres};
+use super::cleat::{CLEAT_ROAD, CleatRun, RUN_FROM_M};
+use super::comparison::SteadyCase;
+use super::responses::StepCase;
 use super::ring::MAX_SAMPLES;
 use super::structure::Source;
 use super::transient::{StepInput, StepResponse};
@@ -86,7 +88,7 @@ fn inputs(axle: &AxleTyres, model: &str) -> usize {
 pub const COST_MEASURED_BY: &str = "measured by `cargo bench --bench tyres`, see README";
 
 /// One row per model, axle and load.
-pub fn comparison(analysis: &TyreAnalysis) -> Table {
+pub fn comparison(axles: &AxleSet, cases: &[LoadCase]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("load_factor", "load × static", "-"),
@@ -117,11 +119,10 @@ pub fn comparison(analysis: &TyreAnalysis) -> Table {
         Column::new("advantages", "advantages", ""),
         Column::new("disadvantages", "disadvantages", ""),
     ];
-    let rows = analysis
-        .cases
+    let rows = cases
         .iter()
         .flat_map(|case| {
-            let axle = analysis.axle(case.axle);
+            let axle = axles.axle(case.axle);
             case.summaries
                 .iter()
                 .map(move |s| comparison_row(axle, case, s))
@@ -187,7 +188,7 @@ fn relaxation(s: &Summary, length: fn(&super::relaxation::RelaxationLengths) -> 
 /// after the slip-ratio step with slip relaxation (`model` "slip relaxation"), and of Fx on the
 /// axle after the slip-ratio step with the rigid ring ("rigid ring"), for each axle and load
 /// that has them.
-pub fn transient(analysis: &TyreAnalysis) -> Table {
+pub fn transient(cases: &[StepCase]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("load_factor", "load × static", "-"),
@@ -202,10 +203,9 @@ pub fn transient(analysis: &TyreAnalysis) -> Table {
         Column::new("relaxed_n", "relaxed force", "N"),
         Column::new("model", "model", ""),
     ];
-    let rows = analysis
-        .cases
+    let rows = cases
         .iter()
-        .filter_map(|case| Some((case, case.transient.as_ref().ok()?)))
+        .filter_map(|case| Some((case, case.steps.as_ref().ok()?)))
         .flat_map(|(case, t)| {
             let ring = t.ring.as_ref().ok().map(|r| (&r.kappa_step, RING));
             [(&t.alpha_step, RELAXATION), (&t.kappa_step, RELAXATION)]
@@ -214,8 +214,8 @@ pub fn transient(analysis: &TyreAnalysis) -> Table {
                 .flat_map(move |(r, model)| transient_rows(case, r, model))
         })
         .collect();
-    let thinned = analysis.cases.iter().filter_map(|case| {
-        let ring = case.ring().ok()?;
+    let thinned = cases.iter().filter_map(|case| {
+        let ring = case.ring()?;
         let how = ring.kappa_step.thinning.as_deref()?;
         Some(format!(
             "{} at {}× static: {how}",
@@ -254,7 +254,7 @@ const RELAXATION: &str = "slip relaxation";
 const RING: &str = "rigid ring";
 
 fn transient_rows<'a>(
-    case: &'a LoadCase,
+    case: &'a StepCase,
     r: &'a StepResponse,
     model: &'static str,
 ) -> impl Iterator<Item = Vec<Cell>> + 'a {
@@ -282,7 +282,7 @@ fn transient_rows<'a>(
 
 /// The cleat runs at each axle's static load: every sample of the point-contact and the
 /// enveloped run, with the road the ring felt there.
-pub fn cleat(analysis: &TyreAnalysis) -> Table {
+pub fn cleat(runs: &[(Axle, Result<CleatRun, String>)]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("fz_n", "static load", "N"),
@@ -302,16 +302,14 @@ pub fn cleat(analysis: &TyreAnalysis) -> Table {
         Column::new("kappa_contact", "contact slip κc", "-"),
     ];
     let mut rows = Vec::new();
-    for case in &analysis.cases {
-        let Some(run) = case.ring().ok().and_then(|r| r.cleat.as_ref().ok()) else {
-            continue;
-        };
+    for (axle, run) in runs {
+        let Ok(run) = run else { continue };
         for (contact, c) in [("point", &run.point), ("enveloped", &run.enveloped)] {
             for p in &c.samples {
                 let x = RUN_FROM_M + p.s_m;
                 let (z, slope, curvature) = c.road.at(x);
                 rows.push(vec![
-                    Cell::from(case.axle.name()),
+                    Cell::from(axle.name()),
                     Cell::Number(run.fz_n),
                     Cell::Number(run.speed_mps),
                     Cell::from(contact),
@@ -331,9 +329,9 @@ pub fn cleat(analysis: &TyreAnalysis) -> Table {
             }
         }
     }
-    let thinned = analysis.cases.iter().filter_map(|case| {
-        let run = case.ring().ok()?.cleat.as_ref().ok()?;
-        Some(format!("{}: {}", case.axle.name(), run.thinning()?))
+    let thinned = runs.iter().filter_map(|(axle, run)| {
+        let run = run.as_ref().ok()?;
+        Some(format!("{}: {}", axle.name(), run.thinning()?))
     });
     Table {
         id: "tyre_cleat".into(),
@@ -349,7 +347,7 @@ pub fn cleat(analysis: &TyreAnalysis) -> Table {
 
 /// The rigid ring of each axle at each load: every structural parameter with its source, and
 /// the numbers derived from them.
-pub fn ring(analysis: &TyreAnalysis) -> Table {
+pub fn ring(cases: &[StepCase]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("load_factor", "load × static", "-"),
@@ -360,8 +358,8 @@ pub fn ring(analysis: &TyreAnalysis) -> Table {
         Column::new("source", "source", ""),
     ];
     let mut rows = Vec::new();
-    for case in &analysis.cases {
-        let Ok(ring) = case.ring() else { continue };
+    for case in cases {
+        let Some(ring) = case.ring() else { continue };
         let s = &ring.structure;
         let row = |key: &str, value: f64, unit: &str, source: String| {
             vec![
@@ -395,7 +393,7 @@ pub fn ring(analysis: &TyreAnalysis) -> Table {
 
 /// Every curve point (the α and κ sweeps and the friction-circle sweeps) with every output:
 /// the columns `tyre eval` writes, α in degrees as the charts draw it.
-pub fn curves(analysis: &TyreAnalysis) -> Table {
+pub fn curves(cases: &[SteadyCase]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("load_factor", "load × static", "-"),
@@ -416,8 +414,7 @@ pub fn curves(analysis: &TyreAnalysis) -> Table {
             missing: format!("model has no {name}"),
         },
     };
-    let rows = analysis
-        .cases
+    let rows = cases
         .iter()
         .flat_map(|case| {
             case.points.iter().map(move |p| {
@@ -447,7 +444,7 @@ pub fn curves(analysis: &TyreAnalysis) -> Table {
 }
 
 /// How Fiala and Brush were matched to each axle's reference tyre.
-pub fn derivation(analysis: &TyreAnalysis) -> Table {
+pub fn derivation(axles: &[AxleTyres]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("model", "model", ""),
@@ -456,8 +453,7 @@ pub fn derivation(analysis: &TyreAnalysis) -> Table {
         Column::new("unit", "unit", ""),
         Column::new("from", "derived from", ""),
     ];
-    let rows = analysis
-        .axles
+    let rows = axles
         .iter()
         .flat_map(|axle| {
             axle.matched.steps.iter().map(move |s| {
@@ -481,15 +477,14 @@ pub fn derivation(analysis: &TyreAnalysis) -> Table {
 }
 
 /// Each axle's property file: format, coefficients read and those that took the default.
-pub fn property_files(analysis: &TyreAnalysis) -> Table {
+pub fn property_files(axles: &[AxleTyres]) -> Table {
     let columns = vec![
         Column::new("axle", "axle", ""),
         Column::new("format", "format", ""),
         Column::new("coefficients_read", "read", "-"),
         Column::new("defaulted", "defaulted (standard's value)", ""),
     ];
-    let rows = analysis
-        .axles
+    let rows = axles
         .iter()
         .map(|axle| match &axle.mf {
             Some(mf) => vec![

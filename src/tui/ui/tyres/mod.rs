@@ -157,7 +157,7 @@ impl TyresScreen<'_> {
         // The transient views roll at the setup's ride speed, the curves at a cornering speed.
         let speed = match view.transient {
             TyreTransient::Off => CURVE_SPEED_MPS.to_string(),
-            _ => number(axle.transient_speed_mps, 3),
+            _ => number(analysis.transient_speed_mps, 3),
         };
         let name = format!(" {} axle ", view.axle.name());
         let clipped = clipped(axle, case.fz_n).map(|c| format!("{c}   "));

@@ -1,0 +1,53 @@
+//! One stage's cache: the last inputs and output of an analysis, and a key that compares an
+//! earlier stage's output by identity.
+
+use std::sync::Arc;
+
+/// Remembers the last inputs and output of one analysis.
+#[derive(Debug)]
+pub struct Cached<I, O> {
+    last: Option<(I, Arc<O>)>,
+    /// How many times the analysis actually ran.
+    pub runs: u64,
+}
+
+impl<I, O> Default for Cached<I, O> {
+    fn default() -> Self {
+        Cached {
+            last: None,
+            runs: 0,
+        }
+    }
+}
+
+impl<I: PartialEq, O> Cached<I, O> {
+    /// The output for `inputs`, running `analysis` only when they changed.
+    pub fn get(&mut self, inputs: I, analysis: impl FnOnce(&I) -> O) -> Arc<O> {
+        if let Some(out) = self.current(&inputs) {
+            return out;
+        }
+        let out = Arc::new(analysis(&inputs));
+        self.runs += 1;
+        self.last = Some((inputs, Arc::clone(&out)));
+        out
+    }
+
+    /// The output kept for `inputs`, when they are the last ones.
+    pub fn current(&self, inputs: &I) -> Option<Arc<O>> {
+        match &self.last {
+            Some((last_inputs, out)) if last_inputs == inputs => Some(Arc::clone(out)),
+            _ => None,
+        }
+    }
+}
+
+/// An earlier stage's output as a key: equal when it is the same output (the stage did not
+/// re-run), so a stage that only puts others together never compares their contents.
+#[derive(Debug)]
+pub struct Same<T>(pub Arc<T>);
+
+impl<T> PartialEq for Same<T> {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}

@@ -1,0 +1,243 @@
+//! `Results = solve(&Setup)`: every analysis, each a stage cached on the part of the setup it
+//! reads.
+//!
+//! The stages: the derived quantities; the axle tyres (matched, cheap), which acceleration and
+//! handling read; then side by side ([`fork`]) acceleration, its CG study and sensitivity
+//! table, ride, handling, the steady tyre comparison, and the transient tyre's step responses
+//! followed by its cleat runs; last the Tyres analysis put together from its stages. A stage
+//! whose inputs did not change is not re-run. An analysis joins by adding its inputs type (a
+//! plain copy of the setup values it reads), a [`Cached`] slot in [`Solver`] and a field in
+//! [`Results`]. Results are shared through `Arc`, so a worker thread can hand them to the
+//! screens unchanged. There is no clock in here: the same setup gives the same results.
+
+mod cached;
+mod fork;
+
+use std::sync::Arc;
+
+pub use cached::Cached;
+use cached::Same;
+use fork::fork;
+
+use crate::accel::{Accel, AccelInputs, AccelStudies, StudyInputs};
+use crate::derived::Derived;
+use crate::handling::{Handling, HandlingInputs};
+use crate::ride::{Ride, RideInputs};
+use crate::setup::Setup;
+use crate::table::Table;
+use crate::tyre::analysis::TyreAnalysis;
+use crate::tyre::axle::{AxleSet, TyreInputs};
+use crate::tyre::cleat_runs::{CleatInputs, CleatRuns};
+use crate::tyre::comparison::SteadyTyres;
+use crate::tyre::responses::{StepResponses, TransientInputs};
+
+/// One solve's output. `generation` counts solves, so a screen can tell a current result
+/// from a stale one.
+#[derive(Debug, Clone)]
+pub struct Results {
+    pub generation: u64,
+    pub derived: Arc<Derived>,
+    pub tyres: Arc<TyreAnalysis>,
+    pub accel: Arc<Accel>,
+    pub accel_studies: Arc<AccelStudies>,
+    pub ride: Arc<Ride>,
+    pub handling: Arc<Handling>,
+}
+
+impl Results {
+    /// Every table, in report and export order.
+    pub fn tables(&self) -> Vec<&Table> {
+        let mut tables = vec![&self.derived.table];
+        tables.extend(self.tyres.tables.iter().map(|t| &**t));
+        tables.extend(self.accel.tables.iter());
+        tables.extend(self.accel_studies.tables.iter());
+        tables.extend(self.ride.tables.iter());
+        tables.extend(self.handling.tables.iter());
+        tables
+    }
+}
+
+/// What the Tyres analysis is put together from: its stages' outputs, by identity.
+#[derive(Debug, PartialEq)]
+pub struct TyreParts {
+    axles: Same<AxleSet>,
+    steady: Same<SteadyTyres>,
+    steps: Same<StepResponses>,
+    cleats: Same<CleatRuns>,
+    speed_mps: f64,
+}
+
+/// Solves setups one after another, re-running only what changed.
+#[derive(Debug, Default)]
+pub struct Solver {
+    generation: u64,
+    pub derived: Cached<Setup, Derived>,
+    pub axle_tyres: Cached<TyreInputs, AxleSet>,
+    pub tyre_steady: Cached<AxleSet, SteadyTyres>,
+    pub tyre_steps: Cached<TransientInputs, StepResponses>,
+    pub tyre_cleat: Cached<CleatInputs, CleatRuns>,
+    pub tyres: Cached<TyreParts, TyreAnalysis>,
+    pub accel: Cached<AccelInputs, Accel>,
+    pub accel_studies: Cached<StudyInputs, AccelStudies>,
+    pub ride: Cached<RideInputs, Ride>,
+    pub handling: Cached<HandlingInputs, Handling>,
+}
+
+impl Solver {
+    pub fn solve(&mut self, setup: &Setup) -> Results {
+        self.generation += 1;
+        // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
+        let derived = self.derived.get(setup.clone(), Derived::new);
+        let axles = self.axle_tyres.get(TyreInputs::of(setup), AxleSet::of);
+        let chosen = axles.chosen();
+        let study = StudyInputs::of(setup, chosen.clone());
+        let handling_inputs = HandlingInputs::of(setup, chosen);
+        let ride_inputs = RideInputs::of(setup);
+        let transient = TransientInputs::of(setup, &axles);
+        let transient_stale = match self.tyre_steps.current(&transient) {
+            None => true,
+            Some(steps) => {
+                let cleat = CleatInputs::of(transient.clone(), &steps);
+                self.tyre_cleat.current(&cleat).is_none()
+            }
+        };
+        let stale = (
+            self.accel.current(&study.run).is_none(),
+            self.accel_studies.current(&study).is_none(),
+            self.ride.current(&ride_inputs).is_none(),
+            self.handling.current(&handling_inputs).is_none(),
+            self.tyre_steady.current(&axles).is_none(),
+        );
+        let (accel, accel_studies, ride, handling, steady, (steps, cleats)) =
+            std::thread::scope(|s| {
+                let accel = fork(s, stale.0, || self.accel.get(study.run.clone(), Accel::of));
+                let studies = fork(s, stale.1, || {
+                    self.accel_studies.get(study.clone(), AccelStudies::of)
+                });
+                let ride = fork(s, stale.2, || self.ride.get(ride_inputs, Ride::of));
+                let handling = fork(s, stale.3, || {
+                    self.handling.get(handling_inputs, Handling::of)
+                });
+                let steady = fork(s, stale.4, || {
+                    self.tyre_steady.get((*axles).clone(), SteadyTyres::of)
+                });
+                // The cleat runs need to know where the step responses found a rigid ring.
+                let transient_tyre = fork(s, transient_stale, || {
+                    let steps = self.tyre_steps.get(transient.clone(), StepResponses::of);
+                    let cleat = CleatInputs::of(transient.clone(), &steps);
+                    (steps, self.tyre_cleat.get(cleat, CleatRuns::of))
+                });
+                (
+                    accel.join(),
+                    studies.join(),
+                    ride.join(),
+                    handling.join(),
+                    steady.join(),
+                    transient_tyre.join(),
+                )
+            });
+        let parts = TyreParts {
+            axles: Same(Arc::clone(&axles)),
+            steady: Same(steady),
+            steps: Same(steps),
+            cleats: Same(cleats),
+            speed_mps: transient.speed_mps,
+        };
+        let tyres = self.tyres.get(parts, |p| {
+            TyreAnalysis::assemble(
+                Arc::clone(&p.axles.0),
+                &p.steady.0,
+                &p.steps.0,
+                &p.cleats.0,
+                p.speed_mps,
+            )
+        });
+        Results {
+            generation: self.generation,
+            derived,
+            tyres,
+            accel,
+            accel_studies,
+            ride,
+            handling,
+        }
+    }
+}
+
+/// One solve from scratch.
+pub fn solve(setup: &Setup) -> Results {
+    Solver::default().solve(setup)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unchanged_setup_is_not_solved_again() {
+        let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+        let mut solver = Solver::default();
+        let first = solver.solve(&setup);
+        let second = solver.solve(&setup);
+        assert_eq!(solver.derived.runs, 1);
+        assert!(Arc::ptr_eq(&first.derived, &second.derived));
+        assert!(second.generation > first.generation);
+        setup.vehicle.mass_kg += 1.0;
+        solver.solve(&setup);
+        assert_eq!(solver.derived.runs, 2);
+    }
+
+    #[test]
+    fn an_edit_re_runs_only_the_analyses_that_read_it() {
+        let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+        let mut solver = Solver::default();
+        solver.solve(&setup);
+        // The final drive is read by the acceleration run only.
+        setup.powertrain.final_drive_ratio += 0.5;
+        solver.solve(&setup);
+        assert_eq!(solver.accel.runs, 2);
+        assert_eq!(solver.accel_studies.runs, 2);
+        assert_eq!(
+            (solver.tyres.runs, solver.ride.runs, solver.handling.runs),
+            (1, 1, 1)
+        );
+        // A damper is read by the ride analysis only.
+        setup.suspension.front.damper_ns_per_m += 100.0;
+        solver.solve(&setup);
+        assert_eq!(
+            (solver.ride.runs, solver.accel.runs, solver.handling.runs),
+            (2, 2, 1)
+        );
+    }
+
+    #[test]
+    fn the_tyre_stages_re_run_only_on_what_they_read() {
+        let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+        let mut solver = Solver::default();
+        solver.solve(&setup);
+        let runs = |s: &Solver| {
+            (
+                s.axle_tyres.runs,
+                s.tyre_steady.runs,
+                s.tyre_steps.runs,
+                s.tyre_cleat.runs,
+                s.accel.runs,
+                s.handling.runs,
+            )
+        };
+        // The simple MF is matched and compared, but the setup drives on the Magic Formula
+        // and the transient tyre never reads it.
+        setup.tyres.front.simple_b += 1.0;
+        solver.solve(&setup);
+        assert_eq!(runs(&solver), (2, 2, 1, 1, 1, 1));
+        // The ride speed is the transient tyre's rolling speed only (and the ride's).
+        setup.ride.speed_kmh += 5.0;
+        solver.solve(&setup);
+        assert_eq!(runs(&solver), (2, 2, 2, 2, 1, 1));
+        // Another model for the car: the axle tyres, and what drives on them.
+        setup.tyres.model = crate::setup::choice::TyreModel::Fiala;
+        solver.solve(&setup);
+        assert_eq!(runs(&solver), (3, 3, 2, 2, 2, 2));
+        assert_eq!(solver.tyres.runs, 4);
+    }
+}
