@@ -18,6 +18,8 @@ const STRUCTURAL: &[&str] = &[
     "not reached",
     // Tyres: relaxation lengths belong to the transient model only.
     "steady-state model",
+    // Tyres: the cost per call is measured by a benchmark, never inside the solve.
+    trackside::tyre::tables::COST_MEASURED_BY,
     // Ride: travel is checked, not optimised; a matrix cell off the case list; a mode of the
     // winner's car with no counterpart at the setup's dampers; the J row's sum-only columns.
     "not optimised",
