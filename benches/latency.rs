@@ -1,0 +1,219 @@
+//! `cargo bench --bench latency`: what a nudge costs in the workbench. For each shipped setup,
+//! every numeric field is nudged by its step 30 times on a warm `Solver` (up, back, up, …, so
+//! the value stays by the setup's), each edit done as the workbench does it: the rules between
+//! keys, the files attached, the solve. Prints p50, p99 and the maximum per field and per
+//! analysis group (the stages that edit re-runs), against the budgets, and each setup's cold
+//! solve. With 30 samples p99 is the second-largest time. Budgets are reported, not asserted.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use trackside::setup::fields::{Field, Kind, Value, fields};
+use trackside::setup::{self, Setup, files, rules};
+use trackside::solve::Solver;
+
+const NUDGES: usize = 30;
+/// Budgets, ms: an edit read by one cheap analysis, the headline numbers of any edit, anything.
+const ONE_ANALYSIS_MS: f64 = 5.0;
+const HEADLINE_MS: f64 = 16.0;
+const ANYTHING_MS: f64 = 50.0;
+const COLD_MS: f64 = 50.0;
+
+/// How many times each stage of `solver` has run, by name.
+fn runs(solver: &Solver) -> Vec<(&'static str, u64)> {
+    vec![
+        ("axle tyres", solver.axle_tyres.runs),
+        ("tyre steady", solver.tyre_steady.runs),
+        ("tyre steps", solver.tyre_steps.runs),
+        ("tyre cleat", solver.tyre_cleat.runs),
+        ("accel", solver.accel.runs),
+        ("accel studies", solver.accel_studies.runs),
+        ("ride", solver.ride.runs),
+        ("handling", solver.handling.runs),
+    ]
+}
+
+/// The stages that ran between two counts, joined: the field's analysis group.
+fn group(before: &[(&'static str, u64)], after: &[(&'static str, u64)]) -> String {
+    let ran: Vec<&str> = before
+        .iter()
+        .zip(after)
+        .filter(|(b, a)| a.1 > b.1)
+        .map(|(b, _)| b.0)
+        .collect();
+    if ran.is_empty() {
+        "derived only".into()
+    } else {
+        ran.join(" + ")
+    }
+}
+
+/// The edit as the workbench makes it; `None` when the new value breaks a rule (the analyses
+/// then wait, so there is nothing to time) or the field has no nudge here.
+fn edit(
+    solver: &mut Solver,
+    setup: &mut Setup,
+    base_dir: &Path,
+    field: &Field,
+    value: Value,
+) -> Option<Duration> {
+    let start = Instant::now();
+    field.apply(setup, value);
+    let broken = !rules::check(setup).is_empty() || !files::attach(setup, base_dir).is_empty();
+    if broken {
+        return None;
+    }
+    std::hint::black_box(solver.solve(setup));
+    Some(start.elapsed())
+}
+
+/// p50, p99 and the maximum of `times`, ms.
+fn percentiles(times: &mut [Duration]) -> [f64; 3] {
+    times.sort();
+    let at = |q: f64| {
+        let i = ((q * times.len() as f64).ceil() as usize).clamp(1, times.len()) - 1;
+        times[i].as_secs_f64() * 1e3
+    };
+    [at(0.5), at(0.99), at(1.0)]
+}
+
+struct Row {
+    setup: &'static str,
+    key: &'static str,
+    group: String,
+    times: Vec<Duration>,
+}
+
+fn budget(group: &str) -> f64 {
+    if group.contains('+') {
+        HEADLINE_MS
+    } else {
+        ONE_ANALYSIS_MS
+    }
+}
+
+fn verdict(p99: f64, budget: f64) -> &'static str {
+    if p99 <= budget { "met" } else { "NOT MET" }
+}
+
+fn main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let setups = [
+        ("fs-ev (built-in)", setup::builtin(&[]).unwrap()),
+        (
+            "fs-combustion",
+            setup::load(&root.join("setups/fs-combustion.toml"), &[]).unwrap(),
+        ),
+        (
+            "audi-r8-ride",
+            setup::load(&root.join("setups/audi-r8-ride.toml"), &[]).unwrap(),
+        ),
+    ];
+    let mut rows = Vec::new();
+    println!("cold solve (every analysis, a new Solver), 5 runs each:");
+    for (name, file) in &setups {
+        let mut cold: Vec<Duration> = (0..5)
+            .map(|_| {
+                let start = Instant::now();
+                std::hint::black_box(Solver::default().solve(&file.setup));
+                start.elapsed()
+            })
+            .collect();
+        let [p50, _, max] = percentiles(&mut cold);
+        println!(
+            "  {name:<18} p50 {p50:6.2} ms  max {max:6.2} ms  budget {COLD_MS} ms: {}",
+            verdict(max, COLD_MS)
+        );
+    }
+    for (name, file) in &setups {
+        let base_dir = file.base_dir();
+        let mut solver = Solver::default();
+        solver.solve(&file.setup);
+        for field in fields() {
+            if !matches!(field.kind, Kind::Real { .. } | Kind::OptionalReal { .. }) {
+                continue;
+            }
+            let base = field.value(&file.setup);
+            let Some(up) = field.nudged(&file.setup, 1.0, false) else {
+                continue;
+            };
+            let mut setup = file.setup.clone();
+            let (mut times, mut group_name) = (Vec::new(), String::new());
+            for i in 0..NUDGES {
+                let value = if i % 2 == 0 { up.clone() } else { base.clone() };
+                let before = runs(&solver);
+                let Some(took) = edit(&mut solver, &mut setup, &base_dir, field, value) else {
+                    break;
+                };
+                if i == 0 {
+                    group_name = group(&before, &runs(&solver));
+                }
+                times.push(took);
+            }
+            if times.len() < NUDGES {
+                println!(
+                    "  {name}: {} skipped: a nudge breaks a rule between keys",
+                    field.key
+                );
+                // Back to a setup the analyses accept.
+                solver.solve(&file.setup);
+                continue;
+            }
+            rows.push(Row {
+                setup: name,
+                key: field.key,
+                group: group_name,
+                times,
+            });
+        }
+    }
+    println!(
+        "\nper field (ms; {NUDGES} nudges; budget p99 {ONE_ANALYSIS_MS} ms for one analysis, {HEADLINE_MS} ms otherwise):"
+    );
+    println!(
+        "  {:<18} {:<44} {:>6} {:>6} {:>6}  {:<7} group",
+        "setup", "key", "p50", "p99", "max", "budget"
+    );
+    for row in &mut rows {
+        let [p50, p99, max] = percentiles(&mut row.times);
+        let b = budget(&row.group);
+        println!(
+            "  {:<18} {:<44} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {}",
+            row.setup,
+            row.key,
+            verdict(p99, b),
+            row.group
+        );
+    }
+    println!("\nper analysis group (every nudge of its fields, all setups):");
+    println!(
+        "  {:>6} {:>6} {:>6} {:>6}  {:<7} {:<7} group",
+        "fields", "p50", "p99", "max", "budget", "50 ms"
+    );
+    let mut groups: Vec<String> = rows.iter().map(|r| r.group.clone()).collect();
+    groups.sort();
+    groups.dedup();
+    let mut all = Vec::new();
+    for g in &groups {
+        let members: Vec<&Row> = rows.iter().filter(|r| &r.group == g).collect();
+        let mut times: Vec<Duration> = members
+            .iter()
+            .flat_map(|r| r.times.iter().copied())
+            .collect();
+        all.extend(times.iter().copied());
+        let [p50, p99, max] = percentiles(&mut times);
+        println!(
+            "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {:<7} {g}",
+            members.len(),
+            verdict(p99, budget(g)),
+            verdict(p99, ANYTHING_MS)
+        );
+    }
+    let [p50, p99, max] = percentiles(&mut all);
+    println!(
+        "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {:<7} every nudge",
+        rows.len(),
+        "",
+        verdict(p99, ANYTHING_MS)
+    );
+}
