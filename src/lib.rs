@@ -12,6 +12,7 @@ pub mod export;
 pub mod file_io;
 pub mod handling;
 pub mod report;
+pub mod resources;
 pub mod ride;
 pub mod setup;
 pub mod solve;

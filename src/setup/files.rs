@@ -1,5 +1,7 @@
 //! Reads the files a setup names (tyre property files, the road profile) and attaches them
-//! to it, so the analyses never touch the disk.
+//! to it, so the analyses never touch the disk. Each file is read once and kept in a
+//! [`Resources`] cache (keyed by path, modification time and length), so re-attaching on an
+//! edit reads nothing unless the file changed.
 //!
 //! A path is read relative to the setup's folder. When that file does not exist and the path
 //! points into `assets/tyres/` or `assets/roads/` at a file trackside ships, the built-in copy
@@ -9,22 +11,27 @@ use std::path::Path;
 use std::sync::Arc;
 
 use super::Setup;
-use crate::ride::road::read_profile;
+use crate::resources::Resources;
+use crate::ride::road::{Profile, read_profile};
 use crate::tyre::mf::MagicFormula;
 use crate::tyre::tir::PropertyFile;
+
+/// Every property file and road profile the process has read, shared by all setups.
+static PROPERTY_FILES: Resources<MagicFormula> = Resources::new();
+static ROAD_PROFILES: Resources<Profile> = Resources::new();
 
 /// Reads `tyres.front.tir`, `tyres.rear.tir` and `ride.road_profile` into the setup; returns
 /// (key, problem) for each file that is missing or broken (and leaves it unattached).
 pub fn attach(setup: &mut Setup, base_dir: &Path) -> Vec<(String, String)> {
     let mut problems = Vec::new();
     let ride = &mut setup.ride;
-    ride.profile = match ride
-        .road_profile
-        .as_deref()
-        .map(|p| read_profile(p, base_dir))
-    {
+    ride.profile = match ride.road_profile.as_deref().map(|p| {
+        ROAD_PROFILES.get(&base_dir.join(p), || {
+            read_profile(p, base_dir).map(Arc::new)
+        })
+    }) {
         None => None,
-        Some(Ok(profile)) => Some(Arc::new(profile)),
+        Some(Ok(profile)) => Some(profile),
         Some(Err(problem)) => {
             problems.push(("ride.road_profile".to_string(), problem));
             None
@@ -34,7 +41,8 @@ pub fn attach(setup: &mut Setup, base_dir: &Path) -> Vec<(String, String)> {
         ("front", &mut setup.tyres.front),
         ("rear", &mut setup.tyres.rear),
     ] {
-        tyre.property = match tyre.tir.as_deref().map(|p| read(p, base_dir)) {
+        let cached = |p: &str| PROPERTY_FILES.get(&base_dir.join(p), || read(p, base_dir));
+        tyre.property = match tyre.tir.as_deref().map(cached) {
             None => None,
             Some(Ok(mf)) => Some(mf),
             Some(Err(problem)) => {

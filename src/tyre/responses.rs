@@ -90,7 +90,7 @@ pub struct StepCase {
 }
 
 impl StepCase {
-    /// The rigid ring at this load, or why there is none.
+    /// The rigid ring at this load, when the transient tyre and its structure make one.
     pub fn ring(&self) -> Option<&RingStep> {
         self.steps.as_ref().ok()?.ring.as_ref().ok()
     }
