@@ -43,11 +43,15 @@ pub struct SteadyTyres {
 
 impl SteadyTyres {
     pub fn of(axles: &AxleSet) -> SteadyTyres {
-        let cases: Vec<SteadyCase> = axles
-            .axles
-            .iter()
-            .flat_map(|axle| LOAD_FACTORS.map(|f| steady_case(axle, f)))
-            .collect();
+        // The rear axle on a second thread: a tyre edit often re-runs this stage alone.
+        let axle_cases = |axle: &AxleTyres| LOAD_FACTORS.map(|f| steady_case(axle, f));
+        let (front, rear) = std::thread::scope(|scope| {
+            let rear = scope.spawn(|| axle_cases(&axles.axles[1]));
+            (axle_cases(&axles.axles[0]), rear.join())
+        });
+        // A panic inside the analysis is a bug; surface it rather than hide it.
+        let rear = rear.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        let cases: Vec<SteadyCase> = front.into_iter().chain(rear).collect();
         SteadyTyres {
             curves: Arc::new(tables::curves(&cases)),
             derivation: Arc::new(tables::derivation(&axles.axles)),
