@@ -7,10 +7,13 @@
 pub mod accel;
 pub mod assets;
 pub mod cli;
+pub mod compare;
 pub mod derived;
 pub mod export;
 pub mod file_io;
 pub mod handling;
+pub mod headline;
+pub mod numeric;
 pub mod report;
 pub mod resources;
 pub mod ride;
@@ -20,4 +23,3 @@ pub mod table;
 pub mod text;
 pub mod tui;
 pub mod tyre;
-pub mod tyre_eval;

@@ -1,0 +1,222 @@
+//! The headless commands behind `trackside check | report | export | new | keys`.
+//! Each returns the process exit code: 0 ok, 1 invalid input, 2 usage. Everything printed
+//! that comes from the user (names, paths, quoted values) goes through [`printable`].
+
+use std::fmt::Display;
+use std::io::Write;
+use std::path::Path;
+
+use crate::file_io;
+use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupFile, fields};
+use crate::solve::solve;
+use crate::text::printable;
+use crate::{export, report};
+
+pub mod tyre_eval;
+
+pub const OK: u8 = 0;
+pub const INVALID: u8 = 1;
+pub const USAGE: u8 = 2;
+
+/// Prints a message to stderr, control characters escaped.
+fn complain(message: impl Display) {
+    eprintln!("{}", printable(&message.to_string()));
+}
+
+/// The `--set KEY=VALUE` arguments; each one without `=` is named, and the exit code is 1.
+pub fn overrides(args: &[String]) -> Result<Vec<Override>, u8> {
+    let (good, bad): (Vec<_>, Vec<_>) = args
+        .iter()
+        .map(|a| a.parse::<Override>())
+        .partition(Result::is_ok);
+    if bad.is_empty() {
+        return Ok(good.into_iter().filter_map(Result::ok).collect());
+    }
+    for message in bad.into_iter().filter_map(Result::err) {
+        complain(format!("--set {message}"));
+    }
+    Err(INVALID)
+}
+
+/// Loads a setup (or the built-in default), printing what is wrong on failure.
+pub fn open(path: Option<&Path>, overrides: &[Override]) -> Result<SetupFile, u8> {
+    setup::load_or_builtin(path, overrides).map_err(|e| {
+        complain(e);
+        INVALID
+    })
+}
+
+/// `trackside check SETUP...`: every problem of every file; exit 1 if any.
+pub fn check(paths: &[std::path::PathBuf]) -> u8 {
+    let mut code = OK;
+    for path in paths {
+        match setup::load(path, &[]) {
+            Ok(file) => println!(
+                "{}",
+                printable(&format!(
+                    "{}: ok ({})",
+                    path.display(),
+                    file.setup.meta.name
+                ))
+            ),
+            Err(e) => {
+                complain(e);
+                code = INVALID;
+            }
+        }
+    }
+    code
+}
+
+/// `trackside report [SETUP] [--json] [--set KEY=VALUE]...`.
+/// What `report` prints: everything, or the headline figures, or some tables (or both).
+pub struct ReportRequest<'a> {
+    pub json: bool,
+    pub set: &'a [String],
+    /// `--table ID`, in the order given; none: every table (unless `summary`).
+    pub tables: &'a [String],
+    pub summary: bool,
+}
+
+pub fn report(path: Option<&Path>, request: &ReportRequest) -> u8 {
+    let file = match overrides(request.set).and_then(|o| open(path, &o)) {
+        Ok(f) => f,
+        Err(code) => return code,
+    };
+    let results = solve(&file.setup);
+    let known: Vec<&str> = results.tables().iter().map(|t| t.id.as_str()).collect();
+    let unknown: Vec<&String> = request
+        .tables
+        .iter()
+        .filter(|id| !known.contains(&id.as_str()))
+        .collect();
+    if !unknown.is_empty() {
+        for id in unknown {
+            complain(format!("--table {id}: no such table"));
+        }
+        complain(format!("the tables are: {}", known.join(", ")));
+        return INVALID;
+    }
+    let selection = report::Selection {
+        tables: request.tables,
+        summary: request.summary,
+    };
+    let text = if request.json {
+        let json = report::json_selected(&file, &results, &selection);
+        serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"
+    } else {
+        report::text_selected(&file, &results, &selection)
+    };
+    print_out(&text)
+}
+
+/// `trackside compare BASE OTHER [--json]`: the keys that differ, then every headline figure
+/// of both with the difference; exit 0 whatever differs.
+pub fn compare(base: &Path, other: &Path, json: bool) -> u8 {
+    let (base, other) = match (open(Some(base), &[]), open(Some(other), &[])) {
+        (Ok(b), Ok(o)) => (b, o),
+        (Err(code), _) | (_, Err(code)) => return code,
+    };
+    let report_of = |file: &SetupFile| report::json(file, &solve(&file.setup));
+    let changed = crate::compare::changed_keys(&base.setup, &other.setup);
+    let figures = crate::compare::figures(&report_of(&base), &report_of(&other));
+    let text = if json {
+        let doc = crate::compare::json(&changed, &figures);
+        serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+    } else {
+        report::compare_text(&base, &other, &changed, &figures)
+    };
+    print_out(&text)
+}
+
+/// `trackside export [SETUP] --out DIR [--set KEY=VALUE]...`.
+pub fn export(path: Option<&Path>, out: &Path, set: &[String]) -> u8 {
+    let file = match overrides(set).and_then(|o| open(path, &o)) {
+        Ok(f) => f,
+        Err(code) => return code,
+    };
+    match export::export(&solve(&file.setup), out) {
+        Ok(files) => {
+            let list: String = files.iter().map(|f| format!("{}\n", f.display())).collect();
+            print_out(&printable(&list))
+        }
+        Err(e) => {
+            complain(format!("{}: cannot export: {e}", out.display()));
+            INVALID
+        }
+    }
+}
+
+/// `trackside new PATH [--force]`: the default setup, with its comments.
+pub fn new(path: &Path, force: bool) -> u8 {
+    if file_io::is_taken(path) && !force {
+        complain(format!(
+            "{}: exists; pass --force to overwrite it",
+            path.display()
+        ));
+        return INVALID;
+    }
+    match file_io::atomic_write(path, DEFAULT_SETUP_TOML.as_bytes(), false) {
+        Ok(()) => {
+            println!("{}", printable(&format!("wrote {}", path.display())));
+            OK
+        }
+        Err(e) => {
+            complain(format!("{}: cannot write: {e}", path.display()));
+            INVALID
+        }
+    }
+}
+
+/// `trackside tyre eval --grid IN.csv [--tir FILE | --setup SETUP [--axle A]] [--model M]
+/// [--out OUT.csv]`: one tyre model on a grid of operating points (see [`tyre_eval`]).
+pub fn tyre_eval(request: &tyre_eval::Request) -> u8 {
+    tyre_eval::run(request)
+}
+
+/// `trackside keys`: every setup key as a Markdown table (the README's setup reference).
+pub fn keys() -> u8 {
+    let default = setup::builtin(&[]).map(|f| f.setup).ok();
+    let mut out =
+        String::from("| key | unit | range | default (fs-ev) | meaning |\n|---|---|---|---|---|\n");
+    for f in fields() {
+        let value = default
+            .as_ref()
+            .map(|s| f.value(s).display())
+            .unwrap_or_default();
+        let required = if f.is_required() { "" } else { " (optional)" };
+        out += &format!(
+            "| `{}` | {} | {} | {} | {}{required} |\n",
+            f.key,
+            f.unit,
+            f.range_summary(),
+            value,
+            f.label
+        );
+    }
+    print_out(&out)
+}
+
+/// Prints to stdout; a closed pipe (`| head`) is not an error worth a panic.
+fn print_out(text: &str) -> u8 {
+    match write_stdout(text) {
+        Ok(()) => OK,
+        Err(e) => {
+            complain(format!("cannot write output: {e}"));
+            INVALID
+        }
+    }
+}
+
+/// Writes to stdout, the one way every command prints its output; a closed pipe (`| head`)
+/// is not an error.
+fn write_stdout(text: &str) -> std::io::Result<()> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e),
+        _ => Ok(()),
+    }
+}
