@@ -15,6 +15,7 @@ pub mod handling;
 pub mod headline;
 pub mod numeric;
 pub mod report;
+pub mod resources;
 pub mod ride;
 pub mod setup;
 pub mod solve;
