@@ -61,7 +61,10 @@ fn one_changed_key_is_listed_and_the_deltas_are_those_of_two_reports() {
         assert_eq!(f["other"].as_f64(), Some(o), "{path}");
         // JSON numbers read back to within an ulp, so the difference is compared to 1e-12.
         let delta = f["delta"].as_f64().unwrap();
-        assert!((delta - (o - b)).abs() <= 1e-12 * b.abs().max(o.abs()), "{path}");
+        assert!(
+            (delta - (o - b)).abs() <= 1e-12 * b.abs().max(o.abs()),
+            "{path}"
+        );
     }
     let acceleration = &doc["compare"]["figures"][0];
     assert_eq!(acceleration["path"], "accel.t_75m_event_s");

@@ -24,7 +24,10 @@ pub struct Field {
 
 /// What a key holds, its limits and how to read and write it in a [`Setup`].
 pub enum Kind {
+    /// A number; one that is not `required` takes its default when a setup leaves it out
+    /// (setups written before the key existed).
     Real {
+        required: bool,
         min: f64,
         max: f64,
         step: f64,
@@ -93,8 +96,10 @@ impl Field {
 
     pub fn is_required(&self) -> bool {
         match self.kind {
-            Kind::Real { .. } | Kind::List { .. } => true,
-            Kind::Text { required, .. } | Kind::Choice { required, .. } => required,
+            Kind::List { .. } => true,
+            Kind::Real { required, .. }
+            | Kind::Text { required, .. }
+            | Kind::Choice { required, .. } => required,
             Kind::OptionalReal { .. } | Kind::Path { .. } => false,
         }
     }
@@ -356,11 +361,15 @@ fn quoted_list(words: &[&str]) -> String {
 
 macro_rules! real {
     ($key:expr, $label:expr, $unit:expr, $min:expr, $max:expr, $step:expr, $coarse:expr, $($p:ident).+) => {
+        real!($key, $label, $unit, $min, $max, $step, $coarse, required: true, $($p).+)
+    };
+    ($key:expr, $label:expr, $unit:expr, $min:expr, $max:expr, $step:expr, $coarse:expr, required: $required:expr, $($p:ident).+) => {
         Field {
             key: $key,
             label: $label,
             unit: $unit,
             kind: Kind::Real {
+                required: $required,
                 min: $min,
                 max: $max,
                 step: $step,
@@ -495,7 +504,32 @@ macro_rules! suspension_fields {
             real!(concat!("suspension.", stringify!($axle), ".unsprung_mass_kg"), "unsprung mass, axle", "kg", 1.0, 500.0, 0.5, 5.0, suspension.$axle.unsprung_mass_kg),
             real!(concat!("suspension.", stringify!($axle), ".tyre_stiffness_n_per_m"), "tyre stiffness, axle", "N/m", 1.0e4, 1.0e7, 1000.0, 10000.0, suspension.$axle.tyre_stiffness_n_per_m),
             real!(concat!("suspension.", stringify!($axle), ".clearance_m"), "travel clearance", "m", 0.001, 0.5, 0.001, 0.005, suspension.$axle.clearance_m),
+            real!(concat!("suspension.", stringify!($axle), ".anti_roll_bar_nm_per_rad"), "anti-roll bar at wheels", "N·m/rad", 0.0, 1.0e6, 100.0, 1000.0, required: false, suspension.$axle.anti_roll_bar_nm_per_rad),
+            Field {
+                key: concat!("suspension.", stringify!($axle), ".roll_centre_height_m"),
+                label: "roll-centre height",
+                unit: "m",
+                kind: Kind::Real {
+                    required: false,
+                    min: -0.3,
+                    max: 1.0,
+                    step: 0.005,
+                    coarse: 0.02,
+                    get: |s| s.suspension.roll_centre_heights_m()[roll_centre_index!($axle)],
+                    set: |s, v| s.suspension.$axle.roll_centre_height_m = Some(v),
+                },
+            },
+            real!(concat!("suspension.", stringify!($axle), ".static_camber_rad"), "static camber (<0 top in)", "rad", -0.2, 0.2, 0.001, 0.01, required: false, suspension.$axle.static_camber_rad),
         ]
+    };
+}
+
+macro_rules! roll_centre_index {
+    (front) => {
+        0
+    };
+    (rear) => {
+        1
     };
 }
 
@@ -586,6 +620,8 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         optional_real!("handling.rear_cornering_stiffness_n_per_rad", "rear axle C_alpha", "N/rad", 100.0, 1.0e6, 500.0, 5000.0, handling.rear_cornering_stiffness_n_per_rad),
         real!("handling.step_steer_rad", "step steer angle", "rad", 0.0001, 0.5, 0.001, 0.01, handling.step_steer_rad),
         list!("handling.speeds_mps", "analysis speeds", "m/s", 0.5, 100.0, 1, 8, handling.speeds_mps),
+        real!("brakes.front_share", "brake balance, front", "-", 0.0, 1.0, 0.005, 0.05, required: false, brakes.front_share),
+        real!("events.skidpad_radius_m", "skidpad driven radius", "m", 1.0, 100.0, 0.005, 0.5, required: false, events.skidpad_radius_m),
     ]);
     fields
 });

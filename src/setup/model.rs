@@ -23,6 +23,12 @@ pub struct Setup {
     pub suspension: Suspension,
     pub ride: Ride,
     pub handling: Handling,
+    /// Optional: setups written before it existed take [`Brakes::default`].
+    #[serde(default)]
+    pub brakes: Brakes,
+    /// Optional: setups written before it existed take [`Events::default`].
+    #[serde(default)]
+    pub events: Events,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -271,6 +277,85 @@ pub struct AxleSuspension {
     pub tyre_stiffness_n_per_m: f64,
     /// Suspension travel available from static ride height.
     pub clearance_m: f64,
+    /// Anti-roll bar as a roll stiffness at the wheels, N·m/rad (0: none).
+    #[serde(default)]
+    pub anti_roll_bar_nm_per_rad: f64,
+    /// Roll-centre height above the ground, m; `None` takes the axle's default
+    /// ([`Suspension::roll_centre_heights_m`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roll_centre_height_m: Option<f64>,
+    /// Static camber of both wheels, rad; negative tops the wheels inward.
+    #[serde(default)]
+    pub static_camber_rad: f64,
+}
+
+/// Roll-centre heights a setup leaves out, m: a typical FS double wishbone car has its front
+/// roll centre a little above the ground and its rear one higher, so that the roll axis falls
+/// towards the front (Milliken RCVD ch. 17); 30 and 50 mm are mid-range FS values.
+pub const DEFAULT_ROLL_CENTRE_HEIGHT_M: [f64; 2] = [0.03, 0.05];
+
+impl Suspension {
+    /// Roll-centre height of the front and the rear axle, m (the setup's, or the default).
+    pub fn roll_centre_heights_m(&self) -> [f64; 2] {
+        [
+            self.front
+                .roll_centre_height_m
+                .unwrap_or(DEFAULT_ROLL_CENTRE_HEIGHT_M[0]),
+            self.rear
+                .roll_centre_height_m
+                .unwrap_or(DEFAULT_ROLL_CENTRE_HEIGHT_M[1]),
+        ]
+    }
+}
+
+/// The brakes as the quasi-steady car uses them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Brakes {
+    /// The front axle's share of the braking force (brake balance).
+    #[serde(default = "Brakes::default_front_share")]
+    pub front_share: f64,
+}
+
+impl Brakes {
+    /// 0.65: the ideal balance f + (a/g)·h/L of the built-in car (0.47 + 0.18·a/g) at about
+    /// 1 g, the front-biased balance FS cars run so that the front locks first (the stable way).
+    fn default_front_share() -> f64 {
+        0.65
+    }
+}
+
+impl Default for Brakes {
+    fn default() -> Self {
+        Brakes {
+            front_share: Brakes::default_front_share(),
+        }
+    }
+}
+
+/// The geometry of the dynamic events.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Events {
+    /// Radius of the skidpad's driven line, m.
+    #[serde(default = "Events::default_skidpad_radius_m")]
+    pub skidpad_radius_m: f64,
+}
+
+impl Events {
+    /// 9.125 m: the centre line of the 3 m wide lane outside the 15.25 m inner circle,
+    /// 15.25/2 + 1.5 (FS rules D5, skidpad).
+    fn default_skidpad_radius_m() -> f64 {
+        15.25 / 2.0 + 1.5
+    }
+}
+
+impl Default for Events {
+    fn default() -> Self {
+        Events {
+            skidpad_radius_m: Events::default_skidpad_radius_m(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
