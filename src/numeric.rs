@@ -50,6 +50,16 @@ pub fn rk4<const N: usize>(
     std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
+/// The cubic Hermite segment through `f0` and `f1` with end slopes `m0`, `m1` (per unit of
+/// `t`), at `t` in [0, 1] (Burden and Faires, *Numerical Analysis*, §3.4).
+pub fn cubic_hermite(f0: f64, f1: f64, m0: f64, m1: f64, t: f64) -> f64 {
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * f0
+        + (t3 - 2.0 * t2 + t) * m0
+        + (-2.0 * t3 + 3.0 * t2) * f1
+        + (t3 - t2) * m1
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -62,6 +72,12 @@ mod tests {
         assert_eq!(interpolate(&xs, &ys, -1.0), 0.0);
         assert_eq!(interpolate(&xs, &ys, 9.0), 3.0);
         assert!(interpolate(&[], &[], 1.0).is_nan());
+    }
+
+    #[test]
+    fn the_cubic_hermite_segment_reproduces_a_cubic() {
+        // x³ on [1, 2]: values 1 and 8, slopes 3 and 12; at x = 1.5, 3.375.
+        assert!((cubic_hermite(1.0, 8.0, 3.0, 12.0, 0.5) - 3.375).abs() < 1e-12);
     }
 
     #[test]

@@ -1,0 +1,242 @@
+//! The force envelope of one wheel: the largest force the tyre can give in each direction of
+//! the road plane, at each load, tabulated so that a trim point costs a few look-ups.
+//!
+//! The boundary comes from the tyre's own combined slip, over rays of combined slip
+//! κ = s·κ̂·cos ψ, α = s·α̂·sin ψ (κ̂, α̂ the pure-slip peaks at that load): along each ray the
+//! largest resultant force (a coarse scan, then golden-section search) is a point of the
+//! boundary, in the direction the force has there. The Magic Formula uses its own combined-slip
+//! equations (Pacejka 2012 §4.3.2), Brush and the simple MF their own combination (resultant
+//! slip); Fiala has no combined slip, so its envelope is the friction ellipse of its pure-slip
+//! peaks, (Fx/Fx̂)² + (Fy/Fŷ)² = 1 (Milliken RCVD ch. 2, "friction ellipse").
+//!
+//! `environment.grip_scale` g scales the friction, not the stiffness, as the handling analysis
+//! does: F_g(κ, α) = g·F(κ/g, α/g), so the set of forces, and with it the envelope, is g times
+//! the tyre's.
+//!
+//! Tabulated over 72 directions (linear between them) and 16 loads from 0 to the largest load
+//! a wheel can carry (cubic Hermite, slopes by finite differences, exact for a capacity
+//! quadratic in load), in the tyre's own ISO-W axes, at one camber. The MF is evaluated at the
+//! tyre analysis' curve speed (its speed dependence is a low-speed effect).
+
+use std::f64::consts::TAU;
+
+use crate::numeric::cubic_hermite;
+use crate::tyre::axle::CURVE_SPEED_MPS;
+use crate::tyre::{Operating, Tyre};
+
+/// Directions of the table, uniform over the full turn.
+const DIRECTIONS: usize = 72;
+/// Rays of combined slip searched at each load.
+const RAYS: usize = 48;
+/// Loads of the table, 0 included.
+const LOADS: usize = 16;
+/// Each ray is searched out to this multiple of the pure-slip peaks.
+const RAY_REACH: f64 = 3.0;
+/// Points of the coarse scan along a ray (then golden-section search around the best).
+const RAY_SCAN: usize = 9;
+const GOLDEN_STEPS: usize = 14;
+/// Pure-slip peaks are looked for up to these slips, κ and α in rad.
+const PURE_REACH: [f64; 2] = [0.6, 0.5];
+const PURE_SCAN: usize = 30;
+
+/// The tyre of one wheel at its camber and pressure, for force look-ups.
+struct Wheel<'a> {
+    tyre: &'a Tyre,
+    gamma_rad: f64,
+    pressure_pa: f64,
+}
+
+impl Wheel<'_> {
+    /// Fx, Fy at load `fz_n` and slips (κ, α), ISO-W, N.
+    fn forces(&self, fz_n: f64, kappa: f64, alpha_rad: f64) -> (f64, f64) {
+        let op = Operating {
+            fz_n,
+            kappa,
+            alpha_rad,
+            gamma_rad: self.gamma_rad,
+            vx_mps: CURVE_SPEED_MPS,
+            pressure_pa: Some(self.pressure_pa),
+        };
+        match self.tyre {
+            // The forces alone: the moments cost more than the forces.
+            Tyre::Mf(mf) => mf.combined_forces(&op),
+            other => {
+                let f = other.forces(&op);
+                (f.fx_n, f.fy_n)
+            }
+        }
+    }
+}
+
+/// The largest value of `f` on [0, reach] and where it is: a scan of `points` intervals, then
+/// golden-section search in the two intervals around the best point.
+fn maximise(f: impl Fn(f64) -> f64, reach: f64, points: usize, golden_steps: usize) -> (f64, f64) {
+    let step = reach / points as f64;
+    let (mut best_s, mut best) = (0.0, f(0.0));
+    for k in 1..=points {
+        let s = step * k as f64;
+        let value = f(s);
+        if value > best {
+            (best_s, best) = (s, value);
+        }
+    }
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut lo, mut hi) = ((best_s - step).max(0.0), (best_s + step).min(reach));
+    let (mut x1, mut x2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..golden_steps {
+        if f1 < f2 {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + ratio * (hi - lo);
+            f2 = f(x2);
+        } else {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - ratio * (hi - lo);
+            f1 = f(x1);
+        }
+    }
+    [(x1, f1), (x2, f2), (best_s, best)]
+        .into_iter()
+        .fold((best_s, best), |b, p| if p.1 > b.1 { p } else { b })
+}
+
+/// The boundary radius in each of the table's directions at one load, N.
+fn boundary_at(wheel: &Wheel, fz_n: f64, fiala: bool) -> [f64; DIRECTIONS] {
+    let pure = |axis: usize, s: f64| {
+        let (fx, fy) = match axis {
+            0 => wheel.forces(fz_n, s, 0.0),
+            _ => wheel.forces(fz_n, 0.0, s),
+        };
+        [fx, fy][axis].abs()
+    };
+    let [(kappa_peak, fx_peak), (alpha_peak, fy_peak)] =
+        [0, 1].map(|axis| maximise(|s| pure(axis, s), PURE_REACH[axis], PURE_SCAN, GOLDEN_STEPS));
+    if fiala {
+        return std::array::from_fn(|k| {
+            let (s, c) = direction(k).sin_cos();
+            1.0 / ((c / fx_peak).powi(2) + (s / fy_peak).powi(2)).sqrt()
+        });
+    }
+    let mut points: Vec<(f64, f64)> = (0..RAYS)
+        .map(|i| {
+            let (sin, cos) = (TAU * i as f64 / RAYS as f64).sin_cos();
+            let slips = |s: f64| (s * kappa_peak * cos, s * alpha_peak * sin);
+            let magnitude = |s: f64| {
+                let (kappa, alpha) = slips(s);
+                let (fx, fy) = wheel.forces(fz_n, kappa, alpha);
+                fx.hypot(fy)
+            };
+            let (s, _) = maximise(magnitude, RAY_REACH, RAY_SCAN, GOLDEN_STEPS);
+            let (kappa, alpha) = slips(s);
+            let (fx, fy) = wheel.forces(fz_n, kappa, alpha);
+            (fy.atan2(fx).rem_euclid(TAU), fx.hypot(fy))
+        })
+        .collect();
+    points.sort_by(|p, q| p.0.total_cmp(&q.0));
+    std::array::from_fn(|k| periodic_interpolate(&points, direction(k)))
+}
+
+/// The table's direction `k`, rad.
+fn direction(k: usize) -> f64 {
+    TAU * k as f64 / DIRECTIONS as f64
+}
+
+/// Linear interpolation of (angle, value) points sorted by angle in [0, 2π), around the turn.
+fn periodic_interpolate(points: &[(f64, f64)], angle: f64) -> f64 {
+    let after = points.partition_point(|p| p.0 <= angle);
+    let n = points.len();
+    let (p0, p1) = match after {
+        0 => ((points[n - 1].0 - TAU, points[n - 1].1), points[0]),
+        k if k == n => (points[n - 1], (points[0].0 + TAU, points[0].1)),
+        k => (points[k - 1], points[k]),
+    };
+    if p1.0 - p0.0 <= 0.0 {
+        return p0.1.max(p1.1);
+    }
+    p0.1 + (angle - p0.0) / (p1.0 - p0.0) * (p1.1 - p0.1)
+}
+
+/// One wheel's envelope over direction and load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelEnvelope {
+    load_step_n: f64,
+    /// Capacity, N, and its slope over load, per load node and direction: `[load][direction]`.
+    capacity_n: Vec<[f64; DIRECTIONS]>,
+    slope: Vec<[f64; DIRECTIONS]>,
+}
+
+impl WheelEnvelope {
+    /// The envelope of `tyre` at camber `gamma_rad` (ISO-W) and `pressure_pa`, for loads up to
+    /// `max_load_n`, its forces scaled by `grip_scale`.
+    pub fn new(
+        tyre: &Tyre,
+        gamma_rad: f64,
+        pressure_pa: f64,
+        grip_scale: f64,
+        max_load_n: f64,
+    ) -> WheelEnvelope {
+        let wheel = Wheel {
+            tyre,
+            gamma_rad,
+            pressure_pa,
+        };
+        let fiala = matches!(tyre, Tyre::Fiala(_));
+        let load_step_n = max_load_n / (LOADS - 1) as f64;
+        let capacity_n: Vec<[f64; DIRECTIONS]> = (0..LOADS)
+            .map(|j| match j {
+                0 => [0.0; DIRECTIONS],
+                _ => boundary_at(&wheel, load_step_n * j as f64, fiala).map(|r| r * grip_scale),
+            })
+            .collect();
+        let slope = (0..LOADS)
+            .map(|j| {
+                std::array::from_fn(|k| {
+                    let c = |j: usize| capacity_n[j][k];
+                    let difference = match j {
+                        0 => -3.0 * c(0) + 4.0 * c(1) - c(2),
+                        j if j == LOADS - 1 => 3.0 * c(j) - 4.0 * c(j - 1) + c(j - 2),
+                        j => c(j + 1) - c(j - 1),
+                    };
+                    difference / (2.0 * load_step_n)
+                })
+            })
+            .collect();
+        WheelEnvelope {
+            load_step_n,
+            capacity_n,
+            slope,
+        }
+    }
+
+    /// The largest force the wheel gives in direction `angle_rad` (ISO-W, from +x towards +y)
+    /// at load `fz_n`, N; zero for a wheel off the ground. Beyond the table's largest load the
+    /// last slope carries on.
+    pub fn capacity_n(&self, angle_rad: f64, fz_n: f64) -> f64 {
+        if fz_n.is_nan() || fz_n <= 0.0 {
+            return 0.0;
+        }
+        let position = angle_rad.rem_euclid(TAU) / TAU * DIRECTIONS as f64;
+        let k0 = (position as usize).min(DIRECTIONS - 1);
+        let k1 = (k0 + 1) % DIRECTIONS;
+        let w = position - k0 as f64;
+        let u = fz_n / self.load_step_n;
+        let j = (u as usize).min(LOADS - 2);
+        let t = u - j as f64;
+        let h = self.load_step_n;
+        let at = |k: usize| {
+            if t > 1.0 {
+                return self.capacity_n[j + 1][k] + self.slope[j + 1][k] * h * (t - 1.0);
+            }
+            cubic_hermite(
+                self.capacity_n[j][k],
+                self.capacity_n[j + 1][k],
+                self.slope[j][k] * h,
+                self.slope[j + 1][k] * h,
+                t,
+            )
+        };
+        (1.0 - w) * at(k0) + w * at(k1)
+    }
+}

@@ -1,0 +1,26 @@
+//! The car-at-its-limit analysis: the quasi-steady car, its g-g-V diagram and its skidpad.
+
+use super::CarInputs;
+use super::ggv::Ggv;
+use super::skidpad::Skidpad;
+use super::trim::Car;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Limits {
+    pub car: Car,
+    pub ggv: Result<Ggv, String>,
+    pub skidpad: Result<Skidpad, String>,
+    pub skidpad_radius_m: f64,
+}
+
+impl Limits {
+    pub fn of(inputs: &CarInputs) -> Limits {
+        let car = Car::new(inputs);
+        Limits {
+            ggv: Ggv::of(&car),
+            skidpad: Skidpad::of(&car, inputs.skidpad_radius_m),
+            skidpad_radius_m: inputs.skidpad_radius_m,
+            car,
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! The drive force the powertrain can give at the wheels at a steady speed, and the top speed.
+//!
+//! It mirrors the acceleration run's engine (`accel::simulate`): engine speed from the wheel
+//! speed through the gear's overall ratio (never below the launch speed, the clutch slipping),
+//! the full-load torque interpolated on the curve, held to the power cap at the shaft, then
+//! T·i·η/r at the wheels; the rear wheels set the engine speed unless only the front is driven.
+//! Two differences, both of a steady state: the wheels roll without the driver's slip target,
+//! and a gear gives nothing above its rev limit (no limiter fade). The drive force at v is the
+//! largest over the gears.
+
+use std::f64::consts::PI;
+
+use super::CarInputs;
+use crate::numeric::interpolate;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Powertrain {
+    torque_rpm: Vec<f64>,
+    torque_nm: Vec<f64>,
+    overall_ratios: Vec<f64>,
+    efficiency: f64,
+    rev_limit_rpm: f64,
+    power_cap_w: Option<f64>,
+    launch_rpm: f64,
+    drive_radius_m: f64,
+}
+
+/// Speeds the top-speed search steps through, m/s.
+const SEARCH_STEP_MPS: f64 = 0.5;
+
+impl Powertrain {
+    pub fn of(inputs: &CarInputs) -> Powertrain {
+        let drive_radius_m = if inputs.front_drive_fraction >= 1.0 {
+            inputs.wheel_radius_m[0]
+        } else {
+            inputs.wheel_radius_m[1]
+        };
+        Powertrain {
+            torque_rpm: inputs.torque_rpm.clone(),
+            torque_nm: inputs.torque_nm.clone(),
+            overall_ratios: inputs.overall_ratios.clone(),
+            efficiency: inputs.efficiency,
+            rev_limit_rpm: inputs.rev_limit_rpm,
+            power_cap_w: inputs.power_cap_w,
+            launch_rpm: inputs.launch_rpm,
+            drive_radius_m,
+        }
+    }
+
+    /// The largest drive force at the wheels at `v_mps` over the gears, N (0 beyond the last
+    /// gear's rev limit).
+    pub fn drive_force_n(&self, v_mps: f64) -> f64 {
+        let wheel_rad_per_s = v_mps / self.drive_radius_m;
+        self.overall_ratios
+            .iter()
+            .map(|&ratio| {
+                let rpm = (wheel_rad_per_s * ratio * 60.0 / (2.0 * PI)).max(self.launch_rpm);
+                if rpm > self.rev_limit_rpm {
+                    return 0.0;
+                }
+                let mut torque = interpolate(&self.torque_rpm, &self.torque_nm, rpm);
+                let omega = rpm * 2.0 * PI / 60.0;
+                if let Some(cap) = self.power_cap_w
+                    && omega > 0.0
+                    && torque * omega > cap
+                {
+                    torque = cap / omega;
+                }
+                torque * ratio * self.efficiency / self.drive_radius_m
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The speed at which the last gear reaches the rev limit, m/s.
+    fn rev_limited_speed_mps(&self) -> f64 {
+        let last = self.overall_ratios.last().copied().unwrap_or(f64::NAN);
+        self.rev_limit_rpm * 2.0 * PI / 60.0 * self.drive_radius_m / last
+    }
+
+    /// Top speed, m/s: where the drive force falls to `resistance_n(v)`, or the last gear's
+    /// rev limit, whichever comes first; always a speed the drive force still holds.
+    pub fn top_speed_mps(&self, resistance_n: impl Fn(f64) -> f64) -> f64 {
+        let surplus = |v: f64| self.drive_force_n(v) - resistance_n(v);
+        let rev_limited = self.rev_limited_speed_mps() * (1.0 - 1e-9);
+        let mut lo = 0.0;
+        while lo + SEARCH_STEP_MPS < rev_limited {
+            let hi = lo + SEARCH_STEP_MPS;
+            if surplus(hi) < 0.0 {
+                return bisect_last_positive(surplus, lo, hi);
+            }
+            lo = hi;
+        }
+        if surplus(rev_limited) >= 0.0 {
+            rev_limited
+        } else {
+            bisect_last_positive(surplus, lo, rev_limited)
+        }
+    }
+}
+
+/// The lower end of a bracket [lo, hi] with f(lo) ≥ 0 > f(hi), narrowed to 1e-9 m/s.
+fn bisect_last_positive(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    while hi - lo > 1e-9 {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) >= 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
