@@ -1,0 +1,454 @@
+//! The quasi-steady car at its limit (`src/car/`) against closed forms, independent arithmetic
+//! and a direct optimisation over the wheels' slips.
+
+mod common;
+
+use std::f64::consts::{PI, TAU};
+
+use trackside::car::search::largest_acceleration;
+use trackside::car::{Car, CarInputs, Limiter, Limits};
+use trackside::derived::{G, air_density_kg_m3};
+use trackside::setup::{self, Override};
+use trackside::table::Cell;
+use trackside::tyre::axle::{Axle, AxleTyres, CURVE_SPEED_MPS};
+use trackside::tyre::{Operating, Tyre};
+
+/// A shipped setup with `sets` applied (`KEY=VALUE`, as `--set`).
+fn setup_with(name: &str, sets: &[&str]) -> setup::Setup {
+    let overrides: Vec<Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
+    setup::load(&common::setup_path(name), &overrides)
+        .unwrap()
+        .setup
+}
+
+/// The built-in car on the simple MF with no load sensitivity (a constant-μ tyre, μ = 1.6)
+/// and no aero; rolling resistance as small as the keys allow (5 bar, no base term).
+const CONSTANT_MU: [&str; 7] = [
+    "tyres.model=simple",
+    "tyres.front.simple_mu_load_sensitivity=0",
+    "tyres.rear.simple_mu_load_sensitivity=0",
+    "aero.downforce_coefficient=0",
+    "aero.drag_coefficient=0",
+    "tyres.rolling_resistance_base=0",
+    "tyres.pressure_bar=5",
+];
+const MU: f64 = 1.6;
+
+fn with(base: &[&str], more: &[&str]) -> Vec<String> {
+    base.iter().chain(more).map(|s| s.to_string()).collect()
+}
+
+fn limits(sets: &[String]) -> Limits {
+    let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
+    Limits::of(&CarInputs::of(&setup_with("fs-ev.toml", &sets)))
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+/// With a constant-μ tyre each axle can give μ times its load whatever the load transfer, so
+/// the lateral limit is μ·g, less what the drive force against rolling resistance takes of
+/// each axle's friction circle: a_y = √((μ·g)² − (φ_i·R/m_i)²), m_i the axle's static mass,
+/// φ_i its share of the drive. Any roll-stiffness distribution (none lifts a wheel here).
+#[test]
+fn constant_mu_lateral_limit_is_mu_g_at_every_speed_and_roll_stiffness() {
+    for bars in [["0", "0"], ["20000", "0"], ["0", "15000"], ["8000", "8000"]] {
+        let l = limits(&with(
+            &CONSTANT_MU,
+            &[
+                &format!("suspension.front.anti_roll_bar_nm_per_rad={}", bars[0]),
+                &format!("suspension.rear.anti_roll_bar_nm_per_rad={}", bars[1]),
+            ],
+        ));
+        let ggv = l.ggv.as_ref().unwrap();
+        let m = 285.0;
+        let axle_mass = [m * 0.47, m * 0.53];
+        let drive_share = [0.4, 0.6];
+        for s in &ggv.speeds {
+            let v = s.speed_mps;
+            let c_rr = (0.01 + 0.0095 * (v * 3.6 / 100.0).powi(2)) / 5.0;
+            let rolling = c_rr * m * G;
+            let expected = (0..2)
+                .map(|i| {
+                    ((MU * G).powi(2) - (drive_share[i] * rolling / axle_mass[i]).powi(2)).sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            let lateral = s.lateral.as_ref().unwrap();
+            assert!(
+                relative(lateral.magnitude_mps2, expected) < 1e-6,
+                "bars {bars:?}, {v} m/s: {} against {expected}",
+                lateral.magnitude_mps2
+            );
+            assert!(relative(lateral.magnitude_mps2, MU * G) < 1e-5);
+        }
+    }
+}
+
+/// Skidpad on the constant-μ car: v = √(μ·g·R), one lap 2π·√(R/(μ·g)) (rolling resistance
+/// takes about 1e-6 of it); left and right alike.
+#[test]
+fn constant_mu_skidpad_time_is_two_pi_root_r_over_mu_g() {
+    for radius in ["9.125", "15"] {
+        let l = limits(&with(
+            &CONSTANT_MU,
+            &[&format!("events.skidpad_radius_m={radius}")],
+        ));
+        let r: f64 = radius.parse().unwrap();
+        let s = l.skidpad.as_ref().unwrap();
+        let expected = TAU * (r / (MU * G)).sqrt();
+        assert!(
+            relative(s.time_s(), expected) < 1e-5,
+            "{} against {expected}",
+            s.time_s()
+        );
+        assert!(relative(s.left.speed_mps, (MU * G * r).sqrt()) < 1e-5);
+        assert_eq!(s.left.time_s, s.right.time_s);
+    }
+}
+
+/// With downforce ½ρ·C_L·A·v² split as the weight is (so each axle's grip grows with its share
+/// of the lateral force), m·v²/R = μ·(m·g + ½ρ·C_L·A·v²), i.e.
+/// v² = μ·g·R / (1 − μ·ρ·C_L·A·R/(2·m)).
+#[test]
+fn constant_mu_skidpad_with_downforce_follows_the_closed_form() {
+    let l = limits(&with(
+        &CONSTANT_MU,
+        &[
+            "aero.downforce_coefficient=3.3",
+            "aero.front_balance_fraction=0.47",
+            "events.skidpad_radius_m=20",
+        ],
+    ));
+    let rho = air_density_kg_m3(110.0, 20.0);
+    let (m, r, cl_a) = (285.0, 20.0, 3.3 * 1.1);
+    let v2 = MU * G * r / (1.0 - MU * rho * cl_a * r / (2.0 * m));
+    let s = l.skidpad.as_ref().unwrap();
+    assert!(
+        relative(s.left.speed_mps, v2.sqrt()) < 1e-5,
+        "{} against {}",
+        s.left.speed_mps,
+        v2.sqrt()
+    );
+}
+
+/// The lateral load transfer of each axle against the textbook formula worked here from the
+/// setup's own numbers (Milliken RCVD ch. 18; Gillespie ch. 6): springs k = (2πf)²·m_sprung,
+/// K = k·t²/4 + bar in series with the tyres' k_t·t²/4, roll axis under the CG, and the sum of
+/// the wheel loads equal to weight plus downforce.
+#[test]
+fn lateral_load_transfer_is_the_textbook_formula_and_loads_sum_to_weight_plus_downforce() {
+    let sets = [
+        "suspension.front.anti_roll_bar_nm_per_rad=12000",
+        "suspension.rear.anti_roll_bar_nm_per_rad=5000",
+        "suspension.front.roll_centre_height_m=0.02",
+        "suspension.rear.roll_centre_height_m=0.07",
+    ];
+    let setup = setup_with("fs-ev.toml", &sets);
+    let car = Car::new(&CarInputs::of(&setup));
+    let (m, h, l, f) = (285.0, 0.27, 1.53, 0.47);
+    let (a, b) = (l * (1.0 - f), l * f);
+    let track = [1.22, 1.18];
+    let sprung = [m * f - 30.0, m * (1.0 - f) - 30.0];
+    let frequency = [3.2, 3.5];
+    let bar = [12000.0, 5000.0];
+    let roll: Vec<f64> = (0..2)
+        .map(|i| {
+            let k = (2.0 * PI * frequency[i]).powi(2) * sprung[i];
+            let springs = k * track[i] * track[i] / 4.0 + bar[i];
+            let tyres = 260000.0 * track[i] * track[i] / 4.0;
+            1.0 / (1.0 / springs + 1.0 / tyres)
+        })
+        .collect();
+    let (z_f, z_r) = (0.02, 0.07);
+    let z_axis = z_f + (z_r - z_f) * a / l;
+    let share_f = roll[0] / (roll[0] + roll[1]);
+    let ay = 1.3 * G;
+    let expected = [
+        m * ay / track[0] * (b / l * z_f + share_f * (h - z_axis)),
+        m * ay / track[1] * (a / l * z_r + (1.0 - share_f) * (h - z_axis)),
+    ];
+    let v = 20.0;
+    let trim = car.trim(v, 0.4 * G, ay);
+    for i in 0..2 {
+        let [left, right] = trim.wheel_loads_n[i];
+        let transfer = (right - left) / 2.0;
+        assert!(
+            relative(transfer, expected[i]) < 1e-12,
+            "axle {i}: {transfer} against {}",
+            expected[i]
+        );
+        assert!(relative(car.roll_stiffness_nm_per_rad()[i], roll[i]) < 1e-12);
+    }
+    let rho = air_density_kg_m3(110.0, 20.0);
+    let downforce = 0.5 * rho * 3.3 * 1.1 * v * v;
+    let drag = 0.5 * rho * 1.3 * 1.1 * v * v;
+    let total: f64 = trim.wheel_loads_n.iter().flatten().sum();
+    assert!(relative(total, m * G + downforce) < 1e-12);
+    // Longitudinal: the inertia at the CG and the drag at the CG height (the centre of
+    // pressure until it has its own key) take (m·aₓ·h + D·h)/L off the front.
+    let front = trim.wheel_loads_n[0][0] + trim.wheel_loads_n[0][1];
+    let expected_front = m * G * f + 0.45 * downforce - (m * 0.4 * G * h + drag * h) / l;
+    assert!(relative(front, expected_front) < 1e-12);
+}
+
+/// The lateral limit at aₓ = 0 of the built-in car on the simple MF with its load
+/// sensitivity and no aero, with `sets` added.
+fn load_sensitive_lateral(sets: &[&str]) -> (f64, Limiter) {
+    let base = [
+        "tyres.model=simple",
+        "aero.downforce_coefficient=0",
+        "aero.drag_coefficient=0",
+    ];
+    let l = limits(&with(&base, sets));
+    let first = &l.ggv.as_ref().unwrap().speeds[0];
+    let lateral = first.lateral.as_ref().unwrap();
+    (lateral.magnitude_mps2, lateral.limited_by)
+}
+
+/// A load-sensitive tyre grips less per newton on the more loaded wheel, so more lateral load
+/// transfer on an axle lowers its capacity: a stiffer front bar costs lateral grip where the
+/// front limits, a wider track gains it.
+#[test]
+fn load_sensitive_tyre_front_roll_stiffness_costs_and_track_gains() {
+    let soft = load_sensitive_lateral(&["suspension.front.anti_roll_bar_nm_per_rad=20000"]);
+    let stiff = load_sensitive_lateral(&["suspension.front.anti_roll_bar_nm_per_rad=40000"]);
+    assert_eq!(soft.1, Limiter::Front);
+    assert_eq!(stiff.1, Limiter::Front);
+    assert!(stiff.0 < soft.0, "{} not below {}", stiff.0, soft.0);
+    let wide = load_sensitive_lateral(&[
+        "suspension.front.anti_roll_bar_nm_per_rad=20000",
+        "vehicle.track_front_m=1.32",
+        "vehicle.track_rear_m=1.28",
+    ]);
+    assert!(wide.0 > soft.0, "{} not above {}", wide.0, soft.0);
+    println!("lateral limit, m/s²: soft {soft:?}, stiff {stiff:?}, wide {wide:?}");
+}
+
+/// Wheel forces of `tyre` at load `fz`, camber `gamma` and slips (κ, α), ISO-W, N.
+fn wheel_force(
+    tyre: &Tyre,
+    fz: f64,
+    gamma: f64,
+    pressure_pa: f64,
+    kappa: f64,
+    alpha: f64,
+) -> [f64; 2] {
+    let f = tyre.forces(&Operating {
+        fz_n: fz,
+        kappa,
+        alpha_rad: alpha,
+        gamma_rad: gamma,
+        vx_mps: CURVE_SPEED_MPS,
+        pressure_pa: Some(pressure_pa),
+    });
+    [f.fx_n, f.fy_n]
+}
+
+/// The support function of a wheel's set of forces, max over slips of F·u, for each direction
+/// `u`: a polar grid of slips, then a pattern search on κ and α from the best grid point.
+fn support(
+    tyre: &Tyre,
+    fz: f64,
+    gamma: f64,
+    pressure_pa: f64,
+    directions: &[[f64; 2]],
+) -> Vec<f64> {
+    if fz <= 0.0 {
+        return vec![0.0; directions.len()];
+    }
+    let mut grid = Vec::new();
+    for i in 0..90 {
+        let psi = TAU * i as f64 / 90.0;
+        for j in 1..=30 {
+            let s = 0.45 * j as f64 / 30.0;
+            grid.push((s * psi.cos(), s * psi.sin()));
+        }
+    }
+    let forces: Vec<[f64; 2]> = grid
+        .iter()
+        .map(|&(k, a)| wheel_force(tyre, fz, gamma, pressure_pa, k, a))
+        .collect();
+    directions
+        .iter()
+        .map(|u| {
+            let dot = |f: [f64; 2]| f[0] * u[0] + f[1] * u[1];
+            let best = (0..grid.len())
+                .max_by(|&p, &q| dot(forces[p]).total_cmp(&dot(forces[q])))
+                .unwrap();
+            let (mut k, mut a) = grid[best];
+            let mut value = dot(forces[best]);
+            let mut step = 0.01;
+            while step > 1e-7 {
+                let mut moved = false;
+                for (dk, da) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
+                    let trial = dot(wheel_force(tyre, fz, gamma, pressure_pa, k + dk, a + da));
+                    if trial > value {
+                        (k, a, value, moved) = (k + dk, a + da, trial, true);
+                    }
+                }
+                if !moved {
+                    step /= 2.0;
+                }
+            }
+            value
+        })
+        .collect()
+}
+
+/// The axle's forces are the Minkowski sum of its two wheels' sets; for convex sets a force F
+/// belongs to it when F·u ≤ h_L(u) + h_R(u) for every direction u (Rockafellar, *Convex
+/// Analysis*, §13), h the support functions, each a maximisation over the wheel's slips.
+/// Directions within ±60° of F (2° apart) are checked; the right wheel is the mirror image.
+fn axle_can_give(
+    tyre: &Tyre,
+    gamma: f64,
+    pressure_pa: f64,
+    grip: f64,
+    loads: [f64; 2],
+    force: [f64; 2],
+) -> bool {
+    let magnitude = force[0].hypot(force[1]);
+    if magnitude == 0.0 {
+        return true;
+    }
+    let theta = force[1].atan2(force[0]);
+    let angles: Vec<f64> = (-30..=30)
+        .map(|k| theta + (2.0 * k as f64).to_radians())
+        .collect();
+    let left: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), t.sin()]).collect();
+    let right: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), -t.sin()]).collect();
+    let h_left = support(tyre, loads[0], gamma, pressure_pa, &left);
+    let h_right = support(tyre, loads[1], gamma, pressure_pa, &right);
+    angles
+        .iter()
+        .enumerate()
+        .all(|(k, t)| force[0] * t.cos() + force[1] * t.sin() <= grip * (h_left[k] + h_right[k]))
+}
+
+/// The largest |a| in direction `direction_deg` at `v` by the direct optimisation: bisection
+/// on the magnitude between `bracket` (the lower end feasible, the upper not), the loads and
+/// axle forces of the trim, each axle checked by [`axle_can_give`] and the drive force by the
+/// powertrain.
+fn direct_limit(
+    setup: &setup::Setup,
+    car: &Car,
+    v: f64,
+    direction_deg: f64,
+    bracket: [f64; 2],
+) -> f64 {
+    let tyres = Axle::BOTH.map(|axle| AxleTyres::new(setup, axle).chosen());
+    let camber = [
+        setup.suspension.front.static_camber_rad,
+        setup.suspension.rear.static_camber_rad,
+    ];
+    let pressure = setup.tyres.pressure_bar * 1e5;
+    let (sin, cos) = direction_deg.to_radians().sin_cos();
+    let feasible = |a: f64| {
+        let trim = car.trim(v, a * cos, a * sin);
+        trim.powertrain_utilisation <= 1.0
+            && (0..2).all(|i| {
+                axle_can_give(
+                    &tyres[i],
+                    -camber[i],
+                    pressure,
+                    setup.environment.grip_scale,
+                    trim.wheel_loads_n[i],
+                    trim.axle_force_n[i],
+                )
+            })
+    };
+    let [mut lo, mut hi] = bracket;
+    assert!(
+        feasible(lo),
+        "{v} m/s, {direction_deg}°: {lo} m/s² is not feasible"
+    );
+    assert!(
+        !feasible(hi),
+        "{v} m/s, {direction_deg}°: {hi} m/s² is feasible"
+    );
+    while hi - lo > 1e-5 * hi {
+        let mid = 0.5 * (lo + hi);
+        if feasible(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+fn compare_with_direct(name: &str, sets: &[&str], points: &[(f64, f64)]) {
+    let setup = setup_with(name, sets);
+    let car = Car::new(&CarInputs::of(&setup));
+    for &(v, direction_deg) in points {
+        let (sin, cos) = direction_deg.to_radians().sin_cos();
+        let tabulated = largest_acceleration(&car, v, cos, sin)
+            .unwrap()
+            .magnitude_mps2;
+        let bracket = [0.985 * tabulated, 1.01 * tabulated];
+        let direct = direct_limit(&setup, &car, v, direction_deg, bracket);
+        println!("{name} at {v} m/s, {direction_deg}°: {tabulated} against {direct}");
+        assert!(
+            relative(tabulated, direct) < 0.005,
+            "{name} {sets:?} at {v} m/s, {direction_deg}°: {tabulated} against {direct}"
+        );
+    }
+}
+
+/// The envelope (tabulated wheel envelopes, each axle's force shared in proportion to its
+/// wheels' capacities) within 0.5 % of the direct optimisation over the wheels' slips, on a
+/// load-sensitive simple MF with downforce and camber.
+#[test]
+fn envelope_matches_a_direct_optimisation_over_the_slips_simple_mf() {
+    compare_with_direct(
+        "fs-ev.toml",
+        &[
+            "tyres.model=simple",
+            "suspension.front.anti_roll_bar_nm_per_rad=10000",
+        ],
+        &[(10.0, 90.0), (20.0, 40.0), (25.0, 200.0), (15.0, 300.0)],
+    );
+}
+
+/// The same on the team's MF 6.1 slick (combined slip by the MF's own equations) with static
+/// camber.
+#[test]
+fn envelope_matches_a_direct_optimisation_over_the_slips_mf() {
+    compare_with_direct(
+        "fs-ev.toml",
+        &[
+            "suspension.front.static_camber_rad=-0.02",
+            "suspension.rear.static_camber_rad=-0.01",
+        ],
+        &[(12.0, 90.0), (22.0, 130.0), (18.0, 330.0)],
+    );
+}
+
+/// Every shipped setup has every figure, and older setups without the new keys take the
+/// defaults.
+#[test]
+fn shipped_setups_have_every_figure_and_old_setups_take_the_defaults() {
+    for name in ["fs-ev.toml", "fs-combustion.toml", "audi-r8-ride.toml"] {
+        let l = Limits::of(&CarInputs::of(&setup_with(name, &[])));
+        for table in l.tables() {
+            for row in &table.rows {
+                assert!(
+                    row.iter().all(|c| !matches!(c, Cell::Missing { .. })),
+                    "{name}: {} has a missing cell",
+                    table.id
+                );
+            }
+        }
+        let json = l.json();
+        assert!(json["skidpad"]["time_s"].as_f64().unwrap() > 3.0);
+        assert_eq!(json["ggv"]["speeds_mps"].as_array().unwrap().len(), 20);
+        assert_eq!(json["ggv"]["envelope"].as_array().unwrap().len(), 20 * 36);
+    }
+    let audi = setup_with("audi-r8-ride.toml", &[]);
+    assert_eq!(audi.suspension.roll_centre_heights_m(), [0.03, 0.05]);
+    assert_eq!(audi.suspension.front.anti_roll_bar_nm_per_rad, 0.0);
+    assert_eq!(audi.suspension.rear.static_camber_rad, 0.0);
+    assert_eq!(audi.brakes.front_share, 0.65);
+    assert_eq!(audi.events.skidpad_radius_m, 9.125);
+}
