@@ -452,3 +452,64 @@ fn shipped_setups_have_every_figure_and_old_setups_take_the_defaults() {
     assert_eq!(audi.brakes.front_share, 0.65);
     assert_eq!(audi.events.skidpad_radius_m, 9.125);
 }
+
+/// Keys the car reads, each with its own range from the field table.
+const CAR_KEYS: [&str; 18] = [
+    "vehicle.mass_kg",
+    "vehicle.cg_height_m",
+    "vehicle.wheelbase_m",
+    "vehicle.front_weight_fraction",
+    "vehicle.track_front_m",
+    "vehicle.track_rear_m",
+    "aero.downforce_coefficient",
+    "aero.drag_coefficient",
+    "aero.front_balance_fraction",
+    "environment.grip_scale",
+    "suspension.front.anti_roll_bar_nm_per_rad",
+    "suspension.rear.roll_centre_height_m",
+    "suspension.front.static_camber_rad",
+    "brakes.front_share",
+    "events.skidpad_radius_m",
+    "powertrain.front_torque_fraction",
+    "powertrain.final_drive_ratio",
+    "tyres.pressure_bar",
+];
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+
+    /// Random in-range values of the keys the car reads, on each tyre model: no panic, and
+    /// every figure a number or missing with a reason of the model's, never a NaN.
+    #[test]
+    fn random_cars_give_numbers_or_reasons(
+        picks in proptest::collection::vec((0usize..CAR_KEYS.len(), 0.0f64..=1.0), 1..6),
+        model in 0usize..4,
+    ) {
+        let mut sets = vec![format!(
+            "tyres.model={}",
+            ["mf", "simple", "fiala", "brush"][model]
+        )];
+        for (k, t) in picks {
+            let key = CAR_KEYS[k];
+            let Some(setup::Kind::Real { min, max, .. }) = setup::field(key).map(|f| &f.kind) else {
+                panic!("{key} is a number");
+            };
+            sets.push(format!("{key}={}", min + t * (max - min)));
+        }
+        let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
+        let overrides: Vec<Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
+        if let Ok(file) = setup::load(&common::setup_path("fs-ev.toml"), &overrides) {
+            let l = Limits::of(&CarInputs::of(&file.setup));
+            for table in l.tables() {
+                for cell in table.rows.iter().flatten() {
+                    if let Cell::Missing { missing } = cell {
+                        proptest::prop_assert!(
+                            !missing.contains("not finite"),
+                            "{sets:?}: {} has a non-finite value", table.id
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

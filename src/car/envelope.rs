@@ -13,7 +13,7 @@
 //! does: F_g(κ, α) = g·F(κ/g, α/g), so the set of forces, and with it the envelope, is g times
 //! the tyre's.
 //!
-//! Tabulated over 72 directions (linear between them) and 16 loads from 0 to the largest load
+//! Tabulated over 72 directions (linear between them) and 12 loads from 0 to the largest load
 //! a wheel can carry (cubic Hermite, slopes by finite differences, exact for a capacity
 //! quadratic in load), in the tyre's own ISO-W axes, at one camber. The MF is evaluated at the
 //! tyre analysis' curve speed (its speed dependence is a low-speed effect).
@@ -27,14 +27,14 @@ use crate::tyre::{Operating, Tyre};
 /// Directions of the table, uniform over the full turn.
 const DIRECTIONS: usize = 72;
 /// Rays of combined slip searched at each load.
-const RAYS: usize = 48;
+const RAYS: usize = 36;
 /// Loads of the table, 0 included.
-const LOADS: usize = 16;
+const LOADS: usize = 12;
 /// Each ray is searched out to this multiple of the pure-slip peaks.
 const RAY_REACH: f64 = 3.0;
 /// Points of the coarse scan along a ray (then golden-section search around the best).
-const RAY_SCAN: usize = 9;
-const GOLDEN_STEPS: usize = 14;
+const RAY_SCAN: usize = 8;
+const GOLDEN_STEPS: usize = 12;
 /// Pure-slip peaks are looked for up to these slips, κ and α in rad.
 const PURE_REACH: [f64; 2] = [0.6, 0.5];
 const PURE_SCAN: usize = 30;

@@ -5,9 +5,11 @@ use super::trim::{Car, Limiter};
 use crate::derived::G;
 
 /// The magnitude is narrowed to this share of itself.
-const RELATIVE_TOLERANCE: f64 = 1e-7;
+const RELATIVE_TOLERANCE: f64 = 1e-6;
 /// No car is looked for beyond this acceleration, m/s².
 const LARGEST_MPS2: f64 = 64.0 * G;
+/// The first bracket is this share either side of the estimate from a trim at 1 g.
+const BRACKET_SHARE: f64 = 0.03;
 
 /// The car at its limit in one direction.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,7 +23,8 @@ pub struct Limit {
 /// The largest |a| with (aₓ, a_y) = |a|·(`cos`, `sin`) that the car holds at `v_mps`, or why
 /// there is none.
 pub fn largest_acceleration(car: &Car, v_mps: f64, cos: f64, sin: f64) -> Result<Limit, String> {
-    let trim = |a: f64| car.trim(v_mps, a * cos, a * sin);
+    let at = car.at_speed(v_mps);
+    let trim = |a: f64| at.trim(a * cos, a * sin);
     let standing = trim(0.0);
     if !standing.feasible() {
         return Err(format!(
@@ -29,14 +32,26 @@ pub fn largest_acceleration(car: &Car, v_mps: f64, cos: f64, sin: f64) -> Result
             standing.limit().0.name()
         ));
     }
-    let mut hi = G;
+    // The utilisation grows about in proportion to |a|: a trim at 1 g places the bracket,
+    // which is then checked and widened until it holds the limit.
+    let utilisation = trim(G).limit().1;
+    let estimate = if utilisation.is_finite() && utilisation > 0.0 {
+        (G / utilisation).min(LARGEST_MPS2)
+    } else {
+        G
+    };
+    let mut lo = (1.0 - BRACKET_SHARE) * estimate;
+    if !trim(lo).feasible() {
+        lo = 0.0;
+    }
+    let mut hi = (1.0 + BRACKET_SHARE) * estimate;
     while trim(hi).feasible() {
+        lo = hi;
         hi *= 2.0;
         if hi > LARGEST_MPS2 {
             return Err("no limit below 64 g".into());
         }
     }
-    let mut lo = 0.0;
     while hi - lo > RELATIVE_TOLERANCE * hi {
         let mid = 0.5 * (lo + hi);
         if trim(mid).feasible() {

@@ -110,7 +110,7 @@ impl Car {
         let top_speed_mps = powertrain.top_speed_mps(|v| resistance.at(v));
         let fastest = top_speed_mps * LOAD_TABLE_SPEED_MARGIN;
         let max_load_n = inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest;
-        let envelopes = [0, 1].map(|i| {
+        let envelope = |i: usize| {
             WheelEnvelope::new(
                 &inputs.tyres[i],
                 // ISO-W inclination of the left wheel: its top inward is a positive γ.
@@ -119,7 +119,17 @@ impl Car {
                 inputs.grip_scale,
                 max_load_n,
             )
-        });
+        };
+        let front = envelope(0);
+        // Axles on the same tyre at the same camber share one table.
+        let rear = if inputs.tyres[1] == inputs.tyres[0]
+            && inputs.static_camber_rad[1] == inputs.static_camber_rad[0]
+        {
+            front.clone()
+        } else {
+            envelope(1)
+        };
+        let envelopes = [front, rear];
         Car {
             loads: LoadModel::of(inputs),
             resistance,
@@ -152,20 +162,50 @@ impl Car {
     /// The wheel loads and what the car asks of its axles at speed `v_mps` and accelerations
     /// (`ax_mps2`, `ay_mps2`).
     pub fn trim(&self, v_mps: f64, ax_mps2: f64, ay_mps2: f64) -> Trim {
-        let loads = self.loads.wheel_loads_n(v_mps, ax_mps2, ay_mps2);
-        let fx = self.mass_kg * ax_mps2 + self.resistance.at(v_mps);
+        self.at_speed(v_mps).trim(ax_mps2, ay_mps2)
+    }
+
+    /// The car at one speed, with what depends on the speed alone worked out once.
+    pub fn at_speed(&self, v_mps: f64) -> AtSpeed<'_> {
+        AtSpeed {
+            car: self,
+            v_mps,
+            resistance_n: self.resistance.at(v_mps),
+            drive_force_n: self.powertrain.drive_force_n(v_mps),
+        }
+    }
+
+    /// The loads alone (what the trim's load transfer gives), for checks and the tables.
+    pub fn load_model(&self) -> &LoadModel {
+        &self.loads
+    }
+}
+
+/// The car at one speed: trims at that speed cost only the loads and the envelope look-ups.
+#[derive(Debug, Clone, Copy)]
+pub struct AtSpeed<'a> {
+    car: &'a Car,
+    v_mps: f64,
+    resistance_n: f64,
+    drive_force_n: f64,
+}
+
+impl AtSpeed<'_> {
+    /// The wheel loads and what the car asks of its axles at accelerations (`ax_mps2`,
+    /// `ay_mps2`).
+    pub fn trim(&self, ax_mps2: f64, ay_mps2: f64) -> Trim {
+        let car = self.car;
+        let loads = car.loads.wheel_loads_n(self.v_mps, ax_mps2, ay_mps2);
+        let fx = car.mass_kg * ax_mps2 + self.resistance_n;
         let (front_x_share, powertrain_utilisation) = if fx > 0.0 {
-            (
-                self.front_drive_share,
-                fx / self.powertrain.drive_force_n(v_mps),
-            )
+            (car.front_drive_share, fx / self.drive_force_n)
         } else {
-            (self.front_brake_share, 0.0)
+            (car.front_brake_share, 0.0)
         };
-        let fy = self.mass_kg * ay_mps2;
+        let fy = car.mass_kg * ay_mps2;
         let axle_force_n = [
-            [fx * front_x_share, fy * self.lateral_share[0]],
-            [fx * (1.0 - front_x_share), fy * self.lateral_share[1]],
+            [fx * front_x_share, fy * car.lateral_share[0]],
+            [fx * (1.0 - front_x_share), fy * car.lateral_share[1]],
         ];
         let axle_utilisation = std::array::from_fn(|i| {
             let [x, y] = axle_force_n[i];
@@ -174,7 +214,7 @@ impl Car {
                 return 0.0;
             }
             let angle = y.atan2(x);
-            let envelope = &self.envelopes[i];
+            let envelope = &car.envelopes[i];
             // The right wheel is the mirror image: its capacity at θ is the tyre's at −θ.
             let capacity = envelope.capacity_n(angle, loads[i][LEFT])
                 + envelope.capacity_n(-angle, loads[i][RIGHT]);
@@ -192,10 +232,5 @@ impl Car {
             axle_utilisation,
             powertrain_utilisation,
         }
-    }
-
-    /// The loads alone (what the trim's load transfer gives), for checks and the tables.
-    pub fn load_model(&self) -> &LoadModel {
-        &self.loads
     }
 }
