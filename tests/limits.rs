@@ -421,7 +421,7 @@ fn envelope_matches_a_direct_optimisation_over_the_slips_mf() {
             "suspension.front.static_camber_rad=-0.02",
             "suspension.rear.static_camber_rad=-0.01",
         ],
-        &[(12.0, 90.0), (22.0, 130.0), (18.0, 330.0)],
+        &[(12.0, 90.0), (22.0, 130.0), (34.0, 270.0)],
     );
 }
 

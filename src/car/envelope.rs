@@ -13,7 +13,7 @@
 //! does: F_g(κ, α) = g·F(κ/g, α/g), so the set of forces, and with it the envelope, is g times
 //! the tyre's.
 //!
-//! Tabulated over 72 directions (linear between them) and 12 loads from 0 to the largest load
+//! Tabulated over 72 directions (linear between them) and 16 loads from 0 to the largest load
 //! a wheel can carry (cubic Hermite, slopes by finite differences, exact for a capacity
 //! quadratic in load), in the tyre's own ISO-W axes, at one camber. The MF is evaluated at the
 //! tyre analysis' curve speed (its speed dependence is a low-speed effect).
@@ -29,7 +29,7 @@ const DIRECTIONS: usize = 72;
 /// Rays of combined slip searched at each load.
 const RAYS: usize = 36;
 /// Loads of the table, 0 included.
-const LOADS: usize = 12;
+const LOADS: usize = 16;
 /// Each ray is searched out to this multiple of the pure-slip peaks.
 const RAY_REACH: f64 = 3.0;
 /// Points of the coarse scan along a ray (then golden-section search around the best).
