@@ -513,3 +513,42 @@ proptest::proptest! {
         }
     }
 }
+
+/// Fiala has no combined slip: its envelope is the friction ellipse of its pure-slip peaks
+/// (found here by a fine scan), and the grip scale scales the whole envelope.
+#[test]
+fn fiala_envelope_is_the_ellipse_of_its_pure_slip_peaks() {
+    use trackside::car::envelope::WheelEnvelope;
+    let setup = setup_with("fs-ev.toml", &[]);
+    let tyre = Tyre::Fiala(AxleTyres::new(&setup, Axle::Front).matched.fiala);
+    let pressure = 0.83e5;
+    let envelope = WheelEnvelope::new(&tyre, 0.0, pressure, 1.0, 3000.0);
+    let scaled = WheelEnvelope::new(&tyre, 0.0, pressure, 0.7, 3000.0);
+    for fz in [400.0, 800.0, 1500.0] {
+        let peak = |axis: usize| {
+            (1..=20000)
+                .map(|k| {
+                    let s = 0.5 * k as f64 / 20000.0;
+                    let f = match axis {
+                        0 => wheel_force(&tyre, fz, 0.0, pressure, s, 0.0),
+                        _ => wheel_force(&tyre, fz, 0.0, pressure, 0.0, s),
+                    };
+                    f[axis].abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        let (x, y) = (peak(0), peak(1));
+        for angle_deg in [0.0f64, 30.0, 45.0, 100.0, 225.0] {
+            let (sin, cos) = angle_deg.to_radians().sin_cos();
+            let ellipse = 1.0 / ((cos / x).powi(2) + (sin / y).powi(2)).sqrt();
+            let capacity = envelope.capacity_n(angle_deg.to_radians(), fz);
+            // Linear between the table's 5° directions and cubic between its loads.
+            assert!(
+                relative(capacity, ellipse) < 2e-3,
+                "{fz} N, {angle_deg}°: {capacity} against {ellipse}"
+            );
+            let ratio = scaled.capacity_n(angle_deg.to_radians(), fz) / capacity;
+            assert!((ratio - 0.7).abs() < 1e-12);
+        }
+    }
+}

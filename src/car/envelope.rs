@@ -217,7 +217,8 @@ impl WheelEnvelope {
         if fz_n.is_nan() || fz_n <= 0.0 {
             return 0.0;
         }
-        let position = angle_rad.rem_euclid(TAU) / TAU * DIRECTIONS as f64;
+        let turns = angle_rad / TAU;
+        let position = (turns - turns.floor()) * DIRECTIONS as f64;
         let k0 = (position as usize).min(DIRECTIONS - 1);
         let k1 = (k0 + 1) % DIRECTIONS;
         let w = position - k0 as f64;

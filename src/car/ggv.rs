@@ -10,7 +10,8 @@ use super::trim::Car;
 
 /// Speeds of the diagram, from [`LOWEST_SPEED_MPS`] to the top speed.
 pub const SPEEDS: usize = 20;
-/// Directions of the envelope, uniform from +aₓ (driving) towards +a_y (turning left).
+/// Directions of the envelope, uniform from +aₓ (driving) towards +a_y (turning left); a
+/// multiple of 4, so that the axes are among them.
 pub const DIRECTIONS: usize = 36;
 pub const LOWEST_SPEED_MPS: f64 = 5.0;
 
@@ -70,20 +71,7 @@ pub fn speeds_mps(top_speed_mps: f64) -> Result<Vec<f64>, String> {
 impl Ggv {
     pub fn of(car: &Car) -> Result<Ggv, String> {
         let speeds = speeds_mps(car.top_speed_mps())?;
-        let limits = speeds
-            .iter()
-            .map(|&v| {
-                let left = largest_acceleration(car, v, 0.0, 1.0);
-                let right = largest_acceleration(car, v, 0.0, -1.0);
-                SpeedLimits {
-                    speed_mps: v,
-                    lateral: smaller(left, right),
-                    drive: largest_acceleration(car, v, 1.0, 0.0),
-                    brake: largest_acceleration(car, v, -1.0, 0.0),
-                }
-            })
-            .collect();
-        let envelope = speeds
+        let envelope: Vec<EnvelopePoint> = speeds
             .iter()
             .flat_map(|&v| {
                 (0..DIRECTIONS).map(move |k| {
@@ -95,6 +83,21 @@ impl Ggv {
                         limit: largest_acceleration(car, v, cos, sin),
                     }
                 })
+            })
+            .collect();
+        // Driving, left, braking and right are the envelope's directions 0°, 90°, 180°, 270°.
+        let quarter = DIRECTIONS / 4;
+        let limits = speeds
+            .iter()
+            .zip(envelope.chunks(DIRECTIONS))
+            .map(|(&v, points)| {
+                let at = |quarters: usize| points[quarters * quarter].limit.clone();
+                SpeedLimits {
+                    speed_mps: v,
+                    lateral: smaller(at(1), at(3)),
+                    drive: at(0),
+                    brake: at(2),
+                }
             })
             .collect();
         Ok(Ggv {

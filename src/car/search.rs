@@ -8,8 +8,8 @@ use crate::derived::G;
 const RELATIVE_TOLERANCE: f64 = 1e-6;
 /// No car is looked for beyond this acceleration, m/s².
 const LARGEST_MPS2: f64 = 64.0 * G;
-/// The first bracket is this share either side of the estimate from a trim at 1 g.
-const BRACKET_SHARE: f64 = 0.03;
+/// The first bracket is this share either side of the estimate.
+const BRACKET_SHARE: f64 = 0.01;
 
 /// The car at its limit in one direction.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,14 +32,17 @@ pub fn largest_acceleration(car: &Car, v_mps: f64, cos: f64, sin: f64) -> Result
             standing.limit().0.name()
         ));
     }
-    // The utilisation grows about in proportion to |a|: a trim at 1 g places the bracket,
-    // which is then checked and widened until it holds the limit.
-    let utilisation = trim(G).limit().1;
-    let estimate = if utilisation.is_finite() && utilisation > 0.0 {
-        (G / utilisation).min(LARGEST_MPS2)
-    } else {
-        G
+    // The utilisation grows about in proportion to |a|: two trims (at 1 g, then at its
+    // estimate) place the bracket, which is then checked and widened until it holds the limit.
+    let rescale = |a: f64| {
+        let utilisation = trim(a).limit().1;
+        if utilisation.is_finite() && utilisation > 0.0 {
+            (a / utilisation).min(LARGEST_MPS2)
+        } else {
+            a
+        }
     };
+    let estimate = rescale(rescale(G));
     let mut lo = (1.0 - BRACKET_SHARE) * estimate;
     if !trim(lo).feasible() {
         lo = 0.0;

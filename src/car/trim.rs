@@ -209,7 +209,7 @@ impl AtSpeed<'_> {
         ];
         let axle_utilisation = std::array::from_fn(|i| {
             let [x, y] = axle_force_n[i];
-            let magnitude = x.hypot(y);
+            let magnitude = (x * x + y * y).sqrt();
             if magnitude == 0.0 {
                 return 0.0;
             }
