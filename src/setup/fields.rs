@@ -504,6 +504,16 @@ macro_rules! suspension_fields {
             real!(concat!("suspension.", stringify!($axle), ".unsprung_mass_kg"), "unsprung mass, axle", "kg", 1.0, 500.0, 0.5, 5.0, suspension.$axle.unsprung_mass_kg),
             real!(concat!("suspension.", stringify!($axle), ".tyre_stiffness_n_per_m"), "tyre stiffness, axle", "N/m", 1.0e4, 1.0e7, 1000.0, 10000.0, suspension.$axle.tyre_stiffness_n_per_m),
             real!(concat!("suspension.", stringify!($axle), ".clearance_m"), "travel clearance", "m", 0.001, 0.5, 0.001, 0.005, suspension.$axle.clearance_m),
+        ]
+    };
+}
+
+/// The keys the quasi-steady car added to each axle's suspension (in the file, in the
+/// `[suspension.<axle>]` table with the others).
+#[rustfmt::skip]
+macro_rules! roll_fields {
+    ($axle:ident) => {
+        [
             real!(concat!("suspension.", stringify!($axle), ".anti_roll_bar_nm_per_rad"), "anti-roll bar at wheels", "N·m/rad", 0.0, 1.0e6, 100.0, 1000.0, required: false, suspension.$axle.anti_roll_bar_nm_per_rad),
             Field {
                 key: concat!("suspension.", stringify!($axle), ".roll_centre_height_m"),
@@ -580,6 +590,14 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
     fields.extend(tyre_fields!(rear));
     fields.extend(wheel_fields!(front));
     fields.extend(wheel_fields!(rear));
+    // The quasi-steady car's keys, before the powertrain's: the editor lists keys in this
+    // order, and here they leave the rows around every older key as they were.
+    fields.extend(roll_fields!(front));
+    fields.extend(roll_fields!(rear));
+    fields.extend([
+        real!("brakes.front_share", "brake balance, front", "-", 0.0, 1.0, 0.005, 0.05, required: false, brakes.front_share),
+        real!("events.skidpad_radius_m", "skidpad driven radius", "m", 1.0, 100.0, 0.005, 0.5, required: false, events.skidpad_radius_m),
+    ]);
     fields.extend([
         choice!("powertrain.layout", "driven axles", Layout, powertrain.layout),
         real!("powertrain.front_torque_fraction", "AWD front torque share", "-", 0.0, 1.0, 0.01, 0.05, powertrain.front_torque_fraction),
@@ -620,8 +638,6 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         optional_real!("handling.rear_cornering_stiffness_n_per_rad", "rear axle C_alpha", "N/rad", 100.0, 1.0e6, 500.0, 5000.0, handling.rear_cornering_stiffness_n_per_rad),
         real!("handling.step_steer_rad", "step steer angle", "rad", 0.0001, 0.5, 0.001, 0.01, handling.step_steer_rad),
         list!("handling.speeds_mps", "analysis speeds", "m/s", 0.5, 100.0, 1, 8, handling.speeds_mps),
-        real!("brakes.front_share", "brake balance, front", "-", 0.0, 1.0, 0.005, 0.05, required: false, brakes.front_share),
-        real!("events.skidpad_radius_m", "skidpad driven radius", "m", 1.0, 100.0, 0.005, 0.5, required: false, events.skidpad_radius_m),
     ]);
     fields
 });
