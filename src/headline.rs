@@ -45,7 +45,6 @@ pub const HEADLINES: &[Headline] = &[
         "s",
         Better::Lower,
     ),
-    figure("accel.t_75m_s", "75 m from standstill", "s", Better::Lower),
     figure(
         "accel.t_100m_s",
         "100 m from standstill",
@@ -65,18 +64,6 @@ pub const HEADLINES: &[Headline] = &[
         "ride cost J, best ranked case",
         "-",
         Better::Lower,
-    ),
-    figure(
-        "ride.best.cf_ns_per_m",
-        "best case front damper",
-        "N·s/m",
-        Better::Neither,
-    ),
-    figure(
-        "ride.best.cr_ns_per_m",
-        "best case rear damper",
-        "N·s/m",
-        Better::Neither,
     ),
     figure(
         "ride.j_optimum.cost",
@@ -132,6 +119,20 @@ pub const HEADLINES: &[Headline] = &[
         "m/s",
         Better::Neither,
     ),
+    figure("limits.skidpad.time_s", "skidpad lap", "s", Better::Lower),
+    figure(
+        "limits.skidpad.lateral_g",
+        "skidpad lateral acceleration",
+        "g",
+        Better::Higher,
+    ),
+    figure(
+        "limits.ggv.lateral_max_g.0",
+        "lateral limit at 5 m/s",
+        "g",
+        Better::Higher,
+    ),
+    figure("limits.top_speed_mps", "top speed", "m/s", Better::Higher),
 ];
 
 /// The value at a dotted path (object keys and array indices), if it is a number.

@@ -175,6 +175,7 @@ pub fn json(file: &SetupFile, results: &Results) -> Json {
         "accel": accel,
         "ride": results.ride.json(),
         "handling": results.handling.json(),
+        "limits": results.limits.json(),
         "tables": tables,
     })
 }

@@ -431,7 +431,7 @@ fn envelope_matches_a_direct_optimisation_over_the_slips_mf() {
 fn shipped_setups_have_every_figure_and_old_setups_take_the_defaults() {
     for name in ["fs-ev.toml", "fs-combustion.toml", "audi-r8-ride.toml"] {
         let l = Limits::of(&CarInputs::of(&setup_with(name, &[])));
-        for table in l.tables() {
+        for table in &l.tables {
             for row in &table.rows {
                 assert!(
                     row.iter().all(|c| !matches!(c, Cell::Missing { .. })),
@@ -500,7 +500,7 @@ proptest::proptest! {
         let overrides: Vec<Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
         if let Ok(file) = setup::load(&common::setup_path("fs-ev.toml"), &overrides) {
             let l = Limits::of(&CarInputs::of(&file.setup));
-            for table in l.tables() {
+            for table in &l.tables {
                 for cell in table.rows.iter().flatten() {
                     if let Cell::Missing { missing } = cell {
                         proptest::prop_assert!(

@@ -4,6 +4,7 @@ use super::CarInputs;
 use super::ggv::Ggv;
 use super::skidpad::Skidpad;
 use super::trim::Car;
+use crate::table::Table;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Limits {
@@ -11,16 +12,21 @@ pub struct Limits {
     pub ggv: Result<Ggv, String>,
     pub skidpad: Result<Skidpad, String>,
     pub skidpad_radius_m: f64,
+    /// `limits_speed`, `limits_ggv`, `limits_skidpad`, `limits_car`.
+    pub tables: Vec<Table>,
 }
 
 impl Limits {
     pub fn of(inputs: &CarInputs) -> Limits {
         let car = Car::new(inputs);
-        Limits {
+        let mut limits = Limits {
             ggv: Ggv::of(&car),
             skidpad: Skidpad::of(&car, inputs.skidpad_radius_m),
             skidpad_radius_m: inputs.skidpad_radius_m,
             car,
-        }
+            tables: Vec::new(),
+        };
+        limits.tables = limits.build_tables();
+        limits
     }
 }

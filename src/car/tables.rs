@@ -136,7 +136,7 @@ fn skidpad_rows(s: &Skidpad) -> Vec<Vec<Cell>> {
 
 impl Limits {
     /// Every limits table; a part without a solution holds one row of missing cells saying why.
-    pub fn tables(&self) -> Vec<Table> {
+    pub(super) fn build_tables(&self) -> Vec<Table> {
         let (speed, ggv) = match &self.ggv {
             Ok(g) => (speed_rows(g), ggv_rows(g)),
             Err(e) => (

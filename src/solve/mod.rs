@@ -3,7 +3,7 @@
 //!
 //! The stages: the derived quantities; the axle tyres (matched, cheap), which acceleration and
 //! handling read; then side by side ([`fork`]) acceleration, its CG study and sensitivity
-//! table, ride, handling, the steady tyre comparison, and the transient tyre's step responses
+//! table, ride, handling, the limits of the quasi-steady car, the steady tyre comparison, and the transient tyre's step responses
 //! followed by its cleat runs; last the Tyres analysis put together from its stages. A stage
 //! whose inputs did not change is not re-run. An analysis joins by adding its inputs type (a
 //! plain copy of the setup values it reads), a [`Cached`] slot in [`Solver`] and a field in
@@ -20,6 +20,7 @@ use cached::Same;
 use fork::fork;
 
 use crate::accel::{Accel, AccelInputs, AccelStudies, StudyInputs};
+use crate::car::{CarInputs, Limits};
 use crate::derived::Derived;
 use crate::handling::{Handling, HandlingInputs};
 use crate::ride::{Ride, RideInputs};
@@ -42,6 +43,7 @@ pub struct Results {
     pub accel_studies: Arc<AccelStudies>,
     pub ride: Arc<Ride>,
     pub handling: Arc<Handling>,
+    pub limits: Arc<Limits>,
 }
 
 impl Results {
@@ -53,6 +55,7 @@ impl Results {
         tables.extend(self.accel_studies.tables.iter());
         tables.extend(self.ride.tables.iter());
         tables.extend(self.handling.tables.iter());
+        tables.extend(self.limits.tables.iter());
         tables
     }
 }
@@ -81,6 +84,7 @@ pub struct Solver {
     pub accel_studies: Cached<StudyInputs, AccelStudies>,
     pub ride: Cached<RideInputs, Ride>,
     pub handling: Cached<HandlingInputs, Handling>,
+    pub limits: Cached<CarInputs, Limits>,
 }
 
 impl Solver {
@@ -91,6 +95,7 @@ impl Solver {
         let axles = self.axle_tyres.get(TyreInputs::of(setup), AxleSet::of);
         let chosen = axles.chosen();
         let study = StudyInputs::of(setup, chosen.clone());
+        let car_inputs = CarInputs::with_tyres(setup, chosen.clone());
         let handling_inputs = HandlingInputs::of(setup, chosen);
         let ride_inputs = RideInputs::of(setup);
         let transient = TransientInputs::of(setup, &axles);
@@ -107,8 +112,9 @@ impl Solver {
             self.ride.current(&ride_inputs).is_none(),
             self.handling.current(&handling_inputs).is_none(),
             self.tyre_steady.current(&axles).is_none(),
+            self.limits.current(&car_inputs).is_none(),
         );
-        let (accel, accel_studies, ride, handling, steady, (steps, cleats)) =
+        let (accel, accel_studies, ride, handling, limits, steady, (steps, cleats)) =
             std::thread::scope(|s| {
                 let accel = fork(s, stale.0, || self.accel.get(study.run.clone(), Accel::of));
                 let studies = fork(s, stale.1, || {
@@ -118,6 +124,7 @@ impl Solver {
                 let handling = fork(s, stale.3, || {
                     self.handling.get(handling_inputs, Handling::of)
                 });
+                let limits = fork(s, stale.5, || self.limits.get(car_inputs, Limits::of));
                 let steady = fork(s, stale.4, || {
                     self.tyre_steady.get((*axles).clone(), SteadyTyres::of)
                 });
@@ -132,6 +139,7 @@ impl Solver {
                     studies.join(),
                     ride.join(),
                     handling.join(),
+                    limits.join(),
                     steady.join(),
                     transient_tyre.join(),
                 )
@@ -160,6 +168,7 @@ impl Solver {
             accel_studies,
             ride,
             handling,
+            limits,
         }
     }
 }
