@@ -50,7 +50,7 @@ fn check(h: &Handling) -> Result<(), String> {
     }
     for t in &h.tables {
         let mut keys: Vec<&str> = t.columns.iter().map(|c| c.key.as_str()).collect();
-        keys.sort();
+        keys.sort_unstable();
         keys.dedup();
         if keys.len() != t.columns.len() {
             return Err(format!("{}: duplicate column keys", t.id));

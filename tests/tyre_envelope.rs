@@ -530,7 +530,7 @@ fn bad_input_is_refused_with_a_message_not_a_panic() {
 /// 10 m at 2.5 mm (printed, not asserted), with l_s a whole number of spacings (each cam height
 /// found once) and not (found twice).
 #[test]
-#[ignore]
+#[ignore = "a timing probe to run by hand; it asserts nothing"]
 fn time_enveloping_10_m_at_2_5_mm() {
     let roads = [("b-class-sample.csv", 20.0), ("cleat-step.csv", 2.0)];
     for (name, from) in roads {
