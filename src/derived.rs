@@ -40,6 +40,22 @@ pub fn wheel_inertia_kgm2(w: &Wheel) -> f64 {
         + 0.5 * w.tyre_mass_kg * (w.tyre_radius_m.powi(2) + w.rim_radius_m.powi(2))
 }
 
+/// The radius that turns the driven wheels' road speed into the engine's: for a torque split
+/// with front share s (0 RWD, 1 FWD), 1/r = s/r_front + (1 − s)/r_rear. The split's power
+/// balance T·ω_in = Σ s_a·T·ω_a puts its input at ω_in = Σ s_a·ω_a, and ω_a = v/r_a rolling.
+pub fn driven_radius_m(front_share: f64, front_radius_m: f64, rear_radius_m: f64) -> f64 {
+    1.0 / (front_share / front_radius_m + (1.0 - front_share) / rear_radius_m)
+}
+
+/// The front axle's share of the drive torque: 0 RWD, 1 FWD, the setup's split for AWD.
+pub fn front_drive_share(s: &Setup) -> f64 {
+    match s.powertrain.layout {
+        Layout::Rwd => 0.0,
+        Layout::Fwd => 1.0,
+        Layout::Awd => s.powertrain.front_torque_fraction,
+    }
+}
+
 /// Wheel rate from ride frequency, k = (2πf)²·m (portfolio §2.3).
 pub fn wheel_rate_from_frequency(frequency_hz: f64, mass_kg: f64) -> f64 {
     (2.0 * PI * frequency_hz).powi(2) * mass_kg
@@ -112,11 +128,11 @@ impl Derived {
         let overall_first = pt.gear_ratios.first().copied().unwrap_or(1.0)
             * pt.primary_ratio
             * pt.final_drive_ratio;
-        let driven_radius = match pt.layout {
-            Layout::Rwd => s.wheels.rear.loaded_radius_m,
-            Layout::Fwd => s.wheels.front.loaded_radius_m,
-            Layout::Awd => 0.5 * (s.wheels.front.loaded_radius_m + s.wheels.rear.loaded_radius_m),
-        };
+        let driven_radius = driven_radius_m(
+            front_drive_share(s),
+            s.wheels.front.loaded_radius_m,
+            s.wheels.rear.loaded_radius_m,
+        );
         let driveline_eq =
             pt.driveline_inertia_kgm2 * overall_first.powi(2) / driven_radius.powi(2);
         let pressure = air_pressure_pa(s.environment.altitude_m, s.environment.air_temperature_c);

@@ -7,7 +7,7 @@ use trackside::accel::cg_study::CgStudy;
 use trackside::accel::sensitivity::{Sensitivity, sensitivities};
 use trackside::accel::{Accel, AccelInputs, StudyInputs, simulate};
 use trackside::derived::G;
-use trackside::setup::choice::Layout;
+use trackside::setup::choice::{Layout, SlipMode};
 use trackside::setup::{self, Override, Setup};
 use trackside::solve::solve;
 use trackside::tyre::Tyre;
@@ -38,6 +38,7 @@ fn constant_force() -> AccelInputs {
         downforce_n_per_v2: 0.0,
         drag_n_per_v2: 0.0,
         aero_front_fraction: 0.5,
+        centre_of_pressure_height_m: 0.3,
         slope_rad: 0.0,
         rolling_base: 0.0,
         pressure_bar: 1e12,
@@ -45,8 +46,9 @@ fn constant_force() -> AccelInputs {
         wheel_radius_m: [0.25, 0.25],
         front_drive_fraction: 0.0,
         grip_scale: 1.0,
+        slip_mode: SlipMode::Target,
         target_slip_ratio: 0.1,
-        wheels_equivalent_mass_kg: 0.0,
+        wheels_equivalent_mass_kg: [0.0, 0.0],
         driveline_inertia_kgm2: 0.0,
         torque_rpm: vec![0.0, 1e9],
         torque_nm: vec![100.0, 100.0],
@@ -68,9 +70,9 @@ fn a_constant_force_covers_x_in_the_square_root_time() {
     // t = √(2·x·m/F) with F = 2000 N, m = 300 kg.
     let i = constant_force();
     assert!((t100(&i) - (2.0 * 100.0 * 300.0 / 2000.0_f64).sqrt()).abs() < 1e-9);
-    // Rotating inertia adds I/r² to the mass: 20 kg more.
+    // Rotating inertia adds I/r² to the mass: 20 kg more, half on each axle.
     let heavier = AccelInputs {
-        wheels_equivalent_mass_kg: 20.0,
+        wheels_equivalent_mass_kg: [10.0, 10.0],
         ..constant_force()
     };
     assert!((t100(&heavier) - (2.0 * 100.0 * 320.0 / 2000.0_f64).sqrt()).abs() < 1e-9);

@@ -1,8 +1,10 @@
 //! What the acceleration run reads from a setup, as plain numbers and the driven tyres.
 
-use crate::derived::{G, air_density_kg_m3, wheel_inertia_kgm2};
+use crate::derived::{
+    G, air_density_kg_m3, driven_radius_m, front_drive_share, wheel_inertia_kgm2,
+};
 use crate::setup::Setup;
-use crate::setup::choice::Layout;
+use crate::setup::choice::SlipMode;
 use crate::tyre::Tyre;
 
 /// Every input of one acceleration run, SI units.
@@ -16,6 +18,8 @@ pub struct AccelInputs {
     pub downforce_n_per_v2: f64,
     pub drag_n_per_v2: f64,
     pub aero_front_fraction: f64,
+    /// Height the drag acts at, m: its pitch moment F_D·h_cp unloads the front axle.
+    pub centre_of_pressure_height_m: f64,
     /// Road slope, rad, positive uphill.
     pub slope_rad: f64,
     /// c_rr = base + (1/p)·(0.01 + 0.0095·(v/100)²), p in bar, v in km/h (NOTES.md §1.2.2).
@@ -26,11 +30,13 @@ pub struct AccelInputs {
     pub wheel_radius_m: [f64; 2],
     /// Share of the drive torque on the front axle: 0 RWD, 1 FWD, the split for AWD.
     pub front_drive_fraction: f64,
-    /// Multiplies every tyre force (1 dry).
+    /// Scales the tyres' friction, not their slip stiffness: F_g(κ) = g·F(κ/g) (1 dry).
     pub grip_scale: f64,
+    /// What sets a driven tyre's slip while the tyre limits: the target, or its peak.
+    pub slip_mode: SlipMode,
     pub target_slip_ratio: f64,
-    /// Σ I/r² of the four wheels, kg.
-    pub wheels_equivalent_mass_kg: f64,
+    /// Σ I/r² of each axle's two wheels (front, rear), kg.
+    pub wheels_equivalent_mass_kg: [f64; 2],
     /// Engine-side inertia, kg·m² (adds I·i²/r² in each gear).
     pub driveline_inertia_kgm2: f64,
     pub torque_rpm: Vec<f64>,
@@ -58,8 +64,10 @@ impl AccelInputs {
             setup.wheels.front.loaded_radius_m,
             setup.wheels.rear.loaded_radius_m,
         ];
-        let wheels_eq = 2.0 * wheel_inertia_kgm2(&setup.wheels.front) / radius[0].powi(2)
-            + 2.0 * wheel_inertia_kgm2(&setup.wheels.rear) / radius[1].powi(2);
+        let wheels_eq = [
+            2.0 * wheel_inertia_kgm2(&setup.wheels.front) / radius[0].powi(2),
+            2.0 * wheel_inertia_kgm2(&setup.wheels.rear) / radius[1].powi(2),
+        ];
         AccelInputs {
             mass_kg: v.mass_kg,
             cg_height_m: v.cg_height_m,
@@ -68,17 +76,15 @@ impl AccelInputs {
             downforce_n_per_v2: 0.5 * rho * a.downforce_coefficient * a.reference_area_m2,
             drag_n_per_v2: 0.5 * rho * a.drag_coefficient * a.reference_area_m2,
             aero_front_fraction: a.front_balance_fraction,
+            centre_of_pressure_height_m: a.centre_of_pressure_height_m.unwrap_or(v.cg_height_m),
             slope_rad: e.slope_deg.to_radians(),
             rolling_base: setup.tyres.rolling_resistance_base,
             pressure_bar: setup.tyres.pressure_bar,
             tyres,
             wheel_radius_m: radius,
-            front_drive_fraction: match p.layout {
-                Layout::Rwd => 0.0,
-                Layout::Fwd => 1.0,
-                Layout::Awd => p.front_torque_fraction,
-            },
+            front_drive_fraction: front_drive_share(setup),
             grip_scale: e.grip_scale,
+            slip_mode: setup.driver.slip_mode,
             target_slip_ratio: setup.driver.target_slip_ratio,
             wheels_equivalent_mass_kg: wheels_eq,
             driveline_inertia_kgm2: p.driveline_inertia_kgm2,
@@ -100,5 +106,19 @@ impl AccelInputs {
     /// Static weight on the road, N.
     pub fn weight_n(&self) -> f64 {
         self.mass_kg * G
+    }
+
+    /// Each axle's share of the drive torque (front, rear).
+    pub fn drive_shares(&self) -> [f64; 2] {
+        [self.front_drive_fraction, 1.0 - self.front_drive_fraction]
+    }
+
+    /// The radius that turns road speed into driven-wheel speed ([`driven_radius_m`]).
+    pub fn driven_radius_m(&self) -> f64 {
+        driven_radius_m(
+            self.front_drive_fraction,
+            self.wheel_radius_m[0],
+            self.wheel_radius_m[1],
+        )
     }
 }

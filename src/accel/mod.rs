@@ -6,11 +6,13 @@
 
 pub mod cg_study;
 mod inputs;
+mod powertrain;
 pub mod sensitivity;
 mod simulate;
 mod splits;
 mod studies;
 mod study_inputs;
+mod traction;
 
 pub use inputs::AccelInputs;
 pub use simulate::{Limit, Run, Sample, Shift, simulate};

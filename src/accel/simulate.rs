@@ -7,9 +7,11 @@
 use std::f64::consts::PI;
 
 use super::AccelInputs;
+use super::powertrain::{
+    axle_drive, engine_drive, engine_rpm, engine_torque, rotating_mass_kg, wheel_rpm,
+};
+use super::traction::AxleTraction;
 use crate::derived::G;
-use crate::numeric::interpolate;
-use crate::tyre::Operating;
 
 /// What limits the drive force at an instant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -48,7 +50,11 @@ pub struct Sample {
     pub drive_force_n: f64,
     pub fz_front_n: f64,
     pub fz_rear_n: f64,
+    /// The driven axles' slip, weighted by their torque shares (what sets the engine speed).
     pub slip_ratio: f64,
+    /// Each axle's actual slip (0 for an axle that is not driven).
+    pub slip_ratio_front: f64,
+    pub slip_ratio_rear: f64,
     pub limit: Limit,
 }
 
@@ -74,60 +80,293 @@ pub struct Run {
     pub end_t_s: f64,
 }
 
-/// Tyres are evaluated at least at this speed: the driver's slip target sets the operating
-/// point, and the Magic Formula's fade below VXLOW belongs to transient wheel models.
-const TYRE_SPEED_FLOOR_MPS: f64 = 3.0;
-/// The share of the rev limit over which the limiter fades the torque out.
-const LIMITER_BAND: f64 = 0.01;
 /// A run gives up after this long.
 const TIME_LIMIT_S: f64 = 60.0;
+/// The slips of one balance have converged when they move less than this between passes.
+const SLIP_TOLERANCE: f64 = 1e-10;
+/// Bisections of a step's speed range that find a shift inside it: 2⁻³⁰ of the range.
+const SHIFT_BISECTIONS: usize = 30;
+/// Passes of the engine speed–slip fixed point and of the limiter's torque search at most.
+const MAX_PASSES: usize = 50;
 
 /// Forces and acceleration at speed `v` in `gear` (None while shifting).
+#[derive(Debug, Clone, Copy)]
 struct Balance {
+    v: f64,
     a: f64,
     drive: f64,
     fz: [f64; 2],
     rpm: f64,
+    /// Actual slip of each axle (0 for an axle that is not driven).
+    kappa: [f64; 2],
     limit: Limit,
     wheelie: bool,
 }
 
-/// Engine speed, rpm, and the drive force the engine gives at the wheels in `gear` at `v`.
-fn engine(i: &AccelInputs, gear: usize, v: f64) -> (f64, f64, Limit) {
-    let ratio = i.overall_ratios[gear];
-    let radius = drive_radius(i);
-    let wheel = v * (1.0 + i.target_slip_ratio) / radius;
-    let rpm = (wheel * ratio * 60.0 / (2.0 * PI)).max(i.launch_rpm);
-    // The limiter takes the torque away over the last part below the limit, so the car settles
-    // at the limiter speed instead of chattering against a hard cut from step to step.
-    let fade = ((i.rev_limit_rpm - rpm) / (LIMITER_BAND * i.rev_limit_rpm)).clamp(0.0, 1.0);
-    let mut torque = interpolate(&i.torque_rpm, &i.torque_nm, rpm) * fade;
-    let mut limit = Limit::Engine;
-    if let Some(cap) = i.power_cap_w {
-        let omega = rpm * 2.0 * PI / 60.0;
-        if omega > 0.0 && torque * omega > cap {
-            torque = cap / omega;
-            limit = Limit::PowerCap;
+/// Everything a run reads besides the state: the inputs and the driven axles' tyres.
+struct Car<'a> {
+    i: &'a AccelInputs,
+    /// The tyres of each driven axle.
+    traction: [Option<AxleTraction<'a>>; 2],
+}
+
+impl<'a> Car<'a> {
+    fn new(i: &'a AccelInputs) -> Car<'a> {
+        // The most one wheel can carry: every N of weight and of downforce at the top speed
+        // (the rev limit in the last gear, no slip) on one axle.
+        let top_ratio = i.overall_ratios.last().copied().unwrap_or(1.0);
+        let r_max = i.wheel_radius_m[0].max(i.wheel_radius_m[1]);
+        let v_top = i.rev_limit_rpm * 2.0 * PI / 60.0 * r_max / top_ratio;
+        let max_wheel_load = 0.5 * (i.weight_n() + (i.downforce_n_per_v2 * v_top * v_top).max(0.0));
+        let shares = i.drive_shares();
+        Car {
+            i,
+            traction: [0, 1]
+                .map(|a| (shares[a] > 0.0).then(|| AxleTraction::new(i, a, max_wheel_load))),
         }
     }
-    (rpm, torque * ratio * i.efficiency / radius, limit)
-}
 
-/// The radius that sets the engine speed: the rear wheels unless only the front is driven.
-fn drive_radius(i: &AccelInputs) -> f64 {
-    if i.front_drive_fraction >= 1.0 {
-        i.wheel_radius_m[0]
-    } else {
-        i.wheel_radius_m[1]
+    /// Each axle's ground force and slip when the engine gives `torque_nm` and the car
+    /// accelerates at `a`: the smaller of what the tyre gives at its limit slip and what the
+    /// powertrain delivers (its drive less what spinning up the axle's rotating mass `m_rot`
+    /// takes); below the limit, the slip that gives that force (portfolio §1.2.1). An axle that
+    /// is not driven spends m_rot·a of its tyre force on its wheels, at no slip. Also whether a
+    /// tyre limits.
+    fn axles_at(
+        &self,
+        at: &Instant,
+        rotating_mass_kg: &[f64; 2],
+        torque_nm: f64,
+        guess: [f64; 2],
+    ) -> Axles {
+        let (mut force, mut kappa, mut tyre_limited) = ([0.0; 2], [0.0; 2], false);
+        for (axle, traction) in self.traction.iter().enumerate() {
+            let spin_up = rotating_mass_kg[axle] * at.a;
+            let Some(t) = traction else {
+                force[axle] = -spin_up;
+                continue;
+            };
+            let fz = at.fz[axle];
+            let limit_slip = t.limit_slip(fz);
+            let grip = t.force(fz, limit_slip, at.v);
+            let wanted = axle_drive(self.i, at.gear, torque_nm, axle) - spin_up;
+            if wanted >= grip {
+                (force[axle], kappa[axle]) = (grip, limit_slip);
+                tyre_limited = true;
+            } else {
+                force[axle] = wanted;
+                kappa[axle] = t.slip_for(fz, at.v, wanted, limit_slip, guess[axle]);
+            }
+        }
+        (force, kappa, tyre_limited)
+    }
+
+    /// The ground forces at one instant. While the driven wheels turn slower than the launch
+    /// speed the clutch slips: the engine is held at the launch speed and its inertia is not
+    /// spun up. Once it has locked, the engine speed follows the actual wheel speeds
+    /// v·(1 + κ)/r, the torque the engine speed and the slips the torque, solved as a fixed
+    /// point (it contracts: a slip changes the speed by 1 + κ, the force by much less than the
+    /// slip stiffness). Between the two, the engine stays at the launch speed with the wheels
+    /// turning at it; at the rev limit the limiter cuts the torque to what holds the engine
+    /// there.
+    fn drive(&self, at: &Instant, guess: [f64; 2]) -> Drive {
+        let i = self.i;
+        let slipping = rotating_mass_kg(i, at.gear, true);
+        let launch_torque = engine_torque(i, i.launch_rpm);
+        let clutch = self.axles_at(at, &slipping, launch_torque.0, guess);
+        if wheel_rpm(i, at.gear, at.v, clutch.1) <= i.launch_rpm {
+            return Drive::of(clutch, i.launch_rpm, launch_torque.1);
+        }
+        let locked = rotating_mass_kg(i, at.gear, false);
+        let mut kappa = guess;
+        let mut rpm = engine_rpm(i, at.gear, at.v, kappa);
+        for _ in 0..MAX_PASSES {
+            let (_, next, _) = self.axles_at(at, &locked, engine_torque(i, rpm).0, kappa);
+            let moved = (0..2)
+                .map(|a| (next[a] - kappa[a]).abs())
+                .fold(0.0, f64::max);
+            kappa = next;
+            rpm = wheel_rpm(i, at.gear, at.v, kappa);
+            if moved < SLIP_TOLERANCE {
+                break;
+            }
+        }
+        if rpm < i.launch_rpm {
+            return self.held_at(at, &slipping, launch_torque.0, i.launch_rpm, clutch.1);
+        }
+        let (full, engine_limit) = engine_torque(i, rpm);
+        if rpm > i.rev_limit_rpm {
+            return self.held_at(at, &locked, full, i.rev_limit_rpm, kappa);
+        }
+        let axles = self.axles_at(at, &locked, full, kappa);
+        Drive::of(axles, wheel_rpm(i, at.gear, at.v, axles.1), engine_limit)
+    }
+
+    /// The engine held at `held_rpm` (the launch speed the clutch slips at, the rev limit the
+    /// limiter cuts at): the torque, at most `full`, whose slips turn the wheels at that speed
+    /// (Illinois regula falsi; the wheel speed rises with the torque). A car whose wheels turn
+    /// faster than that even without drive gets none.
+    fn held_at(
+        &self,
+        at: &Instant,
+        rotating_mass_kg: &[f64; 2],
+        full: f64,
+        held_rpm: f64,
+        guess: [f64; 2],
+    ) -> Drive {
+        let i = self.i;
+        let try_torque = |torque: f64, guess: [f64; 2]| {
+            let axles = self.axles_at(at, rotating_mass_kg, torque, guess);
+            let over = wheel_rpm(i, at.gear, at.v, axles.1) - held_rpm;
+            (torque, axles, over)
+        };
+        let mut lo = try_torque(0.0, [0.0; 2]);
+        let mut hi = try_torque(full, guess);
+        let mut best = if lo.2 >= 0.0 { lo } else { hi };
+        let (mut over_lo, mut over_hi) = (lo.2, hi.2);
+        let mut side = 0;
+        for _ in 0..MAX_PASSES {
+            if lo.2 >= 0.0 || best.2.abs() < 1e-9 * held_rpm || hi.0 - lo.0 < 1e-12 * full {
+                break;
+            }
+            let torque = (lo.0 * over_hi - hi.0 * over_lo) / (over_hi - over_lo);
+            best = try_torque(torque, best.1.1);
+            if best.2 < 0.0 {
+                (lo, over_lo) = (best, best.2);
+                if side == -1 {
+                    over_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                (hi, over_hi) = (best, best.2);
+                if side == 1 {
+                    over_lo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Drive::of(best.1, held_rpm, Limit::Engine)
+    }
+
+    fn balance(&self, v: f64, gear: Option<usize>, a_guess: f64, guess: [f64; 2]) -> Balance {
+        let i = self.i;
+        let c_rr = i.rolling_base + (0.01 + 0.0095 * (v * 3.6 / 100.0).powi(2)) / i.pressure_bar;
+        let normal_total = i.weight_n() * i.slope_rad.cos() + i.downforce_n_per_v2 * v * v;
+        let resistance =
+            i.drag_n_per_v2 * v * v + c_rr * normal_total + i.weight_n() * i.slope_rad.sin();
+        let Some(gear) = gear else {
+            let wheels: f64 = i.wheels_equivalent_mass_kg.iter().sum();
+            let a = settle(v, -resistance / (i.mass_kg + wheels));
+            let (fz, wheelie) = axle_loads(i, v, a);
+            return Balance {
+                v,
+                a,
+                drive: 0.0,
+                fz,
+                rpm: 0.0,
+                kappa: [0.0; 2],
+                limit: Limit::Shift,
+                wheelie,
+            };
+        };
+        // The acceleration the ground forces give when the loads and the spin-up follow `a`.
+        let response = |a: f64, guess: [f64; 2]| {
+            let (fz, wheelie) = axle_loads(i, v, a);
+            let at = Instant { gear, v, a, fz };
+            let d = self.drive(&at, guess);
+            let ground = d.force[0] + d.force[1];
+            Balance {
+                v,
+                a: settle(v, (ground - resistance) / i.mass_kg),
+                drive: ground,
+                fz,
+                rpm: d.rpm,
+                kappa: d.kappa,
+                limit: d.limit,
+                wheelie,
+            }
+        };
+        // Solve a = response(a) by the secant method from the guess (the fixed point contracts,
+        // μ·h/L < 1, so this takes a few evaluations).
+        let (mut a0, mut b0) = (a_guess, response(a_guess, guess));
+        if (b0.a - a0).abs() < 1e-7 {
+            return b0;
+        }
+        let (mut a1, mut b1) = (b0.a, response(b0.a, b0.kappa));
+        for _ in 0..30 {
+            if (b1.a - a1).abs() < 1e-7 {
+                break;
+            }
+            let (g0, g1) = (b0.a - a0, b1.a - a1);
+            let next = if (g1 - g0).abs() > 1e-15 {
+                a1 - g1 * (a1 - a0) / (g1 - g0)
+            } else {
+                b1.a
+            };
+            (a0, b0) = (a1, b1);
+            a1 = next;
+            b1 = response(a1, b0.kappa);
+        }
+        b1
+    }
+
+    /// Whether to change up: at the rev limit, or once the next gear gives more drive at the
+    /// wheels at the same wheel speed (the shift point of the two gears' drive curves).
+    fn should_shift(&self, gear: usize, b: &Balance) -> bool {
+        let i = self.i;
+        if gear + 1 >= i.overall_ratios.len() {
+            return false;
+        }
+        if b.rpm >= i.rev_limit_rpm {
+            return true;
+        }
+        let next_rpm = engine_rpm(i, gear + 1, b.v, b.kappa);
+        engine_drive(i, gear + 1, next_rpm) > engine_drive(i, gear, b.rpm)
     }
 }
 
-/// Axle loads for acceleration `a` at speed `v`, and whether the front has lifted.
+/// What the ground forces depend on at one instant besides the engine and the slips.
+struct Instant {
+    gear: usize,
+    v: f64,
+    /// The acceleration the loads and the spin-up follow.
+    a: f64,
+    fz: [f64; 2],
+}
+
+/// Each axle's ground force and slip, and whether a tyre limits.
+type Axles = ([f64; 2], [f64; 2], bool);
+
+/// The ground force of each axle and what sets it.
+struct Drive {
+    force: [f64; 2],
+    kappa: [f64; 2],
+    rpm: f64,
+    limit: Limit,
+}
+
+impl Drive {
+    /// The axles' forces at engine speed `rpm`; a tyre limits, or else `engine`.
+    fn of((force, kappa, tyre_limited): Axles, rpm: f64, engine: Limit) -> Drive {
+        Drive {
+            force,
+            kappa,
+            rpm,
+            limit: if tyre_limited { Limit::Tyre } else { engine },
+        }
+    }
+}
+
+/// Axle loads for acceleration `a` at speed `v`, and whether the front has lifted: the
+/// inertia and the slope's weight component act at the CG height h, the drag at the centre of
+/// pressure h_cp, so the front loses [m·(a + g·sin θ)·h + F_D·h_cp]/L (NOTES.md §1.3).
 fn axle_loads(i: &AccelInputs, v: f64, a: f64) -> ([f64; 2], bool) {
     let normal = i.weight_n() * i.slope_rad.cos();
     let downforce = i.downforce_n_per_v2 * v * v;
-    // Inertia and the slope's weight component both act at the CG height.
-    let transfer = i.mass_kg * (a + G * i.slope_rad.sin()) * i.cg_height_m / i.wheelbase_m;
+    let drag = i.drag_n_per_v2 * v * v;
+    let transfer = (i.mass_kg * (a + G * i.slope_rad.sin()) * i.cg_height_m
+        + drag * i.centre_of_pressure_height_m)
+        / i.wheelbase_m;
     let front = normal * i.front_weight_fraction + downforce * i.aero_front_fraction - transfer;
     let total = normal + downforce;
     if front < 0.0 {
@@ -137,133 +376,18 @@ fn axle_loads(i: &AccelInputs, v: f64, a: f64) -> ([f64; 2], bool) {
     }
 }
 
-fn balance(i: &AccelInputs, v: f64, gear: Option<usize>, a_guess: f64) -> Balance {
-    let c_rr = i.rolling_base + (0.01 + 0.0095 * (v * 3.6 / 100.0).powi(2)) / i.pressure_bar;
-    let normal_total = i.weight_n() * i.slope_rad.cos() + i.downforce_n_per_v2 * v * v;
-    let resistance =
-        i.drag_n_per_v2 * v * v + c_rr * normal_total + i.weight_n() * i.slope_rad.sin();
-    let Some(gear) = gear else {
-        let a = -resistance / (i.mass_kg + i.wheels_equivalent_mass_kg);
-        let (fz, wheelie) = axle_loads(i, v, a);
-        return Balance {
-            a: settle(v, a),
-            drive: 0.0,
-            fz,
-            rpm: 0.0,
-            limit: Limit::Shift,
-            wheelie,
-        };
-    };
-    let ratio = i.overall_ratios[gear];
-    let m_eq = i.mass_kg
-        + i.wheels_equivalent_mass_kg
-        + i.driveline_inertia_kgm2 * (ratio / drive_radius(i)).powi(2);
-    let (rpm, engine_force, engine_limit) = engine(i, gear, v);
-    let shares = [i.front_drive_fraction, 1.0 - i.front_drive_fraction];
-    // The acceleration the forces give when the loads follow acceleration `a`.
-    let response = |a: f64| {
-        let (fz, wheelie) = axle_loads(i, v, a);
-        let mut drive = 0.0;
-        let mut limit = engine_limit;
-        for axle in 0..2 {
-            if shares[axle] <= 0.0 {
-                continue;
-            }
-            let tyre = 2.0 * i.grip_scale * tyre_force(i, axle, fz[axle] / 2.0, v);
-            let wanted = engine_force * shares[axle];
-            if tyre < wanted {
-                limit = Limit::Tyre;
-            }
-            drive += wanted.min(tyre).max(0.0);
-        }
-        let next = settle(v, (drive - resistance) / m_eq);
-        Balance {
-            a: next,
-            drive,
-            fz,
-            rpm,
-            limit,
-            wheelie,
-        }
-    };
-    // Solve a = response(a) by the secant method from the guess (the fixed point contracts,
-    // μ·h/L < 1, so this takes a few evaluations).
-    let (mut a0, mut b0) = (a_guess, response(a_guess));
-    if (b0.a - a0).abs() < 1e-7 {
-        return b0;
-    }
-    let (mut a1, mut b1) = (b0.a, response(b0.a));
-    for _ in 0..30 {
-        if (b1.a - a1).abs() < 1e-7 {
-            break;
-        }
-        let (g0, g1) = (b0.a - a0, b1.a - a1);
-        let next = if (g1 - g0).abs() > 1e-15 {
-            a1 - g1 * (a1 - a0) / (g1 - g0)
-        } else {
-            b1.a
-        };
-        (a0, b0) = (a1, b1);
-        a1 = next;
-        b1 = response(a1);
-    }
-    b1
-}
-
 /// A car at rest does not roll backwards under its own resistance.
 fn settle(v: f64, a: f64) -> f64 {
     if v <= 0.0 { a.max(0.0) } else { a }
 }
 
-/// Fx of one tyre of `axle` at load `fz_n` and the target slip ratio.
-fn tyre_force(i: &AccelInputs, axle: usize, fz_n: f64, v: f64) -> f64 {
-    let op = Operating {
-        fz_n,
-        kappa: i.target_slip_ratio,
-        alpha_rad: 0.0,
-        gamma_rad: 0.0,
-        vx_mps: v.max(TYRE_SPEED_FLOOR_MPS),
-        pressure_pa: Some(i.pressure_bar * 1e5),
-    };
-    i.tyres[axle].longitudinal_force(&op)
-}
-
-/// Whether to change up: at the rev limit, or once the next gear gives more drive at this speed.
-fn should_shift(i: &AccelInputs, gear: usize, v: f64) -> bool {
-    if gear + 1 >= i.overall_ratios.len() {
-        return false;
-    }
-    let (rpm, now, _) = engine(i, gear, v);
-    let (_, next, _) = engine(i, gear + 1, v);
-    rpm >= i.rev_limit_rpm || next >= now
-}
-
-/// The step length that ends where the shift rule first holds, and whether it does within
-/// `dt`: the shift point is found inside the step (bisection on the speed, ending just before
-/// it so the step never sees the next gear's or the limiter's force), not at the next step.
-fn until_shift(i: &AccelInputs, gear: usize, v: f64, a: f64, dt: f64) -> (f64, bool) {
-    if a <= 0.0 || !should_shift(i, gear, v + a * dt) {
-        return (dt, false);
-    }
-    let (mut lo, mut hi) = (v, v + a * dt);
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if should_shift(i, gear, mid) {
-            hi = mid
-        } else {
-            lo = mid
-        }
-    }
-    (((lo - v) / a).clamp(0.0, dt), true)
-}
-
 /// Runs from standstill until the car has covered `distance_m` and reached `speed_mps`, with
 /// time step `dt_s`.
 pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> Run {
+    let car = Car::new(i);
     let (mut t, mut x, mut v, mut gear) = (0.0, 0.0, 0.0, 0usize);
     let mut shift_left = 0.0;
     let mut shift_due = false;
-    let mut a_guess = 0.0;
     let mut run = Run {
         samples: Vec::new(),
         shifts: Vec::new(),
@@ -271,16 +395,21 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
         stalled: false,
         end_t_s: 0.0,
     };
+    if i.overall_ratios.is_empty() {
+        run.stalled = true;
+        return run;
+    }
+    let mut start = car.balance(v, Some(gear), 0.0, [0.0; 2]);
     while x < distance_m || v < speed_mps {
         // Past the distance in top gear without acceleration, the speed is out of reach.
         let topped_out = x >= distance_m
             && gear + 1 >= i.overall_ratios.len()
             && run.samples.last().is_some_and(|s| s.a_mps2 <= 0.0);
-        if t > TIME_LIMIT_S || i.overall_ratios.is_empty() || topped_out {
+        if t > TIME_LIMIT_S || topped_out {
             run.stalled = true;
             break;
         }
-        if shift_left <= 0.0 && (shift_due || should_shift(i, gear, v)) {
+        if shift_left <= 0.0 && (shift_due || car.should_shift(gear, &start)) {
             shift_due = false;
             run.shifts.push(Shift {
                 t_s: t,
@@ -290,20 +419,22 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
             });
             gear += 1;
             shift_left = i.shift_time_s;
+            let in_gear = (shift_left <= 0.0).then_some(gear);
+            start = car.balance(v, in_gear, start.a, start.kappa);
         }
         let shifting = shift_left > 0.0;
-        let in_gear = (!shifting).then_some(gear);
-        let start = balance(i, v, in_gear, a_guess);
-        let h = if shifting {
-            dt_s.min(shift_left)
+        let (h, end) = if shifting {
+            let h = dt_s.min(shift_left);
+            let v_end = (v + start.a * h).max(0.0);
+            (h, car.balance(v_end, None, start.a, start.kappa))
         } else {
-            let (h, due) = until_shift(i, gear, v, start.a, dt_s);
+            let (h, end, due) = car.until_shift(gear, &start, dt_s);
             shift_due = due;
-            h
+            (h, end)
         };
-        let end = balance(i, (v + start.a * h).max(0.0), in_gear, start.a);
         let a = 0.5 * (start.a + end.a);
         run.wheelie |= start.wheelie;
+        let shares = i.drive_shares();
         run.samples.push(Sample {
             t_s: t,
             x_m: x,
@@ -314,7 +445,9 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
             drive_force_n: start.drive,
             fz_front_n: start.fz[0],
             fz_rear_n: start.fz[1],
-            slip_ratio: if shifting { 0.0 } else { i.target_slip_ratio },
+            slip_ratio: shares[0] * start.kappa[0] + shares[1] * start.kappa[1],
+            slip_ratio_front: start.kappa[0],
+            slip_ratio_rear: start.kappa[1],
             limit: start.limit,
         });
         x += v * h + 0.5 * a * h * h;
@@ -323,8 +456,34 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
         if shifting {
             shift_left -= h;
         }
-        a_guess = end.a;
+        let in_gear = (shift_left <= 0.0).then_some(gear);
+        start = car.balance(v, in_gear, end.a, end.kappa);
     }
     run.end_t_s = t;
     run
+}
+
+impl Car<'_> {
+    /// The step from `start` and the balance at its end: a whole step of `dt`, or the part
+    /// of it that ends where the shift rule first holds (bisection on the speed, ending just
+    /// before it, so the step never sees the next gear's or the limiter's force), and whether
+    /// it ends there.
+    fn until_shift(&self, gear: usize, start: &Balance, dt: f64) -> (f64, Balance, bool) {
+        let at = |v: f64, near: &Balance| self.balance(v.max(0.0), Some(gear), near.a, near.kappa);
+        let probe = at(start.v + start.a * dt, start);
+        if start.a <= 0.0 || !self.should_shift(gear, &probe) {
+            return (dt, probe, false);
+        }
+        let (mut lo, mut hi) = (*start, probe);
+        for _ in 0..SHIFT_BISECTIONS {
+            let mid = at(0.5 * (lo.v + hi.v), &lo);
+            if self.should_shift(gear, &mid) {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        let h = ((lo.v - start.v) / start.a).clamp(0.0, dt);
+        (h, at(start.v + start.a * h, &lo), true)
+    }
 }

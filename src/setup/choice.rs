@@ -55,6 +55,24 @@ choice_enum! {
 }
 
 choice_enum! {
+    /// What sets the slip of a driven tyre while the tyre, not the powertrain, limits
+    /// (portfolio §1.2.1: the driver's skill is a slip ratio).
+    SlipMode {
+        /// The driver holds `driver.target_slip_ratio`.
+        Target = "target",
+        /// Traction control holds the slip of the peak Fx at each axle's current load.
+        Peak = "peak",
+    }
+}
+
+impl Default for SlipMode {
+    /// Setups written before the choice existed keep the driver's target.
+    fn default() -> Self {
+        SlipMode::Target
+    }
+}
+
+choice_enum! {
     /// Which mass sets the wheel rate from a ride frequency, k = (2πf)²·m.
     FrequencyMassBasis {
         /// Static sprung mass on the axle (the usual engineering definition, NOTES.md).

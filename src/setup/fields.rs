@@ -6,8 +6,8 @@
 use std::sync::LazyLock;
 
 use super::choice::{
-    Choice, FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreContact,
-    TyreModel,
+    Choice, FrequencyMassBasis, Layout, RoadClass, RoadKind, SlipMode, StiffnessSource,
+    TyreContact, TyreModel,
 };
 use super::model::Setup;
 use crate::text::short_number;
@@ -534,6 +534,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         real!("aero.drag_coefficient", "drag coefficient CD", "-", 0.0, 5.0, 0.01, 0.1, aero.drag_coefficient),
         real!("aero.reference_area_m2", "aero reference area", "m²", 0.1, 10.0, 0.01, 0.1, aero.reference_area_m2),
         real!("aero.front_balance_fraction", "aero balance, front", "-", 0.0, 1.0, 0.005, 0.05, aero.front_balance_fraction),
+        optional_real!("aero.centre_of_pressure_height_m", "drag height (CP), default CG", "m", 0.0, 3.0, 0.005, 0.02, aero.centre_of_pressure_height_m),
         real!("environment.altitude_m", "altitude", "m", -500.0, 5000.0, 10.0, 100.0, environment.altitude_m),
         real!("environment.air_temperature_c", "air temperature", "°C", -40.0, 60.0, 0.5, 5.0, environment.air_temperature_c),
         real!("environment.slope_deg", "road slope, + uphill", "deg", -20.0, 20.0, 0.1, 1.0, environment.slope_deg),
@@ -561,6 +562,7 @@ static FIELDS: LazyLock<Vec<Field>> = LazyLock::new(|| {
         real!("powertrain.launch_rpm", "launch speed", "rpm", 0.0, 30000.0, 50.0, 500.0, powertrain.launch_rpm),
         real!("powertrain.driveline_inertia_kgm2", "engine-side inertia", "kg·m²", 0.0, 10.0, 0.001, 0.01, powertrain.driveline_inertia_kgm2),
         real!("driver.target_slip_ratio", "target slip ratio", "-", 0.0, 0.5, 0.005, 0.02, driver.target_slip_ratio),
+        choice!("driver.slip_mode", "slip held at", SlipMode, required: false, driver.slip_mode),
         choice!("suspension.frequency_mass_basis", "mass for k = (2πf)²m", FrequencyMassBasis, suspension.frequency_mass_basis),
     ]);
     fields.extend(suspension_fields!(front));

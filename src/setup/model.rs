@@ -6,7 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::choice::{
-    FrequencyMassBasis, Layout, RoadClass, RoadKind, StiffnessSource, TyreContact, TyreModel,
+    FrequencyMassBasis, Layout, RoadClass, RoadKind, SlipMode, StiffnessSource, TyreContact,
+    TyreModel,
 };
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,6 +66,9 @@ pub struct Aero {
     pub reference_area_m2: f64,
     /// Front axle's share of the downforce.
     pub front_balance_fraction: f64,
+    /// Height of the drag's line of action above the road; `None`: the CG height.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub centre_of_pressure_height_m: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -246,6 +250,9 @@ pub struct Powertrain {
 #[serde(deny_unknown_fields)]
 pub struct Driver {
     pub target_slip_ratio: f64,
+    /// Whether the driver's target or traction control at the tyre's peak sets the slip.
+    #[serde(default)]
+    pub slip_mode: SlipMode,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -10,7 +10,7 @@ pub mod envelope;
 pub mod fiala;
 pub mod matched;
 pub mod mf;
-mod peak;
+pub(crate) mod peak;
 pub mod relaxation;
 pub mod ring;
 pub mod simple;

@@ -4,9 +4,20 @@
 /// best interval (40 steps), so a peak is found to ~1e-10 of the range (a monotone curve gives
 /// an end).
 pub fn peak(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
-    const SCAN: usize = 100;
-    let step = (hi - lo) / SCAN as f64;
-    let best = (0..=SCAN)
+    peak_with(f, lo, hi, 100, 40)
+}
+
+/// [`peak`] with a `scan`-point scan and `refine` golden-section steps: the peak to about
+/// 2·(hi − lo)/scan · 0.618^refine.
+pub fn peak_with(
+    f: impl Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    scan: usize,
+    refine: usize,
+) -> (f64, f64) {
+    let step = (hi - lo) / scan as f64;
+    let best = (0..=scan)
         .map(|i| lo + step * i as f64)
         .map(|x| (x, f(x)))
         .fold(
@@ -15,7 +26,7 @@ pub fn peak(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
         );
     let (mut a, mut b) = ((best.0 - step).max(lo), (best.0 + step).min(hi));
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..40 {
+    for _ in 0..refine {
         let (c, d) = (b - ratio * (b - a), a + ratio * (b - a));
         if f(c) >= f(d) {
             b = d;

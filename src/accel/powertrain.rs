@@ -1,0 +1,61 @@
+//! The powertrain of the run (portfolio §1.6): the engine speed the driven wheels give, the
+//! full-load torque with the power cap, and the drive that torque gives each axle.
+
+use std::f64::consts::PI;
+
+use super::{AccelInputs, Limit};
+use crate::numeric::interpolate;
+
+/// The engine speed the driven wheels ask for, rpm, at road speed `v` with the driven axles'
+/// slips `kappa`: ω = i·Σ s_a·v·(1 + κ_a)/r_a, the input speed of a torque split with shares
+/// s_a (`derived::driven_radius_m`).
+pub fn wheel_rpm(i: &AccelInputs, gear: usize, v: f64, kappa: [f64; 2]) -> f64 {
+    let wheels: f64 = (0..2)
+        .map(|a| i.drive_shares()[a] * v * (1.0 + kappa[a]) / i.wheel_radius_m[a])
+        .sum();
+    wheels * i.overall_ratios[gear] * 60.0 / (2.0 * PI)
+}
+
+/// Engine speed, rpm: [`wheel_rpm`], never below the launch speed, where the clutch slips.
+pub fn engine_rpm(i: &AccelInputs, gear: usize, v: f64, kappa: [f64; 2]) -> f64 {
+    wheel_rpm(i, gear, v, kappa).max(i.launch_rpm)
+}
+
+/// The rotating mass each axle's drive spends on spinning up, kg: the axle's wheels' I/r² and,
+/// unless the clutch slips (the engine held at the launch speed), its share of the engine-side
+/// inertia, s_a·I·i²/(r·r_a) with r the driven radius (Σ_a of it is I·i²/r²).
+pub fn rotating_mass_kg(i: &AccelInputs, gear: usize, clutch_slips: bool) -> [f64; 2] {
+    let ratio = i.overall_ratios[gear];
+    let engine_side = if clutch_slips {
+        0.0
+    } else {
+        i.driveline_inertia_kgm2 * ratio * ratio / i.driven_radius_m()
+    };
+    [0, 1].map(|a| {
+        i.wheels_equivalent_mass_kg[a] + i.drive_shares()[a] * engine_side / i.wheel_radius_m[a]
+    })
+}
+
+/// Full-load torque at `rpm`, N·m, and what sets it: the torque curve (the engine) or the
+/// power cap.
+pub fn engine_torque(i: &AccelInputs, rpm: f64) -> (f64, Limit) {
+    let torque = interpolate(&i.torque_rpm, &i.torque_nm, rpm);
+    let omega = rpm * 2.0 * PI / 60.0;
+    match i.power_cap_w {
+        Some(cap) if omega > 0.0 && torque * omega > cap => (cap / omega, Limit::PowerCap),
+        _ => (torque, Limit::Engine),
+    }
+}
+
+/// The drive engine torque `torque_nm` gives at axle `axle`'s wheels in `gear`, N:
+/// T·i·η·s_a/r_a.
+pub fn axle_drive(i: &AccelInputs, gear: usize, torque_nm: f64, axle: usize) -> f64 {
+    torque_nm * i.overall_ratios[gear] * i.efficiency * i.drive_shares()[axle]
+        / i.wheel_radius_m[axle]
+}
+
+/// The drive of both axles at the engine speed `rpm`, N: T(rpm)·i·η/r with r the driven
+/// radius (Σ s_a/r_a = 1/r).
+pub fn engine_drive(i: &AccelInputs, gear: usize, rpm: f64) -> f64 {
+    engine_torque(i, rpm).0 * i.overall_ratios[gear] * i.efficiency / i.driven_radius_m()
+}

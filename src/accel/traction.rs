@@ -1,0 +1,143 @@
+//! A driven axle's two tyres as the run uses them (portfolio §1.2.1, where the driver's skill
+//! is a slip ratio): the force they give at a slip on the surface's grip, the most they give
+//! for the slip mode, and the slip at which they give a smaller force.
+//!
+//! `environment.grip_scale` g scales the friction and not the slip stiffness, the form handling
+//! uses (src/handling/axle.rs) and the Magic Formula's λμx gives (Pacejka 2012 §4.3.2):
+//! F_g(κ) = g·F(κ/g), the same slope at zero slip, the peak × g at a slip × g.
+
+use super::AccelInputs;
+use crate::setup::choice::SlipMode;
+use crate::tyre::peak::peak_with;
+use crate::tyre::{Operating, Tyre};
+
+/// Tyres are evaluated at least at this speed: the Magic Formula's fade below VXLOW belongs to
+/// transient wheel models. Above VXLOW the models' Fx(κ) does not depend on speed, so the peak
+/// slip is tabulated at this speed.
+pub const TYRE_SPEED_FLOOR_MPS: f64 = 3.0;
+/// The peak is searched for over slip ratios 0..=1 (a wheel turning at twice road speed).
+const PEAK_RANGE: f64 = 1.0;
+/// Load intervals of the peak-slip table; linear interpolation between them puts the slip
+/// within ~1e-4 of the peak, where the force is flat (its error is second order, ~1e-7).
+const PEAK_INTERVALS: usize = 24;
+/// Scan points and golden-section steps of each peak search: 1e-8 of the range.
+const PEAK_SCAN: usize = 20;
+const PEAK_REFINE: usize = 30;
+/// A force within this of the asked one is the slip's solution, N (κ to ~1e-10).
+const FORCE_TOLERANCE_N: f64 = 1e-6;
+/// Step of the forward difference for the slip stiffness in the Newton steps.
+const SLOPE_STEP: f64 = 1e-7;
+
+/// One driven axle's tyres.
+pub struct AxleTraction<'a> {
+    tyre: &'a Tyre,
+    grip: f64,
+    pressure_pa: f64,
+    mode: SlipMode,
+    target: f64,
+    /// Peak mode: the slip of the unscaled tyre's peak at wheel loads 0, Δ, 2Δ, … (empty for
+    /// the target mode).
+    peak_slip: Vec<f64>,
+    load_step_n: f64,
+}
+
+impl<'a> AxleTraction<'a> {
+    /// Axle `axle` of `i`; the peak table covers wheel loads up to `max_wheel_load_n`.
+    pub fn new(i: &'a AccelInputs, axle: usize, max_wheel_load_n: f64) -> AxleTraction<'a> {
+        let mut traction = AxleTraction {
+            tyre: &i.tyres[axle],
+            grip: i.grip_scale,
+            pressure_pa: i.pressure_bar * 1e5,
+            mode: i.slip_mode,
+            target: i.target_slip_ratio,
+            peak_slip: Vec::new(),
+            load_step_n: max_wheel_load_n / PEAK_INTERVALS as f64,
+        };
+        if i.slip_mode == SlipMode::Peak {
+            // The first node at a thousandth of the step: a tyre without load has no peak.
+            traction.peak_slip = (0..=PEAK_INTERVALS)
+                .map(|k| (k as f64).max(1e-3) * traction.load_step_n)
+                .map(|load| traction.peak_slip_of_tyre(load))
+                .collect();
+        }
+        traction
+    }
+
+    /// Fx of one tyre without the grip scale, N.
+    fn tyre_force(&self, wheel_load_n: f64, kappa: f64, v: f64) -> f64 {
+        let op = Operating {
+            fz_n: wheel_load_n,
+            kappa,
+            alpha_rad: 0.0,
+            gamma_rad: 0.0,
+            vx_mps: v.max(TYRE_SPEED_FLOOR_MPS),
+            pressure_pa: Some(self.pressure_pa),
+        };
+        self.tyre.longitudinal_force(&op)
+    }
+
+    /// Both tyres at axle load `fz_n` and slip `kappa`, on the surface's grip, N:
+    /// 2·g·Fx(κ/g, Fz/2).
+    pub fn force(&self, fz_n: f64, kappa: f64, v: f64) -> f64 {
+        2.0 * self.grip * self.tyre_force(0.5 * fz_n, kappa / self.grip, v)
+    }
+
+    /// The slip of the unscaled tyre's largest Fx at one wheel load.
+    fn peak_slip_of_tyre(&self, wheel_load_n: f64) -> f64 {
+        let f = |kappa| self.tyre_force(wheel_load_n, kappa, TYRE_SPEED_FLOOR_MPS);
+        peak_with(f, 0.0, PEAK_RANGE, PEAK_SCAN, PEAK_REFINE).0
+    }
+
+    /// The slip the axle is held at while its tyres limit, at axle load `fz_n`: the driver's
+    /// target, or the peak's slip at this load (× g on a scaled surface).
+    pub fn limit_slip(&self, fz_n: f64) -> f64 {
+        match self.mode {
+            SlipMode::Target => self.target,
+            SlipMode::Peak => {
+                let x = 0.5 * fz_n / self.load_step_n;
+                let unscaled = if x < PEAK_INTERVALS as f64 && x.is_finite() {
+                    let k = x.max(0.0).floor() as usize;
+                    let t = x.max(0.0) - k as f64;
+                    self.peak_slip[k] + t * (self.peak_slip[k + 1] - self.peak_slip[k])
+                } else {
+                    self.peak_slip_of_tyre(0.5 * fz_n)
+                };
+                unscaled * self.grip
+            }
+        }
+    }
+
+    /// The slip on the rising branch, within 0..=`kappa_limit`, where the axle gives `force`
+    /// (which is below its force at `kappa_limit`): safeguarded Newton from `guess`. A force the
+    /// tyre gives at zero slip already (offsets) is given at zero slip.
+    pub fn slip_for(&self, fz_n: f64, v: f64, force: f64, kappa_limit: f64, guess: f64) -> f64 {
+        let residual = |kappa| self.force(fz_n, kappa, v) - force;
+        let (mut lo, mut hi) = (0.0, kappa_limit);
+        if hi <= lo || residual(lo) >= 0.0 {
+            return lo;
+        }
+        let mut kappa = guess.clamp(lo, hi);
+        for _ in 0..100 {
+            let r = residual(kappa);
+            if r.abs() <= FORCE_TOLERANCE_N {
+                return kappa;
+            }
+            if r < 0.0 {
+                lo = kappa;
+            } else {
+                hi = kappa;
+            }
+            let slope = (residual(kappa + SLOPE_STEP) - r) / SLOPE_STEP;
+            let newton = kappa - r / slope;
+            kappa = if slope > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo < 1e-14 {
+                break;
+            }
+        }
+        kappa
+    }
+}
