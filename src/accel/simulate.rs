@@ -84,8 +84,8 @@ pub struct Run {
 const TIME_LIMIT_S: f64 = 60.0;
 /// The slips of one balance have converged when they move less than this between passes.
 const SLIP_TOLERANCE: f64 = 1e-10;
-/// Bisections of a step's speed range that find a shift inside it: 2⁻³⁰ of the range.
-const SHIFT_BISECTIONS: usize = 30;
+/// Regula falsi steps that find a shift point inside a step, at most.
+const SHIFT_SEARCH_STEPS: usize = 40;
 /// Passes of the engine speed–slip fixed point and of the limiter's torque search at most.
 const MAX_PASSES: usize = 50;
 
@@ -97,6 +97,8 @@ struct Balance {
     drive: f64,
     fz: [f64; 2],
     rpm: f64,
+    /// The engine speed without the rev limiter's cut: past the limit where the cut holds it.
+    free_rpm: f64,
     /// Actual slip of each axle (0 for an axle that is not driven).
     kappa: [f64; 2],
     limit: Limit,
@@ -126,80 +128,105 @@ impl<'a> Car<'a> {
         }
     }
 
-    /// Each axle's ground force and slip when the engine gives `torque_nm` and the car
-    /// accelerates at `a`: the smaller of what the tyre gives at its limit slip and what the
-    /// powertrain delivers (its drive less what spinning up the axle's rotating mass `m_rot`
-    /// takes); below the limit, the slip that gives that force (portfolio §1.2.1). An axle that
-    /// is not driven spends m_rot·a of its tyre force on its wheels, at no slip. Also whether a
-    /// tyre limits.
-    fn axles_at(
+    /// Each axle's ground force and slip when the car accelerates at `a` (portfolio §1.2.1):
+    /// the smaller of what the tyre gives at its limit slip and what the powertrain delivers,
+    /// its drive less what spinning up the axle's rotating mass `m_rot` takes; below the limit,
+    /// the slip that gives that force. The drive comes from `torque_nm`, or without it from the
+    /// engine at the speed the slips turn it at (each axle solved with its own slip in the
+    /// engine speed, the axles in turn until neither moves: the other axle's slip moves the
+    /// engine speed by its share only). An axle that is not driven spends m_rot·a of its tyre
+    /// force on its wheels, at no slip.
+    fn axles(
         &self,
         at: &Instant,
         rotating_mass_kg: &[f64; 2],
-        torque_nm: f64,
+        torque_nm: Option<f64>,
         guess: [f64; 2],
     ) -> Axles {
-        let (mut force, mut kappa, mut tyre_limited) = ([0.0; 2], [0.0; 2], false);
-        for (axle, traction) in self.traction.iter().enumerate() {
-            let spin_up = rotating_mass_kg[axle] * at.a;
-            let Some(t) = traction else {
-                force[axle] = -spin_up;
-                continue;
-            };
-            let fz = at.fz[axle];
-            let limit_slip = t.limit_slip(fz);
-            let grip = t.force(fz, limit_slip, at.v);
-            let wanted = axle_drive(self.i, at.gear, torque_nm, axle) - spin_up;
-            if wanted >= grip {
-                (force[axle], kappa[axle]) = (grip, limit_slip);
-                tyre_limited = true;
-            } else {
-                force[axle] = wanted;
-                kappa[axle] = t.slip_for(fz, at.v, wanted, limit_slip, guess[axle]);
+        let i = self.i;
+        let (mut force, mut kappa, mut tyre_limited) = ([0.0; 2], guess, [false; 2]);
+        let driven = self.traction.iter().filter(|t| t.is_some()).count();
+        // The limit slip and the tyre's force there: each axle's grip at its load.
+        let grips = [0, 1].map(|axle| {
+            self.traction[axle].as_ref().map(|t| {
+                let limit_slip = t.limit_slip(at.fz[axle]);
+                (limit_slip, t.force(at.fz[axle], limit_slip, at.v))
+            })
+        });
+        for _ in 0..MAX_PASSES {
+            let mut moved: f64 = 0.0;
+            for (axle, traction) in self.traction.iter().enumerate() {
+                let spin_up = rotating_mass_kg[axle] * at.a;
+                let (Some(t), Some((limit_slip, grip))) = (traction, grips[axle]) else {
+                    (force[axle], kappa[axle]) = (-spin_up, 0.0);
+                    continue;
+                };
+                let others = kappa;
+                let wanted = |k: f64| {
+                    let torque = torque_nm.unwrap_or_else(|| {
+                        let mut slips = others;
+                        slips[axle] = k;
+                        engine_torque(i, engine_rpm(i, at.gear, at.v, slips)).0
+                    });
+                    axle_drive(i, at.gear, torque, axle) - spin_up
+                };
+                let fz = at.fz[axle];
+                let before = kappa[axle];
+                if wanted(limit_slip) >= grip {
+                    (force[axle], kappa[axle], tyre_limited[axle]) = (grip, limit_slip, true);
+                } else {
+                    kappa[axle] = t.slip_for(fz, at.v, &wanted, limit_slip, before);
+                    (force[axle], tyre_limited[axle]) = (wanted(kappa[axle]), false);
+                }
+                moved = moved.max((kappa[axle] - before).abs());
+            }
+            if driven < 2 || torque_nm.is_some() || moved < SLIP_TOLERANCE {
+                break;
             }
         }
-        (force, kappa, tyre_limited)
+        (force, kappa, tyre_limited[0] || tyre_limited[1])
     }
 
     /// The ground forces at one instant. While the driven wheels turn slower than the launch
     /// speed the clutch slips: the engine is held at the launch speed and its inertia is not
     /// spun up. Once it has locked, the engine speed follows the actual wheel speeds
-    /// v·(1 + κ)/r, the torque the engine speed and the slips the torque, solved as a fixed
-    /// point (it contracts: a slip changes the speed by 1 + κ, the force by much less than the
-    /// slip stiffness). Between the two, the engine stays at the launch speed with the wheels
+    /// v·(1 + κ)/r. Between the two, the engine stays at the launch speed with the wheels
     /// turning at it; at the rev limit the limiter cuts the torque to what holds the engine
     /// there.
     fn drive(&self, at: &Instant, guess: [f64; 2]) -> Drive {
         let i = self.i;
         let slipping = rotating_mass_kg(i, at.gear, true);
-        let launch_torque = engine_torque(i, i.launch_rpm);
-        let clutch = self.axles_at(at, &slipping, launch_torque.0, guess);
-        if wheel_rpm(i, at.gear, at.v, clutch.1) <= i.launch_rpm {
-            return Drive::of(clutch, i.launch_rpm, launch_torque.1);
-        }
         let locked = rotating_mass_kg(i, at.gear, false);
-        let mut kappa = guess;
-        let mut rpm = engine_rpm(i, at.gear, at.v, kappa);
-        for _ in 0..MAX_PASSES {
-            let (_, next, _) = self.axles_at(at, &locked, engine_torque(i, rpm).0, kappa);
-            let moved = (0..2)
-                .map(|a| (next[a] - kappa[a]).abs())
-                .fold(0.0, f64::max);
-            kappa = next;
-            rpm = wheel_rpm(i, at.gear, at.v, kappa);
-            if moved < SLIP_TOLERANCE {
-                break;
+        let limit_slips = [0, 1].map(|a| {
+            self.traction[a]
+                .as_ref()
+                .map_or(0.0, |t| t.limit_slip(at.fz[a]))
+        });
+        // The clutch can slip only while the wheels turn slower than the launch speed at the
+        // most slip they can have, and must while they do at the most.
+        let may_slip = wheel_rpm(i, at.gear, at.v, [0.0; 2]) < i.launch_rpm;
+        let must_slip = wheel_rpm(i, at.gear, at.v, limit_slips) < i.launch_rpm;
+        if may_slip {
+            let clutch = self.axles(at, &slipping, None, guess);
+            if must_slip || wheel_rpm(i, at.gear, at.v, clutch.1) <= i.launch_rpm {
+                return Drive::of(clutch, i.launch_rpm, engine_torque(i, i.launch_rpm).1);
             }
         }
+        let axles = self.axles(at, &locked, None, guess);
+        let rpm = wheel_rpm(i, at.gear, at.v, axles.1);
         if rpm < i.launch_rpm {
-            return self.held_at(at, &slipping, launch_torque.0, i.launch_rpm, clutch.1);
+            let torque = engine_torque(i, i.launch_rpm).0;
+            return self.held_at(at, &slipping, torque, i.launch_rpm, axles.1);
         }
-        let (full, engine_limit) = engine_torque(i, rpm);
         if rpm > i.rev_limit_rpm {
-            return self.held_at(at, &locked, full, i.rev_limit_rpm, kappa);
+            let torque = engine_torque(i, rpm).0;
+            let held = self.held_at(at, &locked, torque, i.rev_limit_rpm, axles.1);
+            return Drive {
+                free_rpm: rpm,
+                ..held
+            };
         }
-        let axles = self.axles_at(at, &locked, full, kappa);
-        Drive::of(axles, wheel_rpm(i, at.gear, at.v, axles.1), engine_limit)
+        Drive::of(axles, rpm, engine_torque(i, rpm).1)
     }
 
     /// The engine held at `held_rpm` (the launch speed the clutch slips at, the rev limit the
@@ -216,7 +243,7 @@ impl<'a> Car<'a> {
     ) -> Drive {
         let i = self.i;
         let try_torque = |torque: f64, guess: [f64; 2]| {
-            let axles = self.axles_at(at, rotating_mass_kg, torque, guess);
+            let axles = self.axles(at, rotating_mass_kg, Some(torque), guess);
             let over = wheel_rpm(i, at.gear, at.v, axles.1) - held_rpm;
             (torque, axles, over)
         };
@@ -264,6 +291,7 @@ impl<'a> Car<'a> {
                 drive: 0.0,
                 fz,
                 rpm: 0.0,
+                free_rpm: 0.0,
                 kappa: [0.0; 2],
                 limit: Limit::Shift,
                 wheelie,
@@ -281,6 +309,7 @@ impl<'a> Car<'a> {
                 drive: ground,
                 fz,
                 rpm: d.rpm,
+                free_rpm: d.free_rpm,
                 kappa: d.kappa,
                 limit: d.limit,
                 wheelie,
@@ -311,17 +340,23 @@ impl<'a> Car<'a> {
     }
 
     /// Whether to change up: at the rev limit, or once the next gear gives more drive at the
-    /// wheels at the same wheel speed (the shift point of the two gears' drive curves).
+    /// wheels at the same wheel speed (the crossing of the two gears' drive curves).
     fn should_shift(&self, gear: usize, b: &Balance) -> bool {
+        self.shift_margin(gear, b) >= 0.0
+    }
+
+    /// How far past its shift point the car is, as the larger of rpm/limit − 1 (the engine
+    /// speed without the limiter's cut) and the next
+    /// gear's drive over this gear's − 1 (less 1e-9, so equal drive does not shift): continuous
+    /// in the speed, so the shift point is its root. Minus infinity in the last gear.
+    fn shift_margin(&self, gear: usize, b: &Balance) -> f64 {
         let i = self.i;
         if gear + 1 >= i.overall_ratios.len() {
-            return false;
-        }
-        if b.rpm >= i.rev_limit_rpm {
-            return true;
+            return f64::NEG_INFINITY;
         }
         let next_rpm = engine_rpm(i, gear + 1, b.v, b.kappa);
-        engine_drive(i, gear + 1, next_rpm) > engine_drive(i, gear, b.rpm)
+        let gain = engine_drive(i, gear + 1, next_rpm) / engine_drive(i, gear, b.rpm) - 1.0;
+        (b.free_rpm / i.rev_limit_rpm - 1.0).max(gain - 1e-9)
     }
 }
 
@@ -342,6 +377,8 @@ struct Drive {
     force: [f64; 2],
     kappa: [f64; 2],
     rpm: f64,
+    /// The engine speed without the rev limiter's cut.
+    free_rpm: f64,
     limit: Limit,
 }
 
@@ -352,6 +389,7 @@ impl Drive {
             force,
             kappa,
             rpm,
+            free_rpm: rpm,
             limit: if tyre_limited { Limit::Tyre } else { engine },
         }
     }
@@ -423,15 +461,30 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
             start = car.balance(v, in_gear, start.a, start.kappa);
         }
         let shifting = shift_left > 0.0;
-        let (h, end) = if shifting {
-            let h = dt_s.min(shift_left);
-            let v_end = (v + start.a * h).max(0.0);
-            (h, car.balance(v_end, None, start.a, start.kappa))
-        } else {
-            let (h, end, due) = car.until_shift(gear, &start, dt_s);
-            shift_due = due;
-            (h, end)
-        };
+        let in_gear = (!shifting).then_some(gear);
+        let h = if shifting { dt_s.min(shift_left) } else { dt_s };
+        let (mut h, mut end) = (h, car.heun_end(&start, in_gear, h));
+        let mut next = car.balance(
+            start.v + 0.5 * (start.a + end.a) * h,
+            in_gear,
+            end.a,
+            end.kappa,
+        );
+        if let Some(g) = in_gear
+            && start.a > 0.0
+            && car.should_shift(g, &next)
+        {
+            // The shift point lies inside the step: end the step just before it.
+            let v_shift = car.shift_speed(g, &start, &next);
+            (h, end) = car.step_to(&start, g, v_shift, h);
+            next = car.balance(
+                start.v + 0.5 * (start.a + end.a) * h,
+                in_gear,
+                end.a,
+                end.kappa,
+            );
+            shift_due = true;
+        }
         let a = 0.5 * (start.a + end.a);
         run.wheelie |= start.wheelie;
         let shares = i.drive_shares();
@@ -456,34 +509,76 @@ pub fn simulate(i: &AccelInputs, dt_s: f64, distance_m: f64, speed_mps: f64) -> 
         if shifting {
             shift_left -= h;
         }
-        let in_gear = (shift_left <= 0.0).then_some(gear);
-        start = car.balance(v, in_gear, end.a, end.kappa);
+        start = if shifting && shift_left <= 0.0 {
+            car.balance(v, Some(gear), end.a, end.kappa)
+        } else {
+            next
+        };
     }
     run.end_t_s = t;
     run
 }
 
 impl Car<'_> {
-    /// The step from `start` and the balance at its end: a whole step of `dt`, or the part
-    /// of it that ends where the shift rule first holds (bisection on the speed, ending just
-    /// before it, so the step never sees the next gear's or the limiter's force), and whether
-    /// it ends there.
-    fn until_shift(&self, gear: usize, start: &Balance, dt: f64) -> (f64, Balance, bool) {
-        let at = |v: f64, near: &Balance| self.balance(v.max(0.0), Some(gear), near.a, near.kappa);
-        let probe = at(start.v + start.a * dt, start);
-        if start.a <= 0.0 || !self.should_shift(gear, &probe) {
-            return (dt, probe, false);
-        }
-        let (mut lo, mut hi) = (*start, probe);
-        for _ in 0..SHIFT_BISECTIONS {
-            let mid = at(0.5 * (lo.v + hi.v), &lo);
-            if self.should_shift(gear, &mid) {
-                hi = mid
+    /// The balance at the end of a step of `h` from `start` as Heun's predictor sees it.
+    fn heun_end(&self, start: &Balance, gear: Option<usize>, h: f64) -> Balance {
+        self.balance((start.v + start.a * h).max(0.0), gear, start.a, start.kappa)
+    }
+
+    /// The speed, between `start` and `past` (past the shift point), where the shift margin
+    /// crosses zero, from below: Illinois regula falsi on the speed.
+    fn shift_speed(&self, gear: usize, start: &Balance, past: &Balance) -> f64 {
+        let margin = |b: &Balance| self.shift_margin(gear, b);
+        let (mut lo, mut hi) = (*start, *past);
+        let (mut m_lo, mut m_hi) = (margin(&lo), margin(&hi));
+        let mut side = 0;
+        for _ in 0..SHIFT_SEARCH_STEPS {
+            if hi.v - lo.v < 1e-12 * hi.v.max(1.0) || m_lo > -1e-12 {
+                break;
+            }
+            let v = if m_lo.is_finite() && m_hi > m_lo {
+                (lo.v * m_hi - hi.v * m_lo) / (m_hi - m_lo)
             } else {
-                lo = mid
+                0.5 * (lo.v + hi.v)
+            };
+            let mid = self.balance(v.clamp(lo.v, hi.v), Some(gear), lo.a, lo.kappa);
+            let m = margin(&mid);
+            if m >= 0.0 {
+                (hi, m_hi) = (mid, m);
+                if side == 1 {
+                    m_lo *= 0.5;
+                }
+                side = 1;
+            } else {
+                (lo, m_lo) = (mid, m);
+                if side == -1 {
+                    m_hi *= 0.5;
+                }
+                side = -1;
             }
         }
-        let h = ((lo.v - start.v) / start.a).clamp(0.0, dt);
-        (h, at(start.v + start.a * h, &lo), true)
+        lo.v
+    }
+
+    /// The Heun step from `start` that ends at speed `v_end` (at most `h_max` long), and the
+    /// predictor's balance at its end: h = 2·(v_end − v)/(a_start + a_end(h)), a fixed point
+    /// that settles in a few passes (the acceleration changes little over a step).
+    fn step_to(&self, start: &Balance, gear: usize, v_end: f64, h_max: f64) -> (f64, Balance) {
+        let mut h = ((v_end - start.v) / start.a).clamp(0.0, h_max);
+        let mut end = self.heun_end(start, Some(gear), h);
+        for _ in 0..MAX_PASSES {
+            let mean = 0.5 * (start.a + end.a);
+            let next = if mean > 0.0 {
+                (2.0 * (v_end - start.v) / (start.a + end.a)).clamp(0.0, h_max)
+            } else {
+                h
+            };
+            if (next - h).abs() < 1e-15 {
+                break;
+            }
+            h = next;
+            end = self.heun_end(start, Some(gear), h);
+        }
+        (h, end)
     }
 }

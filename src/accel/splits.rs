@@ -4,6 +4,7 @@
 use serde_json::{Value as Json, json};
 
 use super::{AccelInputs, Limit, Run, simulate};
+use crate::setup::choice::{Choice, SlipMode};
 use crate::table::{Cell, Column, Table};
 
 /// Time step of the run, s: halving it changes t(100 m) by less than 1 ms (a test holds this;
@@ -41,6 +42,8 @@ pub struct Splits {
 pub struct Accel {
     pub run: Run,
     pub splits: Splits,
+    /// What held the driven tyres' slip while they limited.
+    pub slip_mode: SlipMode,
     /// `accel_splits`, `accel_trace`.
     pub tables: Vec<Table>,
 }
@@ -53,6 +56,7 @@ impl Accel {
         Accel {
             run,
             splits,
+            slip_mode: inputs.slip_mode,
             tables,
         }
     }
@@ -72,6 +76,7 @@ impl Accel {
             })).collect::<Vec<_>>(),
             "limited_by_tyre_fraction": s.limited_by_tyre_fraction,
             "wheelie": s.wheelie,
+            "slip_mode": self.slip_mode.word(),
         })
     }
 }
@@ -225,8 +230,10 @@ fn trace_table(run: &Run) -> Table {
         Column::new("drive_force_n", "drive force", "N"),
         Column::new("fz_front_n", "Fz front axle", "N"),
         Column::new("fz_rear_n", "Fz rear axle", "N"),
-        Column::new("slip_ratio", "slip ratio", "-"),
+        Column::new("slip_ratio", "slip ratio, driven", "-"),
         Column::new("limit", "limited by", ""),
+        Column::new("slip_ratio_front", "slip ratio front", "-"),
+        Column::new("slip_ratio_rear", "slip ratio rear", "-"),
     ];
     let rows = run
         .samples
@@ -244,6 +251,8 @@ fn trace_table(run: &Run) -> Table {
                 Cell::number(s.fz_rear_n, "not finite"),
                 Cell::Number(s.slip_ratio),
                 Cell::from(s.limit.name()),
+                Cell::Number(s.slip_ratio_front),
+                Cell::Number(s.slip_ratio_rear),
             ]
         })
         .collect();

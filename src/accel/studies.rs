@@ -1,10 +1,11 @@
-//! The CG-height study and the sensitivity table together: run side by side on two threads,
-//! as tables and JSON.
+//! The CG-height study, the sensitivity table and the slip study together: run side by side
+//! on threads, as tables and JSON.
 
 use serde_json::{Value as Json, json};
 
 use super::cg_study::CgStudy;
 use super::sensitivity::{Sensitivity, sensitivities};
+use super::slip_study::SlipStudy;
 use super::study_inputs::StudyInputs;
 use crate::setup::choice::Choice;
 use crate::table::{Cell, Column, Table};
@@ -13,30 +14,46 @@ use crate::table::{Cell, Column, Table};
 pub struct AccelStudies {
     pub cg: CgStudy,
     pub sensitivity: Vec<Sensitivity>,
-    /// `accel_cg_study`, `accel_sensitivity`.
+    pub slip: SlipStudy,
+    /// `accel_cg_study`, `accel_sensitivity`, `accel_slip_study`.
     pub tables: Vec<Table>,
 }
 
 impl AccelStudies {
     pub fn of(inputs: &StudyInputs) -> AccelStudies {
-        let (cg, sensitivity) = std::thread::scope(|scope| {
+        let (cg, slip, sensitivity) = std::thread::scope(|scope| {
             let cg = scope.spawn(|| CgStudy::of(inputs));
+            let slip = scope.spawn(|| SlipStudy::of(&inputs.run));
             let sensitivity = sensitivities(inputs);
-            (cg.join(), sensitivity)
+            (cg.join(), slip.join(), sensitivity)
         });
-        // A panic inside the study is a bug; surface it rather than hide it.
+        // A panic inside a study is a bug; surface it rather than hide it.
         let cg = cg.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        let tables = vec![cg_table(&cg), sensitivity_table(&sensitivity)];
+        let slip = slip.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        let tables = vec![
+            cg_table(&cg),
+            sensitivity_table(&sensitivity),
+            slip_table(&slip),
+        ];
         AccelStudies {
             cg,
             sensitivity,
+            slip,
             tables,
         }
     }
 
-    /// `cg_study` and `sensitivity`, beside the run's own keys in the `accel` object.
+    /// `cg_study`, `sensitivity` and the slip study's keys, beside the run's own keys in the
+    /// `accel` object.
     pub fn json(&self) -> Json {
+        let slip = &self.slip;
         json!({
+            "best_target_slip": slip.best_target_slip,
+            "best_target_slip_t_75m_event_s": slip.at_best_target.t_75m_event_s,
+            "best_target_slip_t_100m_s": slip.at_best_target.t_100m_s,
+            "setup_target_slip_t_75m_event_s": slip.at_setup_target.t_75m_event_s,
+            "setup_target_slip_loss_s": slip.setup_target_loss_s(),
+            "peak_slip_t_75m_event_s": slip.at_peak.t_75m_event_s,
             "cg_study": {
                 "verdict": self.cg.verdict.text(),
                 "points": self.cg.points.iter().map(|p| json!({
@@ -128,6 +145,72 @@ fn sensitivity_table(rows: &[Sensitivity]) -> Table {
             Column::new("dt_100m_ms_per_step", "Δt 100 m per step", "ms"),
             Column::new("dt_75m_event_ms_per_step", "Δt event per step", "ms"),
             Column::new("dt_100m_s_per_unit", "Δt 100 m per unit", "s"),
+        ],
+        rows,
+    }
+}
+
+fn slip_table(slip: &SlipStudy) -> Table {
+    let row = |key: &str, quantity: &str, value: Cell, unit: &str| {
+        vec![
+            Cell::from(key),
+            Cell::from(quantity),
+            value,
+            Cell::from(unit),
+        ]
+    };
+    let rows = vec![
+        row(
+            "setup_target_slip",
+            "the setup's target slip",
+            Cell::Number(slip.setup_target_slip),
+            "-",
+        ),
+        row(
+            "setup_target_slip_t_75m_event_s",
+            "FS event, driver at that target",
+            reached(slip.at_setup_target.t_75m_event_s),
+            "s",
+        ),
+        row(
+            "best_target_slip",
+            "quickest fixed target slip",
+            Cell::Number(slip.best_target_slip),
+            "-",
+        ),
+        row(
+            "best_target_slip_t_75m_event_s",
+            "FS event, driver at the quickest",
+            reached(slip.at_best_target.t_75m_event_s),
+            "s",
+        ),
+        row(
+            "best_target_slip_t_100m_s",
+            "0-100 m, driver at the quickest",
+            reached(slip.at_best_target.t_100m_s),
+            "s",
+        ),
+        row(
+            "setup_target_slip_loss_ms",
+            "the setup's target loses",
+            reached(slip.setup_target_loss_s().map(|s| s * 1e3)),
+            "ms",
+        ),
+        row(
+            "peak_slip_t_75m_event_s",
+            "FS event, traction control at peak",
+            reached(slip.at_peak.t_75m_event_s),
+            "s",
+        ),
+    ];
+    Table {
+        id: "accel_slip_study".into(),
+        title: "What the driver's slip is worth".into(),
+        columns: vec![
+            Column::new("key", "key", ""),
+            Column::new("quantity", "quantity", ""),
+            Column::new("value", "value", ""),
+            Column::new("unit", "unit", ""),
         ],
         rows,
     }

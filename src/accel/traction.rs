@@ -23,10 +23,11 @@ const PEAK_INTERVALS: usize = 24;
 /// Scan points and golden-section steps of each peak search: 1e-8 of the range.
 const PEAK_SCAN: usize = 20;
 const PEAK_REFINE: usize = 30;
-/// A force within this of the asked one is the slip's solution, N (κ to ~1e-10).
-const FORCE_TOLERANCE_N: f64 = 1e-6;
-/// Step of the forward difference for the slip stiffness in the Newton steps.
-const SLOPE_STEP: f64 = 1e-7;
+/// A force within this of the asked one is the slip's solution, N (κ to ~1e-8, the engine
+/// speed to ~1e-8 of itself).
+const FORCE_TOLERANCE_N: f64 = 1e-3;
+/// The second starting point of the secant steps, beside the guess.
+const SECANT_STEP: f64 = 1e-6;
 
 /// One driven axle's tyres.
 pub struct AxleTraction<'a> {
@@ -107,36 +108,53 @@ impl<'a> AxleTraction<'a> {
         }
     }
 
-    /// The slip on the rising branch, within 0..=`kappa_limit`, where the axle gives `force`
-    /// (which is below its force at `kappa_limit`): safeguarded Newton from `guess`. A force the
-    /// tyre gives at zero slip already (offsets) is given at zero slip.
-    pub fn slip_for(&self, fz_n: f64, v: f64, force: f64, kappa_limit: f64, guess: f64) -> f64 {
-        let residual = |kappa| self.force(fz_n, kappa, v) - force;
+    /// The slip on the rising branch, within 0..=`kappa_limit`, where the axle gives the drive
+    /// `wanted(κ)` (which may move with the slip through the engine speed, and is below the
+    /// axle's force at `kappa_limit`): safeguarded secant steps from `guess`. A drive the tyre gives
+    /// at zero slip already (offsets, or none asked) is given at zero slip.
+    pub fn slip_for(
+        &self,
+        fz_n: f64,
+        v: f64,
+        wanted: &impl Fn(f64) -> f64,
+        kappa_limit: f64,
+        guess: f64,
+    ) -> f64 {
+        let residual = |kappa| self.force(fz_n, kappa, v) - wanted(kappa);
         let (mut lo, mut hi) = (0.0, kappa_limit);
-        if hi <= lo || residual(lo) >= 0.0 {
+        if hi <= lo || wanted(lo) <= 0.0 {
             return lo;
         }
+        // Secant steps from the guess and a point beside it, kept inside the bracket.
         let mut kappa = guess.clamp(lo, hi);
+        let mut r = residual(kappa);
+        if r.abs() <= FORCE_TOLERANCE_N {
+            return kappa;
+        }
+        let beside = if kappa + SECANT_STEP < hi {
+            kappa + SECANT_STEP
+        } else {
+            kappa - SECANT_STEP
+        };
+        let mut last = (beside, residual(beside));
         for _ in 0..100 {
-            let r = residual(kappa);
-            if r.abs() <= FORCE_TOLERANCE_N {
-                return kappa;
+            if r.abs() <= FORCE_TOLERANCE_N || hi - lo < 1e-14 {
+                break;
             }
             if r < 0.0 {
                 lo = kappa;
             } else {
                 hi = kappa;
             }
-            let slope = (residual(kappa + SLOPE_STEP) - r) / SLOPE_STEP;
-            let newton = kappa - r / slope;
-            kappa = if slope > 0.0 && newton > lo && newton < hi {
-                newton
+            let slope = (last.1 - r) / (last.0 - kappa);
+            let secant = kappa - r / slope;
+            last = (kappa, r);
+            kappa = if slope > 0.0 && secant > lo && secant < hi {
+                secant
             } else {
                 0.5 * (lo + hi)
             };
-            if hi - lo < 1e-14 {
-                break;
-            }
+            r = residual(kappa);
         }
         kappa
     }
