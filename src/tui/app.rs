@@ -128,6 +128,7 @@ impl Screen {
                 "powertrain.final_drive_ratio",
                 "powertrain.shift_time_s",
                 "driver.target_slip_ratio",
+                "driver.slip_mode",
                 "powertrain.front_torque_fraction",
                 "powertrain.power_cap_kw",
             ],
