@@ -86,8 +86,12 @@ proptest! {
                             // is missing only where the model or sweep has no such output.
                             match cell {
                                 Cell::Number(v) => prop_assert!(v.is_finite(), "{row:?}"),
+                                // The limits say in their own words where a car has none
+                                // (a speed it cannot hold, a top speed below the diagram's
+                                // lowest); `tests/limits.rs` checks those reasons.
                                 Cell::Missing { missing } => prop_assert!(
-                                    STRUCTURAL.contains(&missing.as_str()),
+                                    STRUCTURAL.contains(&missing.as_str())
+                                        || table.id.starts_with("limits_"),
                                     "missing value: {row:?}"
                                 ),
                                 Cell::Text(_) | Cell::Count(_) => {}

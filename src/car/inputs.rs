@@ -96,9 +96,9 @@ impl CarInputs {
             downforce_n_per_v2: 0.5 * rho * a.downforce_coefficient * a.reference_area_m2,
             drag_n_per_v2: 0.5 * rho * a.drag_coefficient * a.reference_area_m2,
             aero_front_fraction: a.front_balance_fraction,
-            // The one place the centre of pressure's height comes from: the CG height until
-            // the setup has a key of its own for it.
-            centre_of_pressure_height_m: v.cg_height_m,
+            // `aero.centre_of_pressure_height_m`, the CG height when the setup does not give it
+            // (as the acceleration run reads it).
+            centre_of_pressure_height_m: a.centre_of_pressure_height_m.unwrap_or(v.cg_height_m),
             rolling_base: setup.tyres.rolling_resistance_base,
             pressure_bar: setup.tyres.pressure_bar,
             tyres,

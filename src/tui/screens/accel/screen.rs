@@ -23,6 +23,7 @@ pub const EDITOR: &[&str] = &[
     "powertrain.final_drive_ratio",
     "powertrain.shift_time_s",
     "driver.target_slip_ratio",
+    "driver.slip_mode",
     "powertrain.front_torque_fraction",
     "powertrain.power_cap_kw",
 ];
