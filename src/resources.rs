@@ -7,7 +7,8 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::SystemTime;
 
 /// Which version of a file was loaded; `None` for a path with no file on disk (a built-in
-/// copy, which never changes).
+/// copy, which never changes). The modification time is the file system's stamp of the file,
+/// compared for equality only: no clock is read and no time enters a result.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Stamp {
     modified: SystemTime,

@@ -1,13 +1,15 @@
 //! The acceleration run against closed forms, in the limit where they hold, and the effects of
 //! the setup going the right way on the shipped cars.
 
+mod common;
+
 use std::path::Path;
 
 use trackside::accel::cg_study::CgStudy;
 use trackside::accel::sensitivity::{Sensitivity, sensitivities};
 use trackside::accel::{Accel, AccelInputs, StudyInputs, simulate};
 use trackside::derived::G;
-use trackside::setup::choice::{Layout, SlipMode};
+use trackside::setup::choice::Layout;
 use trackside::setup::{self, Override, Setup};
 use trackside::solve::solve;
 use trackside::tyre::Tyre;
@@ -30,35 +32,7 @@ fn endless_grip() -> Tyre {
 
 /// 300 kg pushed by a constant F = T·i/r = 100·5/0.25 = 2000 N, nothing else.
 fn constant_force() -> AccelInputs {
-    AccelInputs {
-        mass_kg: 300.0,
-        cg_height_m: 0.3,
-        wheelbase_m: 1.5,
-        front_weight_fraction: 0.5,
-        downforce_n_per_v2: 0.0,
-        drag_n_per_v2: 0.0,
-        aero_front_fraction: 0.5,
-        centre_of_pressure_height_m: 0.3,
-        slope_rad: 0.0,
-        rolling_base: 0.0,
-        pressure_bar: 1e12,
-        tyres: [endless_grip(), endless_grip()],
-        wheel_radius_m: [0.25, 0.25],
-        front_drive_fraction: 0.0,
-        grip_scale: 1.0,
-        slip_mode: SlipMode::Target,
-        target_slip_ratio: 0.1,
-        wheels_equivalent_mass_kg: [0.0, 0.0],
-        driveline_inertia_kgm2: 0.0,
-        torque_rpm: vec![0.0, 1e9],
-        torque_nm: vec![100.0, 100.0],
-        overall_ratios: vec![5.0],
-        efficiency: 1.0,
-        shift_time_s: 0.0,
-        rev_limit_rpm: 1e12,
-        power_cap_w: None,
-        launch_rpm: 0.0,
-    }
+    common::constant_force_car(endless_grip(), 0.5)
 }
 
 fn t100(i: &AccelInputs) -> f64 {

@@ -3,6 +3,8 @@
 //! and the effects that must go the right way (a heavier car is slower, traction control at
 //! the tyre's peak is never slower than a fixed slip target).
 
+mod common;
+
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -34,35 +36,7 @@ fn saturating_tyre(mu: f64, b: f64) -> Tyre {
 /// 300 kg, no resistances, no rotating inertia, a constant 100 N·m through an overall ratio
 /// of 5 on 0.25 m wheels (2000 N), rear-wheel drive on `tyre`.
 fn car(tyre: Tyre) -> AccelInputs {
-    AccelInputs {
-        mass_kg: 300.0,
-        cg_height_m: 0.3,
-        wheelbase_m: 1.5,
-        front_weight_fraction: 0.45,
-        downforce_n_per_v2: 0.0,
-        drag_n_per_v2: 0.0,
-        aero_front_fraction: 0.5,
-        centre_of_pressure_height_m: 0.3,
-        slope_rad: 0.0,
-        rolling_base: 0.0,
-        pressure_bar: 1e12,
-        tyres: [tyre.clone(), tyre],
-        wheel_radius_m: [0.25, 0.25],
-        front_drive_fraction: 0.0,
-        grip_scale: 1.0,
-        slip_mode: SlipMode::Target,
-        target_slip_ratio: 0.1,
-        wheels_equivalent_mass_kg: [0.0, 0.0],
-        driveline_inertia_kgm2: 0.0,
-        torque_rpm: vec![0.0, 1e9],
-        torque_nm: vec![100.0, 100.0],
-        overall_ratios: vec![5.0],
-        efficiency: 1.0,
-        shift_time_s: 0.0,
-        rev_limit_rpm: 1e12,
-        power_cap_w: None,
-        launch_rpm: 0.0,
-    }
+    common::constant_force_car(tyre, 0.45)
 }
 
 fn launch(i: &AccelInputs) -> trackside::accel::Sample {

@@ -78,3 +78,42 @@ pub fn rolling(fz_n: f64, vx_mps: f64) -> trackside::tyre::Operating {
         pressure_pa: None,
     }
 }
+
+/// 300 kg pushed by a constant F = T·i/r = 100·5/0.25 = 2000 N through rear-wheel drive on
+/// `tyre`: no resistances, no rotating inertia, no limiter.
+pub fn constant_force_car(
+    tyre: trackside::tyre::Tyre,
+    front_weight_fraction: f64,
+) -> trackside::accel::AccelInputs {
+    use trackside::accel::AccelInputs;
+    use trackside::setup::choice::SlipMode;
+    AccelInputs {
+        mass_kg: 300.0,
+        cg_height_m: 0.3,
+        wheelbase_m: 1.5,
+        front_weight_fraction,
+        downforce_n_per_v2: 0.0,
+        drag_n_per_v2: 0.0,
+        aero_front_fraction: 0.5,
+        centre_of_pressure_height_m: 0.3,
+        slope_rad: 0.0,
+        rolling_base: 0.0,
+        pressure_bar: 1e12,
+        tyres: [tyre.clone(), tyre],
+        wheel_radius_m: [0.25, 0.25],
+        front_drive_fraction: 0.0,
+        grip_scale: 1.0,
+        slip_mode: SlipMode::Target,
+        target_slip_ratio: 0.1,
+        wheels_equivalent_mass_kg: [0.0, 0.0],
+        driveline_inertia_kgm2: 0.0,
+        torque_rpm: vec![0.0, 1e9],
+        torque_nm: vec![100.0, 100.0],
+        overall_ratios: vec![5.0],
+        efficiency: 1.0,
+        shift_time_s: 0.0,
+        rev_limit_rpm: 1e12,
+        power_cap_w: None,
+        launch_rpm: 0.0,
+    }
+}
