@@ -34,6 +34,26 @@ pub struct Table {
     pub rows: Vec<Vec<Cell>>,
 }
 
+impl Table {
+    /// A table from its id, title, columns as (key, label, unit) and rows.
+    pub fn of(
+        id: &str,
+        title: &str,
+        columns: &[(&str, &str, &str)],
+        rows: Vec<Vec<Cell>>,
+    ) -> Table {
+        Table {
+            id: id.into(),
+            title: title.into(),
+            columns: columns
+                .iter()
+                .map(|(k, l, u)| Column::new(k, l, u))
+                .collect(),
+            rows,
+        }
+    }
+}
+
 impl Column {
     pub fn new(key: &str, label: &str, unit: &str) -> Self {
         Column {

@@ -9,24 +9,12 @@ use super::roll::front_roll_stiffness_share;
 use super::search::Limit;
 use super::skidpad::{Lap, Skidpad};
 use crate::derived::G;
-use crate::table::{Cell, Column, Table};
+use crate::table::{Cell, Table};
 
 const WHY: &str = "not finite for this setup";
 
 fn num(v: f64) -> Cell {
     Cell::number(v, WHY)
-}
-
-fn table(id: &str, title: &str, columns: &[(&str, &str, &str)], rows: Vec<Vec<Cell>>) -> Table {
-    Table {
-        id: id.into(),
-        title: title.into(),
-        columns: columns
-            .iter()
-            .map(|(k, l, u)| Column::new(k, l, u))
-            .collect(),
-        rows,
-    }
 }
 
 /// One row of missing cells saying why.
@@ -149,19 +137,19 @@ impl Limits {
             Err(e) => missing_row(SKIDPAD_COLUMNS.len(), e),
         };
         vec![
-            table(
+            Table::of(
                 "limits_speed",
                 "Limits at each speed",
                 &SPEED_COLUMNS,
                 speed,
             ),
-            table(
+            Table::of(
                 "limits_ggv",
                 "g-g-V envelope: the largest acceleration in each direction",
                 &GGV_COLUMNS,
                 ggv,
             ),
-            table(
+            Table::of(
                 "limits_skidpad",
                 "Skidpad: steady-state limit on the circle",
                 &SKIDPAD_COLUMNS,
@@ -183,7 +171,7 @@ impl Limits {
                 Cell::from(unit),
             ]
         };
-        table(
+        Table::of(
             "limits_car",
             "The quasi-steady car",
             &[

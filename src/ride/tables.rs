@@ -15,18 +15,6 @@ fn num(v: f64) -> Cell {
     Cell::number(v, WHY)
 }
 
-fn table(id: &str, title: &str, columns: &[(&str, &str, &str)], rows: Vec<Vec<Cell>>) -> Table {
-    Table {
-        id: id.into(),
-        title: title.into(),
-        columns: columns
-            .iter()
-            .map(|(k, l, u)| Column::new(k, l, u))
-            .collect(),
-        rows,
-    }
-}
-
 /// The short name of where a ranking damper comes from.
 pub fn source_name(source: Source) -> String {
     match source {
@@ -45,7 +33,7 @@ pub fn tables(solution: &Result<Solution, String>, inputs: &RideInputs) -> Vec<T
                 .iter()
                 .map(|(id, title, columns)| {
                     let missing = Cell::Missing { missing: e.clone() };
-                    table(id, title, columns, vec![vec![missing; columns.len()]])
+                    Table::of(id, title, columns, vec![vec![missing; columns.len()]])
                 })
                 .collect();
         }
@@ -64,7 +52,7 @@ pub fn tables(solution: &Result<Solution, String>, inputs: &RideInputs) -> Vec<T
     let mut out: Vec<Table> = specs
         .iter()
         .zip(rows)
-        .map(|((id, title, columns), rows)| table(id, title, columns, rows))
+        .map(|((id, title, columns), rows)| Table::of(id, title, columns, rows))
         .collect();
     out[2] = matrix(s);
     out
