@@ -115,6 +115,47 @@ pub fn maximise(
         .fold((best_s, best), |b, p| if p.1 > b.1 { p } else { b })
 }
 
+/// The end of a sign change of `f` on [`lo`, `hi`] where `f` ≤ 0 (f(lo) = `f_lo` ≤ 0 < f(hi) =
+/// `f_hi`), narrowed until the bracket is at most `tolerance` wide or `max_steps` evaluations
+/// have been spent: regula falsi, Illinois variant (Dowell and Jarratt 1971), where the end
+/// that stays twice running has its value halved so that both ends close in, and a step
+/// whose secant leaves the bracket bisects.
+pub fn last_non_positive(
+    f: impl Fn(f64) -> f64,
+    [mut lo, mut hi]: [f64; 2],
+    [mut f_lo, mut f_hi]: [f64; 2],
+    tolerance: f64,
+    max_steps: usize,
+) -> f64 {
+    let mut replaced_lo_last = None;
+    for _ in 0..max_steps {
+        if hi - lo <= tolerance {
+            break;
+        }
+        let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+        let x = if secant.is_finite() && secant > lo && secant < hi {
+            secant
+        } else {
+            0.5 * (lo + hi)
+        };
+        let fx = f(x);
+        if fx <= 0.0 {
+            (lo, f_lo) = (x, fx);
+            if replaced_lo_last == Some(true) {
+                f_hi *= 0.5;
+            }
+            replaced_lo_last = Some(true);
+        } else {
+            (hi, f_hi) = (x, fx);
+            if replaced_lo_last == Some(false) {
+                f_lo *= 0.5;
+            }
+            replaced_lo_last = Some(false);
+        }
+    }
+    lo
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

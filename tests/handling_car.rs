@@ -278,7 +278,9 @@ fn constant_mu_handling_limit_is_mu_g_at_every_roll_stiffness() {
 /// The handling's lateral limit at an analysis speed against the g-g-V's at the same speed on
 /// the team's car: the bicycle turns both wheels of an axle at one slip angle, free rolling,
 /// where the quasi-steady car lets each wheel reach its own peak while it drives against the
-/// resistance, so the handling limit is the lower, by less than 1 %.
+/// resistance, so the handling limit is the lower. At speed the drag's drive moves off the
+/// axle at its lateral limit (its wheels spin, the other axle drives), which widens the gap to
+/// 1.3 % at 35.8 m/s; it stays below 1.5 %.
 #[test]
 fn handling_limit_is_just_below_the_ggv_lateral_limit() {
     let setup = setup_with(&[]);
@@ -291,6 +293,6 @@ fn handling_limit_is_just_below_the_ggv_lateral_limit() {
             .unwrap()
             .magnitude_mps2;
         println!("{v} m/s: handling {limit}, g-g-V {ggv}");
-        assert!(limit <= ggv && limit > 0.99 * ggv, "{limit} against {ggv}");
+        assert!(limit <= ggv && limit > 0.985 * ggv, "{limit} against {ggv}");
     }
 }

@@ -49,14 +49,14 @@ fn shipped_track(name: &str, radius_m: f64, resolution_m: f64) -> Track {
 /// same shift time. What the lap leaves out is the driven tyres' slip: in the run the engine
 /// turns faster than the rolling wheels by the slip ratio, so the combustion car's clutch locks
 /// at a lower road speed (from then on the car carries its engine's inertia, some 230 kg in
-/// first gear) and part of the power goes into the slip; so the lap is the quicker. Measured: the AWD EV at a 20 %
-/// front torque share −0.6 % (within 1 %), the RWD combustion car −1.6 % (within 2 %). At the
-/// EV's own 40 % the lap is 2.4 % slower: the quasi-steady car shares the drive force by the
-/// torque split, so its front axle limits the launch, while the run's traction control holds
-/// each axle at its own peak and the rear gives its whole share (README, Lap).
+/// first gear) and part of the power goes into the slip; so the lap is the quicker. Both share
+/// an AWD drive alike: an axle asked more than its tyres give spins at its limit and the other
+/// takes the rest of the drive. Measured: the AWD EV at its own 40 % front torque share and at
+/// 20 % within 1 %, the RWD combustion car within 2 % (the figures in the README, Lap).
 #[test]
 fn the_acceleration_straight_gives_the_acceleration_run() {
     for (name, sets, within) in [
+        ("fs-ev.toml", vec![], 0.01),
         (
             "fs-ev.toml",
             vec!["powertrain.front_torque_fraction=0.2"],
@@ -140,7 +140,7 @@ fn point_mass_car() -> Car {
     inputs.power_cap_w = None;
     inputs.rev_limit_rpm = 30000.0;
     inputs.launch_rpm = 0.0;
-    inputs.wheels_equivalent_mass_kg = 0.0;
+    inputs.wheels_equivalent_mass_kg = [0.0, 0.0];
     inputs.driveline_inertia_kgm2 = 0.0;
     inputs.shift_time_s = 0.0;
     Car::new(&inputs)

@@ -5,9 +5,12 @@ mod common;
 
 use std::f64::consts::{PI, TAU};
 
+use trackside::accel::{AccelInputs, simulate};
 use trackside::car::search::largest_acceleration;
 use trackside::car::{Car, CarInputs, Limiter, Limits};
-use trackside::derived::{G, air_density_kg_m3};
+use trackside::derived::{G, air_density_kg_m3, wheel_inertia_kgm2};
+use trackside::numeric::interpolate;
+use trackside::setup::choice::Layout;
 use trackside::setup::{self, Override};
 use trackside::table::Cell;
 use trackside::tyre::axle::{Axle, AxleTyres, CURVE_SPEED_MPS};
@@ -48,9 +51,13 @@ fn relative(a: f64, b: f64) -> f64 {
 }
 
 /// With a constant-μ tyre each axle can give μ times its load whatever the load transfer, so
-/// the lateral limit is μ·g, less what the drive force against rolling resistance takes of
-/// each axle's friction circle: a_y = √((μ·g)² − (φ_i·R/m_i)²), m_i the axle's static mass,
-/// φ_i its share of the drive. Any roll-stiffness distribution (none lifts a wheel here).
+/// the lateral limit is μ·g, less what the drive force against rolling resistance R takes of
+/// the axles' friction circles. The torque split asks the rear for 0.6 of the drive on 0.53
+/// of the weight, so the rear's wheels spin at their limit first and the rising drive gives the
+/// front more, until both axles are at their limit with the same share of their friction
+/// used: a_y = √((μ·g)² − (R/m)²) (the powertrain has the drive for it at every speed; with a
+/// fixed share of the drive on each axle it would be the lower √((μ·g)² − (φ_r·R/m_r)²)).
+/// Any roll-stiffness distribution (none lifts a wheel here).
 #[test]
 fn constant_mu_lateral_limit_is_mu_g_at_every_speed_and_roll_stiffness() {
     for bars in [["0", "0"], ["20000", "0"], ["0", "15000"], ["8000", "8000"]] {
@@ -63,17 +70,11 @@ fn constant_mu_lateral_limit_is_mu_g_at_every_speed_and_roll_stiffness() {
         ));
         let ggv = l.ggv.as_ref().unwrap();
         let m = 285.0;
-        let axle_mass = [m * 0.47, m * 0.53];
-        let drive_share = [0.4, 0.6];
         for s in &ggv.speeds {
             let v = s.speed_mps;
             let c_rr = (0.01 + 0.0095 * (v * 3.6 / 100.0).powi(2)) / 5.0;
             let rolling = c_rr * m * G;
-            let expected = (0..2)
-                .map(|i| {
-                    ((MU * G).powi(2) - (drive_share[i] * rolling / axle_mass[i]).powi(2)).sqrt()
-                })
-                .fold(f64::INFINITY, f64::min);
+            let expected = ((MU * G).powi(2) - (rolling / m).powi(2)).sqrt();
             let lateral = s.lateral.as_ref().unwrap();
             assert!(
                 relative(lateral.magnitude_mps2, expected) < 1e-6,
@@ -296,40 +297,112 @@ fn support(
         .collect()
 }
 
-/// The axle's forces are the Minkowski sum of its two wheels' sets; for convex sets a force F
-/// belongs to it when F·u ≤ h_L(u) + h_R(u) for every direction u (Rockafellar, *Convex
-/// Analysis*, §13), h the support functions, each a maximisation over the wheel's slips.
-/// Directions within ±60° of F (2° apart) are checked; the right wheel is the mirror image.
-fn axle_can_give(
-    tyre: &Tyre,
+/// One axle's two wheels for the direct optimisation: the tyre at the axle's camber, the
+/// inflation pressure and the surface's grip; the right wheel is the mirror image.
+struct DirectAxle<'a> {
+    tyre: &'a Tyre,
     gamma: f64,
     pressure_pa: f64,
     grip: f64,
-    loads: [f64; 2],
-    force: [f64; 2],
-) -> bool {
-    let magnitude = force[0].hypot(force[1]);
-    if magnitude == 0.0 {
-        return true;
+}
+
+impl DirectAxle<'_> {
+    /// The support function of the axle's set of forces in each of `angles` (rad): the
+    /// axle's forces are the Minkowski sum of its two wheels' sets, whose support functions
+    /// add (Rockafellar, *Convex Analysis*, §13).
+    fn support(&self, loads: [f64; 2], angles: &[f64]) -> Vec<f64> {
+        let left: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), t.sin()]).collect();
+        let right: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), -t.sin()]).collect();
+        let h_left = support(self.tyre, loads[0], self.gamma, self.pressure_pa, &left);
+        let h_right = support(self.tyre, loads[1], self.gamma, self.pressure_pa, &right);
+        (0..angles.len())
+            .map(|k| self.grip * (h_left[k] + h_right[k]))
+            .collect()
     }
-    let theta = force[1].atan2(force[0]);
-    let angles: Vec<f64> = (-30..=30)
-        .map(|k| theta + (2.0 * k as f64).to_radians())
-        .collect();
-    let left: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), t.sin()]).collect();
-    let right: Vec<[f64; 2]> = angles.iter().map(|t| [t.cos(), -t.sin()]).collect();
-    let h_left = support(tyre, loads[0], gamma, pressure_pa, &left);
-    let h_right = support(tyre, loads[1], gamma, pressure_pa, &right);
-    angles
-        .iter()
-        .enumerate()
-        .all(|(k, t)| force[0] * t.cos() + force[1] * t.sin() <= grip * (h_left[k] + h_right[k]))
+
+    /// For convex sets a force F belongs to the axle's when F·u ≤ h(u) for every direction u;
+    /// directions within ±60° of F (2° apart) are checked.
+    fn can_give(&self, loads: [f64; 2], force: [f64; 2]) -> bool {
+        if force[0].hypot(force[1]) == 0.0 {
+            return true;
+        }
+        let theta = force[1].atan2(force[0]);
+        let angles: Vec<f64> = (-30..=30)
+            .map(|k| theta + (2.0 * k as f64).to_radians())
+            .collect();
+        let h = self.support(loads, &angles);
+        angles
+            .iter()
+            .zip(h)
+            .all(|(t, h)| force[0] * t.cos() + force[1] * t.sin() <= h)
+    }
+
+    /// The largest drive force Fx the axle gives with the lateral force `y`: the smallest of
+    /// (h(θ) − y·sin θ)/cos θ over directions θ with cos θ > 0 (every 2° within ±86°); `None`
+    /// when the lateral force alone is beyond the axle.
+    fn largest_drive(&self, loads: [f64; 2], y: f64) -> Option<f64> {
+        if !self.can_give(loads, [0.0, y]) {
+            return None;
+        }
+        let angles: Vec<f64> = (-43..=43).map(|k| (2.0 * k as f64).to_radians()).collect();
+        let h = self.support(loads, &angles);
+        Some(
+            angles
+                .iter()
+                .zip(h)
+                .map(|(t, h)| (h - y * t.sin()) / t.cos())
+                .fold(f64::INFINITY, f64::min),
+        )
+    }
+}
+
+/// The drive as the acceleration run shares it, worked here from the setup at one speed:
+/// each axle's share of the drive force (the torque split over the loaded radii), the mass
+/// each axle's drive spins up (its wheels' I/r² and its share of the engine side's
+/// I·i²/r_driven², none while the clutch slips), and the powertrain's drive force.
+struct DirectDrive {
+    share: [f64; 2],
+    rotating_mass_kg: [f64; 2],
+    drive_force_n: f64,
+}
+
+impl DirectDrive {
+    fn at(setup: &setup::Setup, car: &Car, v: f64) -> DirectDrive {
+        let p = &setup.powertrain;
+        let phi = match p.layout {
+            Layout::Rwd => 0.0,
+            Layout::Fwd => 1.0,
+            Layout::Awd => p.front_torque_fraction,
+        };
+        let wheels = [&setup.wheels.front, &setup.wheels.rear];
+        let r = wheels.map(|w| w.loaded_radius_m);
+        let per_radius = phi / r[0] + (1.0 - phi) / r[1];
+        let front = phi / r[0] / per_radius;
+        let share = [front, 1.0 - front];
+        let gear = car.gear_at(v).unwrap();
+        let engine_side = if gear.clutch_slips {
+            0.0
+        } else {
+            p.driveline_inertia_kgm2 * (gear.ratio * per_radius).powi(2)
+        };
+        DirectDrive {
+            share,
+            rotating_mass_kg: [0, 1].map(|a| {
+                2.0 * wheel_inertia_kgm2(wheels[a]) / r[a].powi(2) + share[a] * engine_side
+            }),
+            drive_force_n: car.drive_force_n(v),
+        }
+    }
 }
 
 /// The largest |a| in direction `direction_deg` at `v` by the direct optimisation: bisection
-/// on the magnitude between `bracket` (the lower end feasible, the upper not), the loads and
-/// axle forces of the trim, each axle checked by [`axle_can_give`] and the drive force by the
-/// powertrain.
+/// on the magnitude between `bracket` (the lower end feasible, the upper not), with the
+/// trim's wheel loads and lateral forces (the yaw balance) and its braking forces (the brake
+/// balance). A drive is shared as the acceleration run shares it, worked here again: each
+/// axle gives its share of the drive less its spin-up; an axle asked more than it gives spins
+/// at its largest drive [`DirectAxle::largest_drive`] (the one that does so at the lower
+/// drive first) and the other axle takes the rest, its share of the drive held to the
+/// powertrain's.
 fn direct_limit(
     setup: &setup::Setup,
     car: &Car,
@@ -341,7 +414,7 @@ fn direct_limit(
 }
 
 /// [`direct_limit`] asking only the axles `axles` (0 front, 1 rear) and not the powertrain
-/// when it leaves one out: that axle's own limit.
+/// when it leaves one out: that axle's own limit, at its share of the drive.
 fn direct_limit_of(
     setup: &setup::Setup,
     car: &Car,
@@ -355,21 +428,53 @@ fn direct_limit_of(
         setup.suspension.front.static_camber_rad,
         setup.suspension.rear.static_camber_rad,
     ];
-    let pressure = setup.tyres.pressure_bar * 1e5;
+    let axle = [0, 1].map(|i| DirectAxle {
+        tyre: &tyres[i],
+        gamma: -camber[i],
+        pressure_pa: setup.tyres.pressure_bar * 1e5,
+        grip: setup.environment.grip_scale,
+    });
+    let drive = DirectDrive::at(setup, car, v);
     let (sin, cos) = direction_deg.to_radians().sin_cos();
     let feasible = |a: f64| {
         let trim = car.trim(v, a * cos, a * sin);
-        (axles.len() < 2 || trim.powertrain_utilisation <= 1.0)
-            && axles.iter().all(|&i| {
-                axle_can_give(
-                    &tyres[i],
-                    -camber[i],
-                    pressure,
-                    setup.environment.grip_scale,
-                    trim.wheel_loads_n[i],
-                    trim.axle_force_n[i],
-                )
-            })
+        let loads = trim.wheel_loads_n;
+        let fx: f64 = trim.axle_force_n.iter().map(|f| f[0]).sum();
+        if fx <= 0.0 {
+            return axles
+                .iter()
+                .all(|&i| axle[i].can_give(loads[i], trim.axle_force_n[i]));
+        }
+        let y = trim.axle_force_n.map(|f| f[1]);
+        let spin_up = drive.rotating_mass_kg.map(|m| m * a * cos);
+        let full = fx + spin_up[0] + spin_up[1];
+        let x = [0, 1].map(|i| drive.share[i] * full - spin_up[i]);
+        let fits = [0, 1].map(|i| axle[i].can_give(loads[i], [x[i], y[i]]));
+        if axles.len() < 2 {
+            return fits[axles[0]];
+        }
+        if fits == [true, true] {
+            return full <= drive.drive_force_n;
+        }
+        if drive.share.contains(&0.0) {
+            return false;
+        }
+        let spins_at = |(i, largest): &(usize, f64)| (largest + spin_up[*i]) / drive.share[*i];
+        let first = (0..2)
+            .filter(|&i| !fits[i])
+            .map(|i| axle[i].largest_drive(loads[i], y[i]).map(|d| (i, d)))
+            .collect::<Option<Vec<_>>>()
+            .and_then(|s| {
+                s.into_iter()
+                    .min_by(|p, q| spins_at(p).total_cmp(&spins_at(q)))
+            });
+        let Some((spinning, largest)) = first else {
+            return false;
+        };
+        let other = 1 - spinning;
+        let rest = fx - largest;
+        axle[other].can_give(loads[other], [rest, y[other]])
+            && (rest + spin_up[other]) / drive.share[other] <= drive.drive_force_n
     };
     let [mut lo, mut hi] = bracket;
     assert!(
@@ -434,7 +539,7 @@ fn envelope_matches_a_direct_optimisation_over_the_slips_mf() {
             "suspension.front.static_camber_rad=-0.02",
             "suspension.rear.static_camber_rad=-0.01",
         ],
-        &[(12.0, 90.0), (22.0, 130.0), (34.0, 270.0)],
+        &[(12.0, 90.0), (22.0, 130.0), (34.0, 270.0), (10.0, 20.0)],
     );
 }
 
@@ -492,6 +597,91 @@ fn the_limiting_axle_changes_with_speed_and_the_skidpad_is_above_the_change() {
         no_drag.skidpad.as_ref().unwrap().left.limited_by,
         Limiter::Rear
     );
+}
+
+/// The driving limit at a_y = 0 against the acceleration run (`accel::simulate`, the second
+/// method: its own tyre curves, slip searches and powertrain) at the speeds from 5 to 12 m/s
+/// the run passes, within 0.5 %: each of its samples is the balance of the car at that speed with the slip at
+/// the tyre's peak (slip_mode = "peak"), the same wheel loads for the same aₓ. On the AWD
+/// car the front axle spins at its limit while the powertrain's torque limits (the rear's
+/// share); on the RWD car the rear's tyres limit; with the AWD car's final drive doubled on a
+/// flat torque curve without the power cap, both axles' tyres do. Samples in a shift or in another gear than the one that gives the most
+/// drive at their speed are left out, and so are those where the powertrain limits and its
+/// torque at the run's engine speed is not its torque at the rolling wheels' (on the power
+/// cap, or on a sloping torque curve): the run's engine turns faster than the rolling wheels
+/// by their slip, which the steady car leaves out (`car::powertrain`; the run's drive is 1.6 %
+/// below it at 16 m/s on the built-in car's power cap, 1.2 % above it at 12 m/s on the
+/// combustion car's rising torque curve).
+#[test]
+fn the_driving_limit_is_the_acceleration_run_s_at_the_same_speed() {
+    let cases: [(&str, &[&str], Limiter); 3] = [
+        ("fs-ev.toml", &[], Limiter::Powertrain),
+        ("fs-combustion.toml", &[], Limiter::Rear),
+        (
+            "fs-ev.toml",
+            &[
+                "powertrain.final_drive_ratio=23",
+                "powertrain.torque_nm=[84, 84, 84, 84, 84]",
+                "powertrain.power_cap_kw=2000",
+            ],
+            Limiter::Rear,
+        ),
+    ];
+    for (name, sets, limiter) in cases {
+        let setup = setup_with(name, sets);
+        let inputs = CarInputs::of(&setup);
+        let car = Car::new(&inputs);
+        let accel = AccelInputs::of(&setup, inputs.tyres.clone());
+        let run = simulate(&accel, 0.001, 150.0, 0.0);
+        let shifting = |t: f64| {
+            run.shifts
+                .iter()
+                .any(|s| t >= s.t_s && t <= s.t_s + setup.powertrain.shift_time_s)
+        };
+        let mut compared = 0;
+        for target in [5.0, 6.0, 7.0, 8.0, 10.0, 12.0] {
+            let Some(sample) = run.samples.iter().find(|s| s.v_mps >= target) else {
+                continue;
+            };
+            let v = sample.v_mps;
+            let best_gear = car.gear_at(v).map(|g| g.index + 1);
+            if shifting(sample.t_s) || best_gear != Some(sample.gear) {
+                continue;
+            }
+            let limit = largest_acceleration(&car, v, 1.0, 0.0).unwrap();
+            let p = &setup.powertrain;
+            let torque = |rpm: f64| {
+                let full = interpolate(&p.torque_rpm, &p.torque_nm, rpm);
+                let cap = p
+                    .power_cap_kw
+                    .map_or(f64::INFINITY, |kw| kw * 1e3 / (rpm * TAU / 60.0));
+                full.min(cap)
+            };
+            let rolling_rpm = car.gear_at(v).unwrap().rpm;
+            if limit.limited_by == Limiter::Powertrain
+                && relative(torque(sample.rpm), torque(rolling_rpm)) > 1e-9
+            {
+                continue;
+            }
+            println!(
+                "{name} {sets:?} at {v:.3} m/s: {} against the run's {} m/s² ({})",
+                limit.magnitude_mps2,
+                sample.a_mps2,
+                limit.limited_by.name()
+            );
+            assert!(
+                relative(limit.magnitude_mps2, sample.a_mps2) < 0.005,
+                "{name} {sets:?} at {v} m/s: {} against the run's {}",
+                limit.magnitude_mps2,
+                sample.a_mps2
+            );
+            if v < 10.0 {
+                assert_eq!(limit.limited_by, limiter, "{name} {sets:?} at {v} m/s");
+            }
+            compared += 1;
+        }
+        assert!(compared >= 3, "{name} {sets:?}: {compared} speeds compared");
+    }
 }
 
 /// Every shipped setup has every figure, and older setups without the new keys take the

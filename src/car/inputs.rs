@@ -50,9 +50,10 @@ pub struct CarInputs {
     pub rev_limit_rpm: f64,
     pub power_cap_w: Option<f64>,
     pub launch_rpm: f64,
-    /// Σ I/r² of the four wheels, kg: what spinning them up adds to the mass the powertrain
-    /// accelerates (Gillespie ch. 2, "effective mass"; the acceleration run's rule).
-    pub wheels_equivalent_mass_kg: f64,
+    /// Σ I/r² of each axle's two wheels (front, rear), kg: what spinning them up adds to the
+    /// mass the powertrain accelerates (Gillespie ch. 2, "effective mass"; the acceleration
+    /// run's rule).
+    pub wheels_equivalent_mass_kg: [f64; 2],
     /// Engine-side inertia, kg·m², seen at the wheels as I·i²/r² with r the driven radius
     /// (`derived::driven_radius_m`).
     pub driveline_inertia_kgm2: f64,
@@ -132,7 +133,10 @@ impl CarInputs {
             rev_limit_rpm: p.rev_limit_rpm,
             power_cap_w: p.power_cap_kw.map(|kw| kw * 1e3),
             launch_rpm: p.launch_rpm,
-            wheels_equivalent_mass_kg: derived.wheels_equivalent_mass_kg,
+            wheels_equivalent_mass_kg: [
+                2.0 * derived.front_wheel_inertia_kgm2 / setup.wheels.front.loaded_radius_m.powi(2),
+                2.0 * derived.rear_wheel_inertia_kgm2 / setup.wheels.rear.loaded_radius_m.powi(2),
+            ],
             driveline_inertia_kgm2: p.driveline_inertia_kgm2,
             driven_radius_m: driven_radius_m(
                 front_drive_share(setup),

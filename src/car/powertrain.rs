@@ -3,7 +3,8 @@
 //! It mirrors the acceleration run's engine (`accel::simulate`): engine speed from the wheel
 //! speed through the gear's overall ratio (never below the launch speed, the clutch slipping),
 //! the full-load torque interpolated on the curve, held to the power cap at the shaft, then
-//! T·i·η/r at the wheels; the rear wheels set the engine speed unless only the front is driven.
+//! T·i·η/r at the wheels, r the driven radius (`derived::driven_radius_m`: the torque split's
+//! input speed turns with the driven wheels' mean 1/r).
 //! Two differences, both of a steady state: the wheels roll without the driver's slip target,
 //! and a gear gives nothing above its rev limit (no limiter fade). The drive force at v is the
 //! largest over the gears.
@@ -46,11 +47,6 @@ const SEARCH_STEP_MPS: f64 = 0.5;
 
 impl Powertrain {
     pub fn of(inputs: &CarInputs) -> Powertrain {
-        let drive_radius_m = if inputs.front_drive_fraction >= 1.0 {
-            inputs.wheel_radius_m[0]
-        } else {
-            inputs.wheel_radius_m[1]
-        };
         Powertrain {
             torque_rpm: inputs.torque_rpm.clone(),
             torque_nm: inputs.torque_nm.clone(),
@@ -59,7 +55,7 @@ impl Powertrain {
             rev_limit_rpm: inputs.rev_limit_rpm,
             power_cap_w: inputs.power_cap_w,
             launch_rpm: inputs.launch_rpm,
-            drive_radius_m,
+            drive_radius_m: inputs.driven_radius_m,
         }
     }
 

@@ -6,9 +6,17 @@
 //!   F_yr = m·a_y·a/L (the bicycle model's split; the yaw moment of unequal left and right
 //!   longitudinal forces and the steer angle's tilt of the front forces are neglected);
 //! - longitudinal, F_x = m·aₓ + D + R on level ground (D the drag, R the rolling resistance
-//!   c_rr·(W + downforce), NOTES.md §1.2.2): when positive, from the driven axles by the
-//!   torque split (turned into force shares by the loaded radii) and held to the powertrain's
-//!   drive force at v; when negative, from the brakes by the brake balance.
+//!   c_rr·(W + downforce), NOTES.md §1.2.2): when negative, from the brakes by the brake
+//!   balance; when positive, from the driven axles as the acceleration run drives them
+//!   (`accel::simulate`): the powertrain's drive T (at the wheels) gives each axle its share
+//!   s_a (the torque split turned into force shares by the loaded radii), of which the axle's
+//!   rotating mass m_a (its wheels' I/r², its share of the engine side's) takes m_a·aₓ to spin
+//!   up, and its tyres give the rest, at most X_a, the axle's largest drive force at its lateral
+//!   force (an undriven axle's tyres spin its wheels up: −m_a·aₓ). So T = F_x + Σ m_a·aₓ while
+//!   every axle grips. When the split asks more of one driven axle than its tyres give, its
+//!   wheels spin at their limit (it gives X_a, its excess drive spinning its wheels) and T
+//!   rises until the other axle makes up F_x: T = (F_x − X_a + m_b·aₓ)/s_b. T is held to the
+//!   powertrain's drive force at v, so that its limit is the lap's (F − D − R)/m_eff.
 //!
 //! An axle's force is shared between its two wheels in the axle force's direction, each in
 //! proportion to its capacity in that direction (the wheel's envelope at its load), so the
@@ -23,6 +31,7 @@ use super::loads::{LEFT, LoadModel, RIGHT, WheelLoads};
 use super::powertrain::{Gear, Powertrain};
 use super::resistance::Resistance;
 use super::roll::roll_stiffness_nm_per_rad;
+use crate::numeric::last_non_positive;
 
 /// What stops the car at a limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,24 +60,49 @@ pub struct Trim {
     pub wheel_loads_n: WheelLoads,
     /// (Fx, Fy) each axle must give, vehicle axes, N.
     pub axle_force_n: [[f64; 2]; 2],
-    /// Each axle's force over what its two wheels can give in its direction.
+    /// Each axle's force over what its two wheels can give in its direction (1 for an axle
+    /// whose wheels spin at their limit).
     pub axle_utilisation: [f64; 2],
-    /// The drive force needed over the powertrain's at this speed (0 when braking).
+    /// The driven axle (0 front, 1 rear) whose wheels spin at their limit while the drive
+    /// rises for the other axle's share, if any.
+    pub spinning: Option<usize>,
+    /// The drive the powertrain must give over what it has at this speed (0 when braking).
     pub powertrain_utilisation: f64,
 }
 
 impl Trim {
-    /// The most utilised of the axles and the powertrain, and its utilisation.
+    /// The most utilised of the axles and the powertrain, and its utilisation. An axle whose
+    /// wheels spin is at its limit but does not stop the car: more drive still reaches the
+    /// other axle, so it is left out.
     pub fn limit(&self) -> (Limiter, f64) {
-        [
-            (Limiter::Front, self.axle_utilisation[0]),
-            (Limiter::Rear, self.axle_utilisation[1]),
-            (Limiter::Powertrain, self.powertrain_utilisation),
-        ]
-        .into_iter()
-        .fold((Limiter::Front, f64::NEG_INFINITY), |best, p| {
-            if p.1 > best.1 { p } else { best }
-        })
+        self.gripping_axles()
+            .chain([(Limiter::Powertrain, self.powertrain_utilisation)])
+            .fold((Limiter::Front, f64::NEG_INFINITY), |best, p| {
+                if p.1 > best.1 { p } else { best }
+            })
+    }
+
+    /// How close the tyres are to their limit, the powertrain aside: the most utilised axle
+    /// whose wheels do not spin, and, while one spins, the powertrain too (the other axle's
+    /// share of the drive is then all more drive gives).
+    pub fn grip_utilisation(&self) -> f64 {
+        let axles = self
+            .gripping_axles()
+            .map(|p| p.1)
+            .fold(f64::NEG_INFINITY, f64::max);
+        match self.spinning {
+            Some(_) => axles.max(self.powertrain_utilisation),
+            None => axles,
+        }
+    }
+
+    fn gripping_axles(&self) -> impl Iterator<Item = (Limiter, f64)> {
+        [Limiter::Front, Limiter::Rear]
+            .into_iter()
+            .zip(self.axle_utilisation)
+            .enumerate()
+            .filter(|(i, _)| self.spinning != Some(*i))
+            .map(|(_, p)| p)
     }
 
     /// Every axle and the powertrain can give what the point asks.
@@ -89,14 +123,16 @@ pub struct Car {
     mass_kg: f64,
     /// F_yf = m·a_y·lateral_share[0], F_yr = m·a_y·lateral_share[1].
     lateral_share: [f64; 2],
-    /// The front axle's share of a drive force and of a braking force.
-    front_drive_share: f64,
+    /// Each axle's share of the drive force (the torque split turned into forces by the loaded
+    /// radii), and the front axle's of a braking force.
+    drive_share: [f64; 2],
     front_brake_share: f64,
     powertrain: Powertrain,
     top_speed_mps: f64,
     envelopes: [WheelEnvelope; 2],
     roll_stiffness_nm_per_rad: [f64; 2],
-    wheels_equivalent_mass_kg: f64,
+    /// Σ I/r² of each axle's wheels, kg.
+    wheels_equivalent_mass_kg: [f64; 2],
     /// I/r² of the engine-side inertia, kg per (overall ratio)².
     driveline_mass_per_ratio2_kg: f64,
     shift_time_s: f64,
@@ -109,6 +145,7 @@ impl Car {
         let [r_front, r_rear] = inputs.wheel_radius_m;
         let phi = inputs.front_drive_fraction;
         let front_drive_share = (phi / r_front) / (phi / r_front + (1.0 - phi) / r_rear);
+        let drive_share = [front_drive_share, 1.0 - front_drive_share];
         let resistance = Resistance::of(inputs);
         let powertrain = Powertrain::of(inputs);
         let top_speed_mps = powertrain.top_speed_mps(|v| resistance.at(v));
@@ -139,7 +176,7 @@ impl Car {
             resistance,
             mass_kg: inputs.mass_kg,
             lateral_share: [b / l, a / l],
-            front_drive_share,
+            drive_share,
             front_brake_share: inputs.brake_front_share,
             powertrain,
             top_speed_mps,
@@ -166,7 +203,18 @@ impl Car {
         let driveline = gear.filter(|g| !g.clutch_slips).map_or(0.0, |g| {
             self.driveline_mass_per_ratio2_kg * g.ratio * g.ratio
         });
-        self.mass_kg + self.wheels_equivalent_mass_kg + driveline
+        self.mass_kg + self.wheels_equivalent_mass_kg.iter().sum::<f64>() + driveline
+    }
+
+    /// The rotating mass each axle's drive spins up at `v_mps` in the gear of [`Car::gear_at`],
+    /// kg: its wheels' I/r² and its share of the engine side's, as the acceleration run has it
+    /// (`accel::powertrain::rotating_mass_kg`; the shares of [`Car::effective_mass_kg`]).
+    fn rotating_mass_kg(&self, v_mps: f64) -> [f64; 2] {
+        let gear = self.gear_at(v_mps);
+        let driveline = gear.filter(|g| !g.clutch_slips).map_or(0.0, |g| {
+            self.driveline_mass_per_ratio2_kg * g.ratio * g.ratio
+        });
+        [0, 1].map(|a| self.wheels_equivalent_mass_kg[a] + self.drive_share[a] * driveline)
     }
 
     /// How long the drive is interrupted at an upshift, s.
@@ -223,6 +271,7 @@ impl Car {
             v_mps,
             resistance_n: self.resistance.at(v_mps),
             drive_force_n: self.powertrain.drive_force_n(v_mps),
+            rotating_mass_kg: self.rotating_mass_kg(v_mps),
         }
     }
 
@@ -239,7 +288,13 @@ pub struct AtSpeed<'a> {
     v_mps: f64,
     resistance_n: f64,
     drive_force_n: f64,
+    rotating_mass_kg: [f64; 2],
 }
+
+/// A driven axle's drive force is narrowed to this share of the force its split asks, N/N.
+const DRIVE_TOLERANCE: f64 = 1e-9;
+/// Steps of that search at most (it takes about ten).
+const DRIVE_STEPS: usize = 100;
 
 impl AtSpeed<'_> {
     /// The wheel loads and what the car asks of its axles at accelerations (`ax_mps2`,
@@ -248,40 +303,105 @@ impl AtSpeed<'_> {
         let car = self.car;
         let loads = car.loads.wheel_loads_n(self.v_mps, ax_mps2, ay_mps2);
         let fx = car.mass_kg * ax_mps2 + self.resistance_n;
-        let (front_x_share, powertrain_utilisation) = if fx > 0.0 {
-            (car.front_drive_share, fx / self.drive_force_n)
-        } else {
-            (car.front_brake_share, 0.0)
-        };
         let fy = car.mass_kg * ay_mps2;
-        let axle_force_n = [
-            [fx * front_x_share, fy * car.lateral_share[0]],
-            [fx * (1.0 - front_x_share), fy * car.lateral_share[1]],
-        ];
-        let axle_utilisation = std::array::from_fn(|i| {
-            let [x, y] = axle_force_n[i];
-            let magnitude = (x * x + y * y).sqrt();
-            if magnitude == 0.0 {
-                return 0.0;
-            }
-            let angle = y.atan2(x);
-            let envelope = &car.envelopes[i];
-            // The right wheel is the mirror image: its capacity at θ is the tyre's at −θ.
-            let capacity = envelope.capacity_n(angle, loads[i][LEFT])
-                + envelope.capacity_n(-angle, loads[i][RIGHT]);
-            let utilisation = magnitude / capacity;
-            // A tyre without a usable envelope gives nothing.
-            if utilisation.is_nan() {
-                f64::INFINITY
-            } else {
-                utilisation
-            }
-        });
+        let lateral = [0, 1].map(|i| fy * car.lateral_share[i]);
+        let force = |x: [f64; 2]| [[x[0], lateral[0]], [x[1], lateral[1]]];
+        if fx <= 0.0 {
+            let brake = [car.front_brake_share, 1.0 - car.front_brake_share];
+            let axle_force_n = force(brake.map(|s| s * fx));
+            return Trim {
+                wheel_loads_n: loads,
+                axle_force_n,
+                axle_utilisation: [0, 1].map(|i| self.utilisation(i, loads[i], axle_force_n[i])),
+                spinning: None,
+                powertrain_utilisation: 0.0,
+            };
+        }
+        // The drive T spins up the rotating masses as well: each axle's tyres give its share
+        // of T less its own spin-up (an undriven axle's tyres spin its wheels up).
+        let spin_up = self.rotating_mass_kg.map(|m| m * ax_mps2);
+        let mut drive = fx + spin_up[0] + spin_up[1];
+        let mut axle_force_n = force([0, 1].map(|a| car.drive_share[a] * drive - spin_up[a]));
+        let mut axle_utilisation = [0, 1].map(|i| self.utilisation(i, loads[i], axle_force_n[i]));
+        let spinning = self.first_to_spin(&loads, &axle_force_n, &axle_utilisation, &spin_up);
+        if let Some((a, largest)) = spinning {
+            let b = 1 - a;
+            axle_force_n[a][0] = largest;
+            axle_force_n[b][0] = fx - largest;
+            axle_utilisation[a] = 1.0;
+            axle_utilisation[b] = self.utilisation(b, loads[b], axle_force_n[b]);
+            drive = (axle_force_n[b][0] + spin_up[b]) / car.drive_share[b];
+        }
         Trim {
             wheel_loads_n: loads,
             axle_force_n,
             axle_utilisation,
-            powertrain_utilisation,
+            spinning: spinning.map(|(a, _)| a),
+            powertrain_utilisation: drive / self.drive_force_n,
         }
+    }
+
+    /// What axle `axle`'s two wheels can give in the direction `angle_rad` at their loads, N.
+    fn capacity_n(&self, axle: usize, angle_rad: f64, loads: [f64; 2]) -> f64 {
+        let envelope = &self.car.envelopes[axle];
+        // The right wheel is the mirror image: its capacity at θ is the tyre's at −θ.
+        envelope.capacity_n(angle_rad, loads[LEFT]) + envelope.capacity_n(-angle_rad, loads[RIGHT])
+    }
+
+    /// Axle `axle`'s force (Fx, Fy) over what its wheels can give in its direction; infinite
+    /// for a tyre without a usable envelope, which gives nothing.
+    fn utilisation(&self, axle: usize, loads: [f64; 2], [x, y]: [f64; 2]) -> f64 {
+        let magnitude = (x * x + y * y).sqrt();
+        if magnitude == 0.0 {
+            return 0.0;
+        }
+        let utilisation = magnitude / self.capacity_n(axle, y.atan2(x), loads);
+        if utilisation.is_nan() {
+            f64::INFINITY
+        } else {
+            utilisation
+        }
+    }
+
+    /// The driven axle whose wheels spin first as the drive rises, when the split asks more of
+    /// it than its tyres give at its lateral force and the other axle is driven too, with the
+    /// most drive force its tyres give there (it spins once its share of the drive, less its
+    /// spin-up `spin_up`, exceeds that); `None` when no axle spins or one cannot even give its
+    /// lateral force (the point is beyond that axle whatever the drive).
+    fn first_to_spin(
+        &self,
+        loads: &WheelLoads,
+        forces: &[[f64; 2]; 2],
+        utilisation: &[f64; 2],
+        spin_up: &[f64; 2],
+    ) -> Option<(usize, f64)> {
+        let share = self.car.drive_share;
+        if share.contains(&0.0) {
+            return None;
+        }
+        let spins_at = |(a, largest): &(usize, f64)| (largest + spin_up[*a]) / share[*a];
+        (0..2)
+            .filter(|&a| utilisation[a] > 1.0 && forces[a][0] > 0.0)
+            .map(|a| self.largest_drive_n(a, loads[a], forces[a]).map(|x| (a, x)))
+            .collect::<Option<Vec<_>>>()?
+            .into_iter()
+            .min_by(|p, q| spins_at(p).total_cmp(&spins_at(q)))
+    }
+
+    /// The largest drive force axle `axle` gives with the lateral force of `[x, y]` (a force
+    /// beyond its wheels, x > 0), N; `None` when the lateral force alone is beyond them.
+    fn largest_drive_n(&self, axle: usize, loads: [f64; 2], [x, y]: [f64; 2]) -> Option<f64> {
+        let excess = |drive: f64| self.utilisation(axle, loads, [drive, y]) - 1.0;
+        let at_none = excess(0.0);
+        if at_none.is_nan() || at_none > 0.0 {
+            return None;
+        }
+        Some(last_non_positive(
+            excess,
+            [0.0, x],
+            [at_none, excess(x)],
+            DRIVE_TOLERANCE * x,
+            DRIVE_STEPS,
+        ))
     }
 }

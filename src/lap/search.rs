@@ -5,6 +5,7 @@
 use crate::car::Car;
 use crate::car::trim::AtSpeed;
 use crate::derived::G;
+use crate::numeric::last_non_positive;
 
 /// The acceleration is narrowed to this, m/s².
 const TOLERANCE_MPS2: f64 = 1e-7;
@@ -15,11 +16,11 @@ const MAX_STEPS: usize = 200;
 /// The speed is narrowed to this, m/s.
 const SPEED_TOLERANCE_MPS: f64 = 1e-9;
 
-/// How far beyond its limit the more loaded axle is at (aₓ, a_y): its force over what its
-/// two wheels can give, less one (the powertrain is left to the caller).
+/// How far beyond their limit the tyres are at (aₓ, a_y): the trim's grip utilisation less
+/// one (the more utilised gripping axle; the powertrain only while a driven axle spins and
+/// the other's share of the drive is all more drive gives, otherwise left to the caller).
 fn tyre_excess(at: &AtSpeed, ax_mps2: f64, ay_mps2: f64) -> f64 {
-    let trim = at.trim(ax_mps2, ay_mps2);
-    trim.axle_utilisation[0].max(trim.axle_utilisation[1]) - 1.0
+    at.trim(ax_mps2, ay_mps2).grip_utilisation() - 1.0
 }
 
 /// The largest |aₓ| (`sign` 1 driving, −1 braking) the tyres give at `ay_mps2` at the speed
@@ -40,35 +41,7 @@ pub fn tyre_limited_ax(at: &AtSpeed, ay_mps2: f64, sign: f64) -> f64 {
         }
         f_hi = excess(hi);
     }
-    // Illinois: when the same end is replaced twice running, the other end's value is halved,
-    // so both ends close in; a step with no usable secant bisects.
-    let mut replaced_lo_last = None;
-    for _ in 0..MAX_STEPS {
-        if hi - lo <= TOLERANCE_MPS2 {
-            break;
-        }
-        let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
-        let x = if secant.is_finite() && secant > lo && secant < hi {
-            secant
-        } else {
-            0.5 * (lo + hi)
-        };
-        let f = excess(x);
-        if f <= 0.0 {
-            (lo, f_lo) = (x, f);
-            if replaced_lo_last == Some(true) {
-                f_hi *= 0.5;
-            }
-            replaced_lo_last = Some(true);
-        } else {
-            (hi, f_hi) = (x, f);
-            if replaced_lo_last == Some(false) {
-                f_lo *= 0.5;
-            }
-            replaced_lo_last = Some(false);
-        }
-    }
-    lo
+    last_non_positive(excess, [lo, hi], [f_lo, f_hi], TOLERANCE_MPS2, MAX_STEPS)
 }
 
 /// The fastest speed the car holds steadily on a straight: its top speed, or, when its tyres
