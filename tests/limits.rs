@@ -339,7 +339,8 @@ impl DirectAxle<'_> {
 
     /// The largest drive force Fx the axle gives with the lateral force `y`: the smallest of
     /// (h(θ) − y·sin θ)/cos θ over directions θ with cos θ > 0 (every 2° within ±86°); `None`
-    /// when the lateral force alone is beyond the axle.
+    /// when the lateral force alone is beyond the axle (a lateral limit that lies at some drive
+    /// rather than none is left out: the check is the stricter by that).
     fn largest_drive(&self, loads: [f64; 2], y: f64) -> Option<f64> {
         if !self.can_give(loads, [0.0, y]) {
             return None;

@@ -25,7 +25,9 @@ use crate::tyre::axle::CURVE_SPEED_MPS;
 use crate::tyre::{Operating, Tyre};
 
 /// Directions of the table, uniform over the full turn.
-const DIRECTIONS: usize = 72;
+pub const DIRECTIONS: usize = 72;
+/// The angle between two directions of the table, rad.
+pub const DIRECTION_STEP_RAD: f64 = TAU / DIRECTIONS as f64;
 /// Rays of combined slip searched at each load.
 const RAYS: usize = 36;
 /// Loads of the table, 0 included.
@@ -180,30 +182,71 @@ impl WheelEnvelope {
     /// at load `fz_n`, N; zero for a wheel off the ground. Beyond the table's largest load the
     /// last slope carries on.
     pub fn capacity_n(&self, angle_rad: f64, fz_n: f64) -> f64 {
-        if fz_n.is_nan() || fz_n <= 0.0 {
+        self.at_load(fz_n).capacity_n(angle_rad)
+    }
+
+    /// The envelope at load `fz_n`, for look-ups in several directions at one load.
+    pub fn at_load(&self, fz_n: f64) -> EnvelopeAtLoad<'_> {
+        let u = fz_n / self.load_step_n;
+        let j = (u as usize).min(LOADS - 2);
+        EnvelopeAtLoad {
+            envelope: self,
+            j,
+            t: u - j as f64,
+            on_ground: fz_n > 0.0,
+        }
+    }
+}
+
+/// One wheel's envelope at one load: where the load falls in the table, worked out once.
+#[derive(Debug, Clone, Copy)]
+pub struct EnvelopeAtLoad<'a> {
+    envelope: &'a WheelEnvelope,
+    /// The load interval and the place in it (beyond 1 above the largest load).
+    j: usize,
+    t: f64,
+    /// False for a wheel off the ground (or a load that is not a number): it gives nothing.
+    on_ground: bool,
+}
+
+impl EnvelopeAtLoad<'_> {
+    /// [`WheelEnvelope::capacity_n`] at this load, N.
+    pub fn capacity_n(&self, angle_rad: f64) -> f64 {
+        if !self.on_ground {
             return 0.0;
         }
         let turns = angle_rad / TAU;
         let position = (turns - turns.floor()) * DIRECTIONS as f64;
         let k0 = (position as usize).min(DIRECTIONS - 1);
-        let k1 = (k0 + 1) % DIRECTIONS;
         let w = position - k0 as f64;
-        let u = fz_n / self.load_step_n;
-        let j = (u as usize).min(LOADS - 2);
-        let t = u - j as f64;
-        let h = self.load_step_n;
-        let at = |k: usize| {
-            if t > 1.0 {
-                return self.capacity_n[j + 1][k] + self.slope[j + 1][k] * h * (t - 1.0);
-            }
-            cubic_hermite(
-                self.capacity_n[j][k],
-                self.capacity_n[j + 1][k],
-                self.slope[j][k] * h,
-                self.slope[j + 1][k] * h,
-                t,
-            )
-        };
-        (1.0 - w) * at(k0) + w * at(k1)
+        (1.0 - w) * self.node(k0) + w * self.node((k0 + 1) % DIRECTIONS)
+    }
+
+    /// The capacity in the table's direction `k` (`k`·[`DIRECTION_STEP_RAD`], taken round the
+    /// turn), N: between two directions [`EnvelopeAtLoad::capacity_n`] is linear in the angle.
+    pub fn node_capacity_n(&self, k: i64) -> f64 {
+        if !self.on_ground {
+            return 0.0;
+        }
+        self.node(k.rem_euclid(DIRECTIONS as i64) as usize)
+    }
+
+    fn node(&self, k: usize) -> f64 {
+        let WheelEnvelope {
+            load_step_n: h,
+            capacity_n,
+            slope,
+        } = self.envelope;
+        let (j, t) = (self.j, self.t);
+        if t > 1.0 {
+            return capacity_n[j + 1][k] + slope[j + 1][k] * h * (t - 1.0);
+        }
+        cubic_hermite(
+            capacity_n[j][k],
+            capacity_n[j + 1][k],
+            slope[j][k] * h,
+            slope[j + 1][k] * h,
+            t,
+        )
     }
 }

@@ -26,12 +26,11 @@
 //! way, inward or outward, on both), each at the axle's static camber.
 
 use super::CarInputs;
-use super::envelope::WheelEnvelope;
+use super::envelope::{DIRECTION_STEP_RAD, DIRECTIONS, WheelEnvelope};
 use super::loads::{LEFT, LoadModel, RIGHT, WheelLoads};
 use super::powertrain::{Gear, Powertrain};
 use super::resistance::Resistance;
 use super::roll::roll_stiffness_nm_per_rad;
-use crate::numeric::last_non_positive;
 
 /// What stops the car at a limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,46 +62,62 @@ pub struct Trim {
     /// Each axle's force over what its two wheels can give in its direction (1 for an axle
     /// whose wheels spin at their limit).
     pub axle_utilisation: [f64; 2],
-    /// The driven axle (0 front, 1 rear) whose wheels spin at their limit while the drive
-    /// rises for the other axle's share, if any.
-    pub spinning: Option<usize>,
+    /// The driven axle whose wheels spin at their limit while the drive rises for the other
+    /// axle's share, if any.
+    pub spinning: Option<Spin>,
     /// The drive the powertrain must give over what it has at this speed (0 when braking).
     pub powertrain_utilisation: f64,
 }
 
+/// A driven axle whose wheels spin at their limit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spin {
+    /// 0 front, 1 rear.
+    pub axle: usize,
+    /// Its lateral force over what its wheels give sideways: it has drive to give while this is
+    /// below 1.
+    pub lateral_utilisation: f64,
+}
+
 impl Trim {
     /// The most utilised of the axles and the powertrain, and its utilisation. An axle whose
-    /// wheels spin is at its limit but does not stop the car: more drive still reaches the
-    /// other axle, so it is left out.
+    /// wheels spin is at its limit but does not stop the car (more drive still reaches the
+    /// other axle) until it has no drive left to give: it counts with its lateral utilisation.
+    /// A utilisation that is not a number counts as infinite: nothing holds it.
     pub fn limit(&self) -> (Limiter, f64) {
-        self.gripping_axles()
+        self.axles()
             .chain([(Limiter::Powertrain, self.powertrain_utilisation)])
+            .map(|(limiter, u)| (limiter, if u.is_nan() { f64::INFINITY } else { u }))
             .fold((Limiter::Front, f64::NEG_INFINITY), |best, p| {
                 if p.1 > best.1 { p } else { best }
             })
     }
 
     /// How close the tyres are to their limit, the powertrain aside: the most utilised axle
-    /// whose wheels do not spin, and, while one spins, the powertrain too (the other axle's
-    /// share of the drive is then all more drive gives).
+    /// (a spinning one by its lateral utilisation), and, while one spins, the powertrain too
+    /// (the other axle's share of the drive is then all more drive gives).
     pub fn grip_utilisation(&self) -> f64 {
         let axles = self
-            .gripping_axles()
-            .map(|p| p.1)
+            .axles()
+            .map(|p| if p.1.is_nan() { f64::INFINITY } else { p.1 })
             .fold(f64::NEG_INFINITY, f64::max);
         match self.spinning {
+            Some(_) if self.powertrain_utilisation.is_nan() => f64::INFINITY,
             Some(_) => axles.max(self.powertrain_utilisation),
             None => axles,
         }
     }
 
-    fn gripping_axles(&self) -> impl Iterator<Item = (Limiter, f64)> {
+    /// Each axle and its utilisation, a spinning axle's its lateral utilisation.
+    fn axles(&self) -> impl Iterator<Item = (Limiter, f64)> {
         [Limiter::Front, Limiter::Rear]
             .into_iter()
             .zip(self.axle_utilisation)
             .enumerate()
-            .filter(|(i, _)| self.spinning != Some(*i))
-            .map(|(_, p)| p)
+            .map(|(i, (limiter, utilisation))| match self.spinning {
+                Some(spin) if spin.axle == i => (limiter, spin.lateral_utilisation),
+                _ => (limiter, utilisation),
+            })
     }
 
     /// Every axle and the powertrain can give what the point asks.
@@ -291,52 +306,72 @@ pub struct AtSpeed<'a> {
     rotating_mass_kg: [f64; 2],
 }
 
-/// A driven axle's drive force is narrowed to this share of the force its split asks, N/N.
-const DRIVE_TOLERANCE: f64 = 1e-9;
-/// Steps of that search at most (it takes about ten).
-const DRIVE_STEPS: usize = 100;
+/// A spinning axle's largest drive force is found to this distance of its lateral force from
+/// the one asked, N (about 1e-9 of it).
+const DRIVE_TOLERANCE_N: f64 = 1e-6;
+/// Newton steps on a segment of the envelope at most (it takes two or three).
+const SEGMENT_STEPS: usize = 50;
 
 impl AtSpeed<'_> {
     /// The wheel loads and what the car asks of its axles at accelerations (`ax_mps2`,
     /// `ay_mps2`).
     pub fn trim(&self, ax_mps2: f64, ay_mps2: f64) -> Trim {
+        let mut trim = self.split(ax_mps2, ay_mps2);
+        let car = self.car;
+        if car.mass_kg * ax_mps2 + self.resistance_n <= 0.0 {
+            return trim;
+        }
+        let spin_up = self.rotating_mass_kg.map(|m| m * ax_mps2);
+        let spinning = self.first_to_spin(
+            &trim.wheel_loads_n,
+            &trim.axle_force_n,
+            &trim.axle_utilisation,
+            &spin_up,
+        );
+        if let Some((a, largest, lateral_utilisation)) = spinning {
+            let b = 1 - a;
+            let fx = trim.axle_force_n[0][0] + trim.axle_force_n[1][0];
+            trim.axle_force_n[a][0] = largest;
+            trim.axle_force_n[b][0] = fx - largest;
+            trim.axle_utilisation[a] = 1.0;
+            trim.axle_utilisation[b] =
+                self.utilisation(b, trim.wheel_loads_n[b], trim.axle_force_n[b]);
+            trim.spinning = Some(Spin {
+                axle: a,
+                lateral_utilisation,
+            });
+            let drive = (trim.axle_force_n[b][0] + spin_up[b]) / car.drive_share[b];
+            trim.powertrain_utilisation = drive / self.drive_force_n;
+        }
+        trim
+    }
+
+    /// [`AtSpeed::trim`] with each axle held to its share of the drive, none spinning: what
+    /// the axles are asked before any gives way, and whether they can.
+    pub fn split(&self, ax_mps2: f64, ay_mps2: f64) -> Trim {
         let car = self.car;
         let loads = car.loads.wheel_loads_n(self.v_mps, ax_mps2, ay_mps2);
         let fx = car.mass_kg * ax_mps2 + self.resistance_n;
         let fy = car.mass_kg * ay_mps2;
-        let lateral = [0, 1].map(|i| fy * car.lateral_share[i]);
-        let force = |x: [f64; 2]| [[x[0], lateral[0]], [x[1], lateral[1]]];
-        if fx <= 0.0 {
-            let brake = [car.front_brake_share, 1.0 - car.front_brake_share];
-            let axle_force_n = force(brake.map(|s| s * fx));
-            return Trim {
-                wheel_loads_n: loads,
-                axle_force_n,
-                axle_utilisation: [0, 1].map(|i| self.utilisation(i, loads[i], axle_force_n[i])),
-                spinning: None,
-                powertrain_utilisation: 0.0,
-            };
-        }
-        // The drive T spins up the rotating masses as well: each axle's tyres give its share
-        // of T less its own spin-up (an undriven axle's tyres spin its wheels up).
-        let spin_up = self.rotating_mass_kg.map(|m| m * ax_mps2);
-        let mut drive = fx + spin_up[0] + spin_up[1];
-        let mut axle_force_n = force([0, 1].map(|a| car.drive_share[a] * drive - spin_up[a]));
-        let mut axle_utilisation = [0, 1].map(|i| self.utilisation(i, loads[i], axle_force_n[i]));
-        let spinning = self.first_to_spin(&loads, &axle_force_n, &axle_utilisation, &spin_up);
-        if let Some((a, largest)) = spinning {
-            let b = 1 - a;
-            axle_force_n[a][0] = largest;
-            axle_force_n[b][0] = fx - largest;
-            axle_utilisation[a] = 1.0;
-            axle_utilisation[b] = self.utilisation(b, loads[b], axle_force_n[b]);
-            drive = (axle_force_n[b][0] + spin_up[b]) / car.drive_share[b];
-        }
+        let (x, drive) = if fx > 0.0 {
+            // The drive T spins up the rotating masses as well: each axle's tyres give its
+            // share of T less its own spin-up (an undriven axle's tyres spin its wheels up).
+            let spin_up = self.rotating_mass_kg.map(|m| m * ax_mps2);
+            let drive = fx + spin_up[0] + spin_up[1];
+            (
+                [0, 1].map(|a| car.drive_share[a] * drive - spin_up[a]),
+                drive,
+            )
+        } else {
+            let front = car.front_brake_share;
+            ([front * fx, (1.0 - front) * fx], 0.0)
+        };
+        let axle_force_n = [0, 1].map(|i| [x[i], fy * car.lateral_share[i]]);
         Trim {
             wheel_loads_n: loads,
             axle_force_n,
-            axle_utilisation,
-            spinning: spinning.map(|(a, _)| a),
+            axle_utilisation: [0, 1].map(|i| self.utilisation(i, loads[i], axle_force_n[i])),
+            spinning: None,
             powertrain_utilisation: drive / self.drive_force_n,
         }
     }
@@ -366,42 +401,151 @@ impl AtSpeed<'_> {
     /// The driven axle whose wheels spin first as the drive rises, when the split asks more of
     /// it than its tyres give at its lateral force and the other axle is driven too, with the
     /// most drive force its tyres give there (it spins once its share of the drive, less its
-    /// spin-up `spin_up`, exceeds that); `None` when no axle spins or one cannot even give its
-    /// lateral force (the point is beyond that axle whatever the drive).
+    /// spin-up `spin_up`, exceeds that) and its lateral utilisation; `None` when no axle spins.
+    /// An axle that cannot even give its lateral force gives no drive, its lateral utilisation
+    /// above 1 (the point is beyond it, as continuously in the acceleration as the search for
+    /// the limit needs).
     fn first_to_spin(
         &self,
         loads: &WheelLoads,
         forces: &[[f64; 2]; 2],
         utilisation: &[f64; 2],
         spin_up: &[f64; 2],
-    ) -> Option<(usize, f64)> {
+    ) -> Option<(usize, f64, f64)> {
         let share = self.car.drive_share;
         if share.contains(&0.0) {
             return None;
         }
-        let spins_at = |(a, largest): &(usize, f64)| (largest + spin_up[*a]) / share[*a];
-        (0..2)
-            .filter(|&a| utilisation[a] > 1.0 && forces[a][0] > 0.0)
-            .map(|a| self.largest_drive_n(a, loads[a], forces[a]).map(|x| (a, x)))
-            .collect::<Option<Vec<_>>>()?
-            .into_iter()
-            .min_by(|p, q| spins_at(p).total_cmp(&spins_at(q)))
+        let mut first: Option<(usize, f64, f64)> = None;
+        for a in 0..2 {
+            if utilisation[a] <= 1.0 || forces[a][0] <= 0.0 {
+                continue;
+            }
+            let (largest, lateral) = self.largest_drive_n(a, loads[a], forces[a]);
+            let spins_at = |i: usize, x: f64| (x + spin_up[i]) / share[i];
+            if first.is_none_or(|(i, x, _)| spins_at(a, largest) < spins_at(i, x)) {
+                first = Some((a, largest, lateral));
+            }
+        }
+        first
     }
 
-    /// The largest drive force axle `axle` gives with the lateral force of `[x, y]` (a force
-    /// beyond its wheels, x > 0), N; `None` when the lateral force alone is beyond them.
-    fn largest_drive_n(&self, axle: usize, loads: [f64; 2], [x, y]: [f64; 2]) -> Option<f64> {
-        let excess = |drive: f64| self.utilisation(axle, loads, [drive, y]) - 1.0;
-        let at_none = excess(0.0);
-        if at_none.is_nan() || at_none > 0.0 {
-            return None;
+    /// The largest drive force axle `axle` gives with the lateral force of `[x, y]`, a force
+    /// beyond its wheels (x > 0), N, and the lateral force over the axle's lateral limit (the
+    /// farthest its capacity reaches sideways, at the table's directions from the asked force's
+    /// to the lateral one). The axle's capacity is linear in the angle between the table's
+    /// directions, so the boundary point whose lateral force is y is found segment by segment
+    /// from the asked force's direction towards the lateral one, then by Newton's method on its
+    /// segment. Beyond the lateral limit: the drive at the limit and a utilisation above 1,
+    /// both continuous across it (infinite when not a number).
+    fn largest_drive_n(&self, axle: usize, loads: [f64; 2], [x, y]: [f64; 2]) -> (f64, f64) {
+        let envelope = &self.car.envelopes[axle];
+        // A right turn is a left turn with the wheels swapped: the right wheel is the mirror.
+        let (loads, y) = if y < 0.0 {
+            ([loads[RIGHT], loads[LEFT]], -y)
+        } else {
+            (loads, y)
+        };
+        let [left, right] = loads.map(|fz| envelope.at_load(fz));
+        // The right wheel is the mirror image: its capacity at θ is the tyre's at −θ.
+        let radius = |k: i64| left.node_capacity_n(k) + right.node_capacity_n(-k);
+        let lateral = (DIRECTIONS / 4) as i64;
+        let node = |k: i64| {
+            let (sin, cos) = (k as f64 * DIRECTION_STEP_RAD).sin_cos();
+            BoundaryNode {
+                radius_n: radius(k),
+                sin,
+                cos,
+            }
+        };
+        let mut k = ((y.atan2(x) / DIRECTION_STEP_RAD).floor() as i64).clamp(0, lateral - 1);
+        let (mut from, mut to) = (node(k), node(k + 1));
+        // The farthest the boundary reaches sideways at the directions walked, and the drive
+        // there: the axle's lateral limit once the walk has passed it.
+        let mut top = if from.reach() > to.reach() {
+            &from
+        } else {
+            &to
         }
-        Some(last_non_positive(
-            excess,
-            [0.0, x],
-            [at_none, excess(x)],
-            DRIVE_TOLERANCE * x,
-            DRIVE_STEPS,
-        ))
+        .clone();
+        while !to.reaches(y) {
+            if k + 1 >= lateral {
+                // No drive leaves the lateral force: the axle is beyond, by as much as its
+                // lateral force is beyond its lateral limit (NaN: infinitely).
+                let utilisation = y / top.reach();
+                let beyond = if utilisation.is_nan() {
+                    f64::INFINITY
+                } else {
+                    utilisation
+                };
+                return (top.radius_n * top.cos, beyond);
+            }
+            k += 1;
+            (from, to) = (to, node(k + 1));
+            if to.reach() > top.reach() {
+                top = to.clone();
+            }
+        }
+        (boundary_drive_n(&from, &to, y), y / top.reach())
     }
+}
+
+/// A direction of the envelope table with the axle's capacity there.
+#[derive(Clone)]
+struct BoundaryNode {
+    radius_n: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl BoundaryNode {
+    /// How far the capacity reaches sideways, N.
+    fn reach(&self) -> f64 {
+        self.radius_n * self.sin
+    }
+
+    /// The capacity reaches the lateral force `y` (N) sideways; not when it is not a number.
+    fn reaches(&self, y: f64) -> bool {
+        self.reach() >= y
+    }
+}
+
+/// Where the boundary between two neighbouring table directions (its radius linear in the
+/// angle) has the lateral force `y`, its longitudinal force, N: Newton's method in the share t
+/// of the step, bracketed; the angle t·Δ is small (Δ = 5°), so sin and cos of it are their
+/// Taylor series (to 1e-11), the directions' own sines and cosines known.
+fn boundary_drive_n(from: &BoundaryNode, to: &BoundaryNode, y: f64) -> f64 {
+    let step = DIRECTION_STEP_RAD;
+    let rise = to.radius_n - from.radius_n;
+    let at = |t: f64| {
+        let u = t * step;
+        let u2 = u * u;
+        let sin_u = u * (1.0 - u2 / 6.0 * (1.0 - u2 / 20.0 * (1.0 - u2 / 42.0)));
+        let cos_u = 1.0 - u2 / 2.0 * (1.0 - u2 / 12.0 * (1.0 - u2 / 30.0));
+        let sin = from.sin * cos_u + from.cos * sin_u;
+        let cos = from.cos * cos_u - from.sin * sin_u;
+        let r = from.radius_n + rise * t;
+        (r * sin - y, rise * sin + r * cos * step, r * cos)
+    };
+    let (g0, g1) = (from.radius_n * from.sin - y, to.radius_n * to.sin - y);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut t = if g0 >= 0.0 { 0.0 } else { -g0 / (g1 - g0) };
+    for _ in 0..SEGMENT_STEPS {
+        let (g, slope, _) = at(t);
+        if g.abs() <= DRIVE_TOLERANCE_N {
+            break;
+        }
+        if g < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let newton = t - g / slope;
+        t = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+    }
+    at(t).2
 }

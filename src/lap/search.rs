@@ -13,29 +13,59 @@ const TOLERANCE_MPS2: f64 = 1e-7;
 const LARGEST_MPS2: f64 = 64.0 * G;
 /// Steps of the search at most (it takes about ten).
 const MAX_STEPS: usize = 200;
+/// The first bracket of the second stage of [`tyre_limited_ax`], m/s²: a spinning axle's
+/// share moved to the other axle adds a tenth of a g or so.
+const SPINNING_STEP_MPS2: f64 = 0.05 * G;
 /// The speed is narrowed to this, m/s.
 const SPEED_TOLERANCE_MPS: f64 = 1e-9;
 
-/// How far beyond their limit the tyres are at (aₓ, a_y): the trim's grip utilisation less
-/// one (the more utilised gripping axle; the powertrain only while a driven axle spins and
-/// the other's share of the drive is all more drive gives, otherwise left to the caller).
-fn tyre_excess(at: &AtSpeed, ax_mps2: f64, ay_mps2: f64) -> f64 {
-    at.trim(ax_mps2, ay_mps2).grip_utilisation() - 1.0
+/// The largest |aₓ| (`sign` 1 driving, −1 braking) the tyres give at `ay_mps2` at the speed
+/// of `at`, m/s² (0 when even aₓ = 0 is beyond them), in two stages. First with each axle held
+/// to its share of the force ([`AtSpeed::split`]), to where the more utilised axle reaches its
+/// limit. Driving, an over-asked driven axle may then spin while the other takes more of the
+/// rising drive ([`AtSpeed::trim`]), held to the powertrain's drive (the trim's grip
+/// utilisation); the second stage carries on from there. Each stage's utilisation is
+/// continuous in aₓ, so each is found by [`largest_within`].
+pub fn tyre_limited_ax(at: &AtSpeed, ay_mps2: f64, sign: f64) -> f64 {
+    if sign < 0.0 {
+        // Braking shares the force by the brake balance (no axle spins), but near aₓ = 0 the
+        // drive against drag and rolling resistance is still shared as the trim shares it.
+        let braking = |a: f64| at.trim(-a, ay_mps2).grip_utilisation() - 1.0;
+        return largest_within(braking, 0.0, G);
+    }
+    let split = |a: f64| {
+        let trim = at.split(a, ay_mps2);
+        trim.axle_utilisation[0].max(trim.axle_utilisation[1]) - 1.0
+    };
+    let at_split_limit = largest_within(split, 0.0, G);
+    let beyond = at_split_limit + 2.0 * TOLERANCE_MPS2;
+    let past = at.trim(beyond, ay_mps2);
+    // A utilisation that is not a number holds nothing.
+    let holds = past.grip_utilisation() <= 1.0;
+    if past.spinning.is_none() || !holds {
+        return at_split_limit;
+    }
+    largest_within(
+        |a| at.trim(a, ay_mps2).grip_utilisation() - 1.0,
+        beyond,
+        SPINNING_STEP_MPS2,
+    )
 }
 
-/// The largest |aₓ| (`sign` 1 driving, −1 braking) the tyres give at `ay_mps2` at the speed
-/// of `at`, m/s², by regula falsi (Illinois) on the axles' utilisation, falling back to
-/// bisection where that does not shrink the bracket; 0 when even aₓ = 0 is beyond the tyres.
-pub fn tyre_limited_ax(at: &AtSpeed, ay_mps2: f64, sign: f64) -> f64 {
-    let excess = |a: f64| tyre_excess(at, sign * a, ay_mps2);
-    let (mut lo, mut f_lo) = (0.0, excess(0.0));
+/// The largest a ≥ `from` with `excess`(a) ≤ 0, `from` if even that is beyond (or not a
+/// number): brackets doubling from `first_step` beyond `from`, then regula falsi (Illinois),
+/// falling back to bisection where that does not shrink the bracket.
+fn largest_within(excess: impl Fn(f64) -> f64, from: f64, first_step: f64) -> f64 {
+    let (mut lo, mut f_lo) = (from, excess(from));
     if f_lo.is_nan() || f_lo > 0.0 {
-        return 0.0;
+        return from;
     }
-    let (mut hi, mut f_hi) = (G, excess(G));
+    let mut step = first_step;
+    let (mut hi, mut f_hi) = (from + step, excess(from + step));
     while f_hi <= 0.0 {
         (lo, f_lo) = (hi, f_hi);
-        hi *= 2.0;
+        step *= 2.0;
+        hi = from + step;
         if hi > LARGEST_MPS2 {
             return lo;
         }
