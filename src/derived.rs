@@ -56,6 +56,13 @@ pub fn front_drive_share(s: &Setup) -> f64 {
     }
 }
 
+/// Σ I/r² of each axle's two wheels (front, rear), kg: what spinning them up adds to the mass
+/// a drive accelerates (Gillespie ch. 2, "effective mass").
+pub fn axle_wheels_equivalent_mass_kg(s: &Setup) -> [f64; 2] {
+    [&s.wheels.front, &s.wheels.rear]
+        .map(|w| 2.0 * wheel_inertia_kgm2(w) / w.loaded_radius_m.powi(2))
+}
+
 /// Wheel rate from ride frequency, k = (2πf)²·m (portfolio §2.3).
 pub fn wheel_rate_from_frequency(frequency_hz: f64, mass_kg: f64) -> f64 {
     (2.0 * PI * frequency_hz).powi(2) * mass_kg
@@ -122,8 +129,8 @@ impl Derived {
 
         let i_front = wheel_inertia_kgm2(&s.wheels.front);
         let i_rear = wheel_inertia_kgm2(&s.wheels.rear);
-        let wheels_eq = 2.0 * i_front / s.wheels.front.loaded_radius_m.powi(2)
-            + 2.0 * i_rear / s.wheels.rear.loaded_radius_m.powi(2);
+        let [front_eq, rear_eq] = axle_wheels_equivalent_mass_kg(s);
+        let wheels_eq = front_eq + rear_eq;
         let pt = &s.powertrain;
         let overall_first = pt.gear_ratios.first().copied().unwrap_or(1.0)
             * pt.primary_ratio

@@ -47,18 +47,18 @@ impl<T> Resources<T> {
         path: &Path,
         load: impl FnOnce() -> Result<Arc<T>, String>,
     ) -> Result<Arc<T>, String> {
-        let now = stamp(path);
+        let on_disk = stamp(path);
         let kept = self
             .lock()
             .iter()
-            .find_map(|(p, s, value)| (p == path && *s == now).then(|| Arc::clone(value)));
+            .find_map(|(p, s, value)| (p == path && *s == on_disk).then(|| Arc::clone(value)));
         if let Some(value) = kept {
             return Ok(value);
         }
         let value = load()?;
         let mut loaded = self.lock();
         loaded.retain(|(p, _, _)| p != path);
-        loaded.push((path.to_path_buf(), now, Arc::clone(&value)));
+        loaded.push((path.to_path_buf(), on_disk, Arc::clone(&value)));
         Ok(value)
     }
 

@@ -1,7 +1,7 @@
 //! What the acceleration run reads from a setup, as plain numbers and the driven tyres.
 
 use crate::derived::{
-    G, air_density_kg_m3, driven_radius_m, front_drive_share, wheel_inertia_kgm2,
+    G, air_density_kg_m3, axle_wheels_equivalent_mass_kg, driven_radius_m, front_drive_share,
 };
 use crate::setup::Setup;
 use crate::setup::choice::SlipMode;
@@ -64,10 +64,6 @@ impl AccelInputs {
             setup.wheels.front.loaded_radius_m,
             setup.wheels.rear.loaded_radius_m,
         ];
-        let wheels_eq = [
-            2.0 * wheel_inertia_kgm2(&setup.wheels.front) / radius[0].powi(2),
-            2.0 * wheel_inertia_kgm2(&setup.wheels.rear) / radius[1].powi(2),
-        ];
         AccelInputs {
             mass_kg: v.mass_kg,
             cg_height_m: v.cg_height_m,
@@ -86,7 +82,7 @@ impl AccelInputs {
             grip_scale: e.grip_scale,
             slip_mode: setup.driver.slip_mode,
             target_slip_ratio: setup.driver.target_slip_ratio,
-            wheels_equivalent_mass_kg: wheels_eq,
+            wheels_equivalent_mass_kg: axle_wheels_equivalent_mass_kg(setup),
             driveline_inertia_kgm2: p.driveline_inertia_kgm2,
             torque_rpm: p.torque_rpm.clone(),
             torque_nm: p.torque_nm.clone(),

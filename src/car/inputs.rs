@@ -1,6 +1,9 @@
 //! What the quasi-steady car reads from a setup, as plain numbers and the axle tyres.
 
-use crate::derived::{Derived, G, air_density_kg_m3, driven_radius_m, front_drive_share};
+use crate::derived::{
+    Derived, G, air_density_kg_m3, axle_wheels_equivalent_mass_kg, driven_radius_m,
+    front_drive_share,
+};
 use crate::setup::Setup;
 use crate::setup::choice::Layout;
 use crate::tyre::Tyre;
@@ -133,10 +136,7 @@ impl CarInputs {
             rev_limit_rpm: p.rev_limit_rpm,
             power_cap_w: p.power_cap_kw.map(|kw| kw * 1e3),
             launch_rpm: p.launch_rpm,
-            wheels_equivalent_mass_kg: [
-                2.0 * derived.front_wheel_inertia_kgm2 / setup.wheels.front.loaded_radius_m.powi(2),
-                2.0 * derived.rear_wheel_inertia_kgm2 / setup.wheels.rear.loaded_radius_m.powi(2),
-            ],
+            wheels_equivalent_mass_kg: axle_wheels_equivalent_mass_kg(setup),
             driveline_inertia_kgm2: p.driveline_inertia_kgm2,
             driven_radius_m: driven_radius_m(
                 front_drive_share(setup),

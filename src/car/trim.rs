@@ -74,8 +74,8 @@ pub struct Trim {
 pub struct Spin {
     /// 0 front, 1 rear.
     pub axle: usize,
-    /// Its lateral force over what its wheels give sideways: it has drive to give while this is
-    /// below 1.
+    /// Its lateral force over its lateral limit (the farthest its capacity reaches sideways):
+    /// it has drive to give while this is below 1.
     pub lateral_utilisation: f64,
 }
 
@@ -87,7 +87,7 @@ impl Trim {
     pub fn limit(&self) -> (Limiter, f64) {
         self.axles()
             .chain([(Limiter::Powertrain, self.powertrain_utilisation)])
-            .map(|(limiter, u)| (limiter, if u.is_nan() { f64::INFINITY } else { u }))
+            .map(|(limiter, u)| (limiter, holding_nothing_if_nan(u)))
             .fold((Limiter::Front, f64::NEG_INFINITY), |best, p| {
                 if p.1 > best.1 { p } else { best }
             })
@@ -99,11 +99,10 @@ impl Trim {
     pub fn grip_utilisation(&self) -> f64 {
         let axles = self
             .axles()
-            .map(|p| if p.1.is_nan() { f64::INFINITY } else { p.1 })
+            .map(|p| holding_nothing_if_nan(p.1))
             .fold(f64::NEG_INFINITY, f64::max);
         match self.spinning {
-            Some(_) if self.powertrain_utilisation.is_nan() => f64::INFINITY,
-            Some(_) => axles.max(self.powertrain_utilisation),
+            Some(_) => axles.max(holding_nothing_if_nan(self.powertrain_utilisation)),
             None => axles,
         }
     }
@@ -215,20 +214,24 @@ impl Car {
     /// [`Car::effective_mass_kg`] in `gear` (none: beyond the rev limit, the engine side
     /// uncoupled), kg.
     pub fn effective_mass_in(&self, gear: Option<&Gear>) -> f64 {
-        let driveline = gear.filter(|g| !g.clutch_slips).map_or(0.0, |g| {
+        self.mass_kg
+            + self.wheels_equivalent_mass_kg.iter().sum::<f64>()
+            + self.driveline_mass_kg(gear)
+    }
+
+    /// The engine side's I·i²/r² in `gear`, kg: none while the clutch slips or beyond the rev
+    /// limit (no gear).
+    fn driveline_mass_kg(&self, gear: Option<&Gear>) -> f64 {
+        gear.filter(|g| !g.clutch_slips).map_or(0.0, |g| {
             self.driveline_mass_per_ratio2_kg * g.ratio * g.ratio
-        });
-        self.mass_kg + self.wheels_equivalent_mass_kg.iter().sum::<f64>() + driveline
+        })
     }
 
     /// The rotating mass each axle's drive spins up at `v_mps` in the gear of [`Car::gear_at`],
     /// kg: its wheels' I/r² and its share of the engine side's, as the acceleration run has it
     /// (`accel::powertrain::rotating_mass_kg`; the shares of [`Car::effective_mass_kg`]).
     fn rotating_mass_kg(&self, v_mps: f64) -> [f64; 2] {
-        let gear = self.gear_at(v_mps);
-        let driveline = gear.filter(|g| !g.clutch_slips).map_or(0.0, |g| {
-            self.driveline_mass_per_ratio2_kg * g.ratio * g.ratio
-        });
+        let driveline = self.driveline_mass_kg(self.gear_at(v_mps).as_ref());
         [0, 1].map(|a| self.wheels_equivalent_mass_kg[a] + self.drive_share[a] * driveline)
     }
 
@@ -318,7 +321,7 @@ impl AtSpeed<'_> {
     pub fn trim(&self, ax_mps2: f64, ay_mps2: f64) -> Trim {
         let mut trim = self.split(ax_mps2, ay_mps2);
         let car = self.car;
-        if car.mass_kg * ax_mps2 + self.resistance_n <= 0.0 {
+        if self.longitudinal_n(ax_mps2) <= 0.0 {
             return trim;
         }
         let spin_up = self.rotating_mass_kg.map(|m| m * ax_mps2);
@@ -351,7 +354,7 @@ impl AtSpeed<'_> {
     pub fn split(&self, ax_mps2: f64, ay_mps2: f64) -> Trim {
         let car = self.car;
         let loads = car.loads.wheel_loads_n(self.v_mps, ax_mps2, ay_mps2);
-        let fx = car.mass_kg * ax_mps2 + self.resistance_n;
+        let fx = self.longitudinal_n(ax_mps2);
         let fy = car.mass_kg * ay_mps2;
         let (x, drive) = if fx > 0.0 {
             // The drive T spins up the rotating masses as well: each axle's tyres give its
@@ -376,6 +379,12 @@ impl AtSpeed<'_> {
         }
     }
 
+    /// The longitudinal force the tyres give the car at `ax_mps2`, F_x = m·aₓ + D + R, N: a
+    /// drive when positive, braking otherwise.
+    fn longitudinal_n(&self, ax_mps2: f64) -> f64 {
+        self.car.mass_kg * ax_mps2 + self.resistance_n
+    }
+
     /// What axle `axle`'s two wheels can give in the direction `angle_rad` at their loads, N.
     fn capacity_n(&self, axle: usize, angle_rad: f64, loads: [f64; 2]) -> f64 {
         let envelope = &self.car.envelopes[axle];
@@ -390,21 +399,16 @@ impl AtSpeed<'_> {
         if magnitude == 0.0 {
             return 0.0;
         }
-        let utilisation = magnitude / self.capacity_n(axle, y.atan2(x), loads);
-        if utilisation.is_nan() {
-            f64::INFINITY
-        } else {
-            utilisation
-        }
+        holding_nothing_if_nan(magnitude / self.capacity_n(axle, y.atan2(x), loads))
     }
 
     /// The driven axle whose wheels spin first as the drive rises, when the split asks more of
     /// it than its tyres give at its lateral force and the other axle is driven too, with the
     /// most drive force its tyres give there (it spins once its share of the drive, less its
     /// spin-up `spin_up`, exceeds that) and its lateral utilisation; `None` when no axle spins.
-    /// An axle that cannot even give its lateral force gives no drive, its lateral utilisation
-    /// above 1 (the point is beyond it, as continuously in the acceleration as the search for
-    /// the limit needs).
+    /// An axle asked a lateral force beyond its lateral limit gives the drive at that limit,
+    /// its lateral utilisation above 1 (the point is beyond it, as continuously in the
+    /// acceleration as the search for the limit needs).
     fn first_to_spin(
         &self,
         loads: &WheelLoads,
@@ -462,28 +466,20 @@ impl AtSpeed<'_> {
         let (mut from, mut to) = (node(k), node(k + 1));
         // The farthest the boundary reaches sideways at the directions walked, and the drive
         // there: the axle's lateral limit once the walk has passed it.
-        let mut top = if from.reach() > to.reach() {
-            &from
-        } else {
-            &to
-        }
-        .clone();
+        let mut top = if from.reach() > to.reach() { from } else { to };
         while !to.reaches(y) {
             if k + 1 >= lateral {
                 // No drive leaves the lateral force: the axle is beyond, by as much as its
                 // lateral force is beyond its lateral limit (NaN: infinitely).
-                let utilisation = y / top.reach();
-                let beyond = if utilisation.is_nan() {
-                    f64::INFINITY
-                } else {
-                    utilisation
-                };
-                return (top.radius_n * top.cos, beyond);
+                return (
+                    top.radius_n * top.cos,
+                    holding_nothing_if_nan(y / top.reach()),
+                );
             }
             k += 1;
             (from, to) = (to, node(k + 1));
             if to.reach() > top.reach() {
-                top = to.clone();
+                top = to;
             }
         }
         (boundary_drive_n(&from, &to, y), y / top.reach())
@@ -491,7 +487,7 @@ impl AtSpeed<'_> {
 }
 
 /// A direction of the envelope table with the axle's capacity there.
-#[derive(Clone)]
+#[derive(Clone, Copy)]
 struct BoundaryNode {
     radius_n: f64,
     sin: f64,
@@ -527,7 +523,7 @@ fn boundary_drive_n(from: &BoundaryNode, to: &BoundaryNode, y: f64) -> f64 {
         let r = from.radius_n + rise * t;
         (r * sin - y, rise * sin + r * cos * step, r * cos)
     };
-    let (g0, g1) = (from.radius_n * from.sin - y, to.radius_n * to.sin - y);
+    let (g0, g1) = (from.reach() - y, to.reach() - y);
     let (mut lo, mut hi) = (0.0, 1.0);
     let mut t = if g0 >= 0.0 { 0.0 } else { -g0 / (g1 - g0) };
     for _ in 0..SEGMENT_STEPS {
@@ -548,4 +544,14 @@ fn boundary_drive_n(from: &BoundaryNode, to: &BoundaryNode, y: f64) -> f64 {
         };
     }
     at(t).2
+}
+
+/// A utilisation that is not a number (a tyre without a usable envelope, a powertrain without
+/// drive) as infinite: nothing holds it.
+fn holding_nothing_if_nan(utilisation: f64) -> f64 {
+    if utilisation.is_nan() {
+        f64::INFINITY
+    } else {
+        utilisation
+    }
 }
