@@ -54,6 +54,29 @@ impl Table {
     }
 }
 
+/// The column keys of a key/value table (`setup_derived`, `accel_splits`, `limits_car`): one
+/// row a quantity, named by its `key`, described by `quantity`, its `value` in `unit`.
+pub const KEY: &str = "key";
+pub const QUANTITY: &str = "quantity";
+pub const VALUE: &str = "value";
+pub const UNIT: &str = "unit";
+
+/// Why a cell a reader asked for is not there: the table has no such column or row.
+pub const NOT_IN_TABLE: &str = "not in the table";
+
+impl Table {
+    /// The cell of `row` in the column keyed `key`, or why there is none.
+    pub fn cell(&self, row: &[Cell], key: &str) -> Cell {
+        self.columns
+            .iter()
+            .position(|c| c.key == key)
+            .and_then(|i| row.get(i).cloned())
+            .unwrap_or(Cell::Missing {
+                missing: NOT_IN_TABLE.into(),
+            })
+    }
+}
+
 impl Column {
     pub fn new(key: &str, label: &str, unit: &str) -> Self {
         Column {

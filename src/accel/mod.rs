@@ -18,6 +18,6 @@ mod traction;
 
 pub use inputs::AccelInputs;
 pub use simulate::{Limit, Run, Sample, Shift, simulate};
-pub use splits::{Accel, DT_S, Splits};
+pub use splits::{Accel, DT_S, Splits, TIME_KEYS};
 pub use studies::AccelStudies;
 pub use study_inputs::{StudyInputs, splits_of};

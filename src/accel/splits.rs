@@ -5,7 +5,7 @@ use serde_json::{Value as Json, json};
 
 use super::{AccelInputs, Limit, Run, Sample, simulate};
 use crate::setup::choice::{Choice, SlipMode};
-use crate::table::{Cell, Column, Table};
+use crate::table::{Cell, Column, KEY, QUANTITY, Table, UNIT, VALUE};
 
 /// Time step of the run, s: halving it changes t(100 m) by less than 1 ms (a test holds this;
 /// shifts and crossings are found inside the step, and Heun's method is second order away from
@@ -22,6 +22,12 @@ pub const RUN_DISTANCE_M: f64 = if EVENT_M + STAGING_M > 100.0 {
     100.0
 };
 pub const RUN_SPEED_MPS: f64 = 100.0 / KMH;
+
+/// The id of the splits table.
+pub const SPLITS_TABLE: &str = "accel_splits";
+/// The keys of the splits table's times from standstill and over the event: the
+/// Acceleration screen's header shows them.
+pub const TIME_KEYS: [&str; 4] = ["t_75m_event_s", "t_75m_s", "t_100m_s", "t_0_100kmh_s"];
 
 /// The splits of one run; `None` where the run never got there.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +68,11 @@ impl Accel {
             slip_mode: inputs.slip_mode,
             tables,
         }
+    }
+
+    /// The splits table (`accel_splits`).
+    pub fn splits_table(&self) -> Option<&Table> {
+        self.tables.iter().find(|t| t.id == SPLITS_TABLE)
     }
 
     /// The `accel` object of `report --json`.
@@ -155,21 +166,17 @@ fn tyre_limited_time(run: &Run, t: f64) -> f64 {
 
 fn splits_table(s: &Splits, run: &Run) -> Table {
     let value = |v: Option<f64>| Cell::optional(v, "not reached");
+    let [event, t75, t100, t0_100] = TIME_KEYS;
     let mut rows = vec![
         row(
-            "t_75m_event_s",
+            event,
             "FS event, 75 m from the line",
             value(s.t_75m_event_s),
             "s",
         ),
-        row("t_75m_s", "0-75 m from standstill", value(s.t_75m_s), "s"),
-        row(
-            "t_100m_s",
-            "0-100 m from standstill",
-            value(s.t_100m_s),
-            "s",
-        ),
-        row("t_0_100kmh_s", "0-100 km/h", value(s.t_0_100kmh_s), "s"),
+        row(t75, "0-75 m from standstill", value(s.t_75m_s), "s"),
+        row(t100, "0-100 m from standstill", value(s.t_100m_s), "s"),
+        row(t0_100, "0-100 km/h", value(s.t_0_100kmh_s), "s"),
         row("v_75m_kmh", "speed at 75 m", value(s.v_75m_kmh), "km/h"),
         row("v_100m_kmh", "speed at 100 m", value(s.v_100m_kmh), "km/h"),
         row(
@@ -201,13 +208,13 @@ fn splits_table(s: &Splits, run: &Run) -> Table {
         ));
     }
     Table {
-        id: "accel_splits".into(),
+        id: SPLITS_TABLE.into(),
         title: "Acceleration splits".into(),
         columns: vec![
-            Column::new("key", "key", ""),
-            Column::new("quantity", "quantity", ""),
-            Column::new("value", "value", ""),
-            Column::new("unit", "unit", ""),
+            Column::new(KEY, "key", ""),
+            Column::new(QUANTITY, "quantity", ""),
+            Column::new(VALUE, "value", ""),
+            Column::new(UNIT, "unit", ""),
         ],
         rows,
     }

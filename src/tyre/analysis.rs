@@ -11,6 +11,7 @@ use std::sync::Arc;
 use super::axle::{Axle, AxleSet, AxleTyres};
 use super::cleat::CleatRun;
 use super::cleat_runs::CleatRuns;
+use super::clipping::mf_clipping;
 use super::comparison::{SteadyCase, SteadyTyres};
 use super::relaxation::RelaxationLengths;
 use super::responses::{StepCase, StepResponses, Steps};
@@ -115,9 +116,16 @@ pub struct LoadCase {
     /// The step responses with slip relaxation, or why there are none (no property file, or
     /// one without the carcass stiffnesses).
     pub transient: Result<Transient, String>,
+    /// What the Magic Formula clips at this load ([`super::clipping`]), `None` when nothing.
+    pub mf_clipping: Option<String>,
 }
 
 impl LoadCase {
+    /// μx and μy of one model at this load: its peak |Fx| and |Fy| over Fz.
+    pub fn friction(&self, s: &Summary) -> [f64; 2] {
+        [s.peak_fx_n / self.fz_n, s.peak_fy_n / self.fz_n]
+    }
+
     /// The rigid ring at this load, or why there is none (no transient tyre, or a file whose
     /// structure makes no ring).
     pub fn ring(&self) -> Result<&RingTransient, &str> {
@@ -136,7 +144,7 @@ pub struct TyreAnalysis {
     pub cases: Vec<LoadCase>,
     /// The speed of the transient views and the cleat run: the setup's ride speed, m/s.
     pub transient_speed_mps: f64,
-    /// `tyre_comparison`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
+    /// `tyre_comparison`, `tyre_warnings`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
     /// `tyre_transient`, `tyre_cleat`, `tyre_ring`; shared with the stages that built them.
     pub tables: Vec<Arc<Table>>,
 }
@@ -156,11 +164,13 @@ impl TyreAnalysis {
             .cases
             .iter()
             .zip(&steps.cases)
-            .map(|(s, t)| load_case(s, t, cleats))
+            .map(|(s, t)| load_case(axles.axle(s.axle), s, t, cleats))
             .collect();
         let comparison = Arc::new(tables::comparison(&axles, &cases));
+        let warnings = Arc::new(tables::warnings(&axles, &cases));
         let mut tables = vec![
             comparison,
+            warnings,
             Arc::clone(&steady.curves),
             Arc::clone(&steady.derivation),
             Arc::clone(&steady.property_files),
@@ -190,7 +200,12 @@ impl TyreAnalysis {
 
 /// One axle at one load: the steady models, then (with a transient tyre) the MF-Swift-style
 /// row, whose steady state is the Magic Formula's, and the transient views.
-fn load_case(steady: &SteadyCase, steps: &StepCase, cleats: Option<&CleatRuns>) -> LoadCase {
+fn load_case(
+    axle: &AxleTyres,
+    steady: &SteadyCase,
+    steps: &StepCase,
+    cleats: Option<&CleatRuns>,
+) -> LoadCase {
     let transient = steps
         .steps
         .as_ref()
@@ -215,6 +230,7 @@ fn load_case(steady: &SteadyCase, steps: &StepCase, cleats: Option<&CleatRuns>) 
         circle: steady.circle.clone(),
         points: steady.points.clone(),
         transient,
+        mf_clipping: mf_clipping(axle, steady.fz_n),
     }
 }
 

@@ -7,6 +7,7 @@ pub mod axle;
 pub mod brush;
 pub mod cleat;
 pub mod cleat_runs;
+pub mod clipping;
 pub mod comparison;
 pub mod envelope;
 pub mod fiala;

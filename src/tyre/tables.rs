@@ -152,10 +152,10 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
         Cell::from(t.transient),
         Cell::number(s.peak_fx_n, "no peak"),
         Cell::number(s.kappa_at_peak_fx, "no peak"),
-        Cell::number(s.peak_fx_n / fz, "no load"),
+        Cell::number(case.friction(s)[0], "no load"),
         Cell::number(s.peak_fy_n, "no peak"),
         Cell::number(s.alpha_at_peak_fy_rad.to_degrees(), "no peak"),
-        Cell::number(s.peak_fy_n / fz, "no load"),
+        Cell::number(case.friction(s)[1], "no load"),
         Cell::number(s.cornering_stiffness_n_per_rad, "no slope"),
         Cell::number(s.slip_stiffness_n, "no slope"),
         match s.peak_mz_nm {
@@ -441,6 +441,40 @@ pub fn curves(cases: &[SteadyCase]) -> Table {
         columns,
         rows,
     }
+}
+
+/// What each axle's Magic Formula clips at each load ([`super::clipping`]): the Tyres
+/// screen's warning, for `report` and CSV.
+pub fn warnings(axles: &AxleSet, cases: &[LoadCase]) -> Table {
+    let rows = cases
+        .iter()
+        .map(|case| {
+            let clipping = match (&axles.axle(case.axle).mf, &case.mf_clipping) {
+                (None, _) => Cell::Missing {
+                    missing: "no property file".into(),
+                },
+                (Some(_), None) => Cell::from("none"),
+                (Some(_), Some(said)) => Cell::Text(said.clone()),
+            };
+            vec![
+                Cell::from(case.axle.name()),
+                Cell::Number(case.load_factor),
+                Cell::number(case.fz_n, "no load"),
+                clipping,
+            ]
+        })
+        .collect();
+    Table::of(
+        "tyre_warnings",
+        "Where the Magic Formula answers at its file's limits",
+        &[
+            ("axle", "axle", ""),
+            ("load_factor", "load × static", "-"),
+            ("fz_n", "Fz", "N"),
+            ("mf_clipping", "MF clipped", ""),
+        ],
+        rows,
+    )
 }
 
 /// How Fiala and Brush were matched to each axle's reference tyre.

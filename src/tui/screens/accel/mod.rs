@@ -12,10 +12,11 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
+use crate::accel::TIME_KEYS;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
 use crate::setup::choice::{self, Choice};
 use crate::solve::Part;
-use crate::table::format_significant;
+use crate::table::{Cell, KEY, QUANTITY, UNIT, VALUE, format_significant};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
@@ -191,22 +192,23 @@ impl Page<'_> {
 
     fn splits(&self, accel: &Accel, width: u16) -> Paragraph<'static> {
         let width = width.saturating_sub(2) as usize;
-        let table = &accel.tables[0];
-        // Rows: key, quantity, value, unit; the header shows the times already.
-        let mut lines: Vec<Line> = table
-            .rows
-            .iter()
-            .skip(4)
-            .map(|row| {
-                let value = row[2].display(4);
-                let unit = match row[3].display(4) {
+        // The header shows the times already: the panel lists the rest of the splits.
+        let mut lines: Vec<Line> = accel
+            .splits_table()
+            .map(|t| t.rows.iter().map(move |row| (t, row)))
+            .into_iter()
+            .flatten()
+            .filter(|(t, row)| !matches!(t.cell(row, KEY), Cell::Text(k) if TIME_KEYS.contains(&k.as_str())))
+            .map(|(t, row)| {
+                let value = t.cell(row, VALUE).display(4);
+                let unit = match t.cell(row, UNIT).display(4) {
                     u if u == "-" => String::new(),
                     u => u,
                 };
                 let room = width.saturating_sub(value.len() + unit.len() + 2);
                 Line::raw(format!(
                     "{:<room$} {value} {unit}",
-                    fit(&row[1].display(4), room, self.theme.ellipsis())
+                    fit(&t.cell(row, QUANTITY).display(4), room, self.theme.ellipsis())
                 ))
             })
             .collect();

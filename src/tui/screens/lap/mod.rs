@@ -114,12 +114,12 @@ impl<'a> Rows<'a> {
 
     /// The cell of `row` in column `key`.
     fn cell(self, row: &[Cell], key: &str) -> Cell {
-        self.table
-            .and_then(|t| t.columns.iter().position(|c| c.key == key))
-            .and_then(|i| row.get(i).cloned())
-            .unwrap_or(Cell::Missing {
+        self.table.map_or(
+            Cell::Missing {
                 missing: NOT_IN_TABLE.into(),
-            })
+            },
+            |t| t.cell(row, key),
+        )
     }
 
     /// The first row whose columns hold these texts.

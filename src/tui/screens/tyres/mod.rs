@@ -26,7 +26,7 @@ use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{message, solving};
 use crate::tui::widgets::text::fit;
 use crate::tyre::analysis::{LoadCase, TyreAnalysis};
-use crate::tyre::axle::{AxleTyres, CURVE_SPEED_MPS};
+use crate::tyre::axle::CURVE_SPEED_MPS;
 
 /// The Tyres screen drawn for one frame: the app's setup and results, shown as its view
 /// says.
@@ -180,7 +180,7 @@ impl Page<'_> {
             _ => number(analysis.transient_speed_mps, 3),
         };
         let name = format!(" {} axle ", view.axle.name());
-        let clipped = clipped(axle, case.fz_n).map(|c| format!("{c}   "));
+        let clipped = case.mf_clipping.as_ref().map(|c| format!("{c}   "));
         let hints = hints(view, one_chart);
         let parts = vec![
             (
@@ -255,26 +255,6 @@ fn hints(view: TyresScreen, one_chart: bool) -> String {
         "a axle · f load · {chart}{zoom}d {details} · t {}",
         view.transient.next().name()
     )
-}
-
-/// What the property file clips: the MF is evaluated at its range limits, so say so.
-fn clipped(axle: &AxleTyres, fz_n: f64) -> Option<String> {
-    let c = &axle.mf.as_ref()?.coefficients;
-    let bar = |pa: f64| number(pa / 1e5, 3);
-    let mut said = Vec::new();
-    if !(c.presmin..=c.presmax).contains(&axle.pressure_pa) {
-        let at = axle.pressure_pa.clamp(c.presmin, c.presmax);
-        said.push(format!(
-            "MF at {} bar, the file's limit ({}-{} bar)",
-            bar(at),
-            bar(c.presmin),
-            bar(c.presmax)
-        ));
-    }
-    if fz_n > c.fzmax {
-        said.push(format!("MF at FZMAX {} N", number(c.fzmax, 4)));
-    }
-    (!said.is_empty()).then(|| said.join(" · "))
 }
 
 #[cfg(test)]

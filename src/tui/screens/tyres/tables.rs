@@ -56,10 +56,11 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
         );
         if wide {
             let t = crate::tyre::tables::traits(s.model);
+            let [mu_x, mu_y] = case.friction(s);
             row.push_str(&format!(
                 "{:>6}{:>5} {:<15}{}",
-                number(s.peak_fx_n / case.fz_n, 3),
-                number(s.peak_fy_n / case.fz_n, 3),
+                number(mu_x, 3),
+                number(mu_y, 3),
                 t.combined,
                 t.camber,
             ));
