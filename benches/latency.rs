@@ -1,10 +1,11 @@
 //! `cargo bench --bench latency`: what a nudge costs in the workbench. For each shipped setup,
 //! every numeric field is nudged by its step 30 times (`LATENCY_NUDGES`) on a warm `Solver` (up, back, up, …, so
 //! the value stays by the setup's), each edit done as the workbench does it: the rules between
-//! keys, the files attached, the first wave (the headline figures), then the second wave part
-//! by part as the worker solves it. Prints p50, p99 and the maximum of the headline figures per
-//! field and per analysis group (the stages that edit re-runs), the p99 of the whole answer,
-//! against the budgets, and each setup's cold solve. With 30 samples p99 is the second-largest
+//! keys, the files attached, the first wave (every screen's headline figures but the Lap
+//! screen's), then the second wave part by part as the worker solves it, the laps first (the
+//! Lap screen's). Prints p50, p99 and the maximum of the headline figures (until the laps have
+//! landed) per field and per analysis group (the stages that edit re-runs), the p99 of the
+//! first wave alone and of the whole answer, against the budgets, and each setup's cold solve. With 30 samples p99 is the second-largest
 //! time. Budgets are reported, not asserted.
 
 use std::path::Path;
@@ -12,7 +13,7 @@ use std::time::{Duration, Instant};
 
 use trackside::setup::fields::{Field, Kind, Value, fields};
 use trackside::setup::{self, Setup, files, rules};
-use trackside::solve::Solver;
+use trackside::solve::{Part, Solver};
 
 /// Nudges per field; `LATENCY_NUDGES` takes fewer (or more) on a busy machine.
 fn nudges() -> usize {
@@ -64,7 +65,8 @@ fn group(before: &[(&'static str, u64)], after: &[(&'static str, u64)]) -> Strin
     }
 }
 
-/// The edit as the workbench makes it: (until the headline figures, until every part);
+/// The edit as the workbench makes it: (until the first wave, until every screen's headline
+/// figures, the laps' among them, until every part);
 /// `None` when the new value breaks a rule (the analyses then wait, so there is nothing to
 /// time) or the field has no nudge here.
 fn edit(
@@ -73,7 +75,7 @@ fn edit(
     base_dir: &Path,
     field: &Field,
     value: Value,
-) -> Option<(Duration, Duration)> {
+) -> Option<[Duration; 3]> {
     let start = Instant::now();
     field.apply(setup, value);
     let broken = !rules::check(setup).is_empty() || !files::attach(setup, base_dir).is_empty();
@@ -81,10 +83,15 @@ fn edit(
         return None;
     }
     let mut results = solver.solve_headline(setup);
-    let headline = start.elapsed();
-    while solver.solve_next(&mut results).is_some() {}
+    let first = start.elapsed();
+    let mut headline = first;
+    while let Some(part) = solver.solve_next(&mut results) {
+        if part == Part::Laps {
+            headline = start.elapsed();
+        }
+    }
     std::hint::black_box(results);
-    Some((headline, start.elapsed()))
+    Some([first, headline, start.elapsed()])
 }
 
 /// p50, p99 and the maximum of `times`, ms.
@@ -101,7 +108,8 @@ struct Row {
     setup: &'static str,
     key: &'static str,
     group: String,
-    /// Until the headline figures, and until every part.
+    /// Until the first wave, until every headline figure, until every part.
+    first: Vec<Duration>,
     times: Vec<Duration>,
     whole: Vec<Duration>,
 }
@@ -160,17 +168,20 @@ fn main() {
                 continue;
             };
             let mut setup = file.setup.clone();
-            let (mut times, mut whole, mut group_name) = (Vec::new(), Vec::new(), String::new());
+            let (mut first, mut times, mut whole) = (Vec::new(), Vec::new(), Vec::new());
+            let mut group_name = String::new();
             for i in 0..nudges() {
                 let value = if i % 2 == 0 { up.clone() } else { base.clone() };
                 let before = runs(&solver);
-                let Some((headline, all)) = edit(&mut solver, &mut setup, &base_dir, field, value)
+                let Some([wave, headline, all]) =
+                    edit(&mut solver, &mut setup, &base_dir, field, value)
                 else {
                     break;
                 };
                 if i == 0 {
                     group_name = group(&before, &runs(&solver));
                 }
+                first.push(wave);
                 times.push(headline);
                 whole.push(all);
             }
@@ -187,25 +198,27 @@ fn main() {
                 setup: name,
                 key: field.key,
                 group: group_name,
+                first,
                 times,
                 whole,
             });
         }
     }
     println!(
-        "\nper field (ms; {} nudges; headline figures p50 p99 max, budget p99 {ONE_ANALYSIS_MS} ms for one analysis, {HEADLINE_MS} ms otherwise; every part p99, budget {ANYTHING_MS} ms):",
+        "\nper field (ms; {} nudges; headline figures p50 p99 max, budget p99 {ONE_ANALYSIS_MS} ms for one analysis, {HEADLINE_MS} ms otherwise; the first wave (every screen but Lap) p99; every part p99, budget {ANYTHING_MS} ms):",
         nudges()
     );
     println!(
-        "  {:<18} {:<44} {:>6} {:>6} {:>6}  {:<7} {:>6}  group",
-        "setup", "key", "p50", "p99", "max", "budget", "whole"
+        "  {:<18} {:<44} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  group",
+        "setup", "key", "p50", "p99", "max", "budget", "first", "whole"
     );
     for row in &mut rows {
         let [p50, p99, max] = percentiles(&mut row.times);
+        let [_, first, _] = percentiles(&mut row.first);
         let [_, whole, _] = percentiles(&mut row.whole);
         let b = budget(&row.group);
         println!(
-            "  {:<18} {:<44} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {whole:6.2}  {}",
+            "  {:<18} {:<44} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {}",
             row.setup,
             row.key,
             verdict(p99, b),
@@ -214,38 +227,45 @@ fn main() {
     }
     println!("\nper analysis group (every nudge of its fields, all setups):");
     println!(
-        "  {:>6} {:>6} {:>6} {:>6}  {:<7} {:>6}  {:<7} group",
-        "fields", "p50", "p99", "max", "budget", "whole", "50 ms"
+        "  {:>6} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  {:<7} group",
+        "fields", "p50", "p99", "max", "budget", "first", "whole", "50 ms"
     );
     let mut groups: Vec<String> = rows.iter().map(|r| r.group.clone()).collect();
     groups.sort();
     groups.dedup();
-    let (mut all, mut all_whole) = (Vec::new(), Vec::new());
+    let (mut all, mut all_first, mut all_whole) = (Vec::new(), Vec::new(), Vec::new());
     for g in &groups {
         let members: Vec<&Row> = rows.iter().filter(|r| &r.group == g).collect();
         let mut times: Vec<Duration> = members
             .iter()
             .flat_map(|r| r.times.iter().copied())
             .collect();
+        let mut first: Vec<Duration> = members
+            .iter()
+            .flat_map(|r| r.first.iter().copied())
+            .collect();
         let mut whole: Vec<Duration> = members
             .iter()
             .flat_map(|r| r.whole.iter().copied())
             .collect();
         all.extend(times.iter().copied());
+        all_first.extend(first.iter().copied());
         all_whole.extend(whole.iter().copied());
         let [p50, p99, max] = percentiles(&mut times);
+        let [_, first, _] = percentiles(&mut first);
         let [_, whole, _] = percentiles(&mut whole);
         println!(
-            "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {whole:6.2}  {:<7} {g}",
+            "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {:<7} {g}",
             members.len(),
             verdict(p99, budget(g)),
             verdict(whole, ANYTHING_MS)
         );
     }
     let [p50, p99, max] = percentiles(&mut all);
+    let [_, first, _] = percentiles(&mut all_first);
     let [_, whole, _] = percentiles(&mut all_whole);
     println!(
-        "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {whole:6.2}  {:<7} every nudge",
+        "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {:<7} every nudge",
         rows.len(),
         verdict(p99, HEADLINE_MS),
         verdict(whole, ANYTHING_MS)

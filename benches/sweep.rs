@@ -59,14 +59,13 @@ fn main() {
             .collect::<Vec<_>>()
             .join(" ")
     );
-    let headline = trackside::solve::Solver::default().solve_headline(&file.setup);
     println!("| sweep | points | time | points/s | budget |\n|---|---|---|---|---|");
     for (name, outputs, vary, budget) in cases {
         let vary = vec![Vary::parse(vary).expect("a good --vary")];
         let outputs = Outputs::choose(outputs, &base).expect("known outputs");
         let sweep = Sweep {
             base: Base::of(&file),
-            first_wave_only: outputs.in_first_wave(&headline, &base),
+            parts: outputs.parts_needed(&file.setup),
             outputs,
             vary,
         };

@@ -280,7 +280,15 @@ fn the_json_has_the_contract_s_names() {
         .map(|t| t.id.as_str())
         .filter(|id| id.starts_with("events"))
         .collect();
-    assert_eq!(ids, ["events", "events_energy", "events_sensitivity"]);
+    assert_eq!(
+        ids,
+        [
+            "events",
+            "events_total",
+            "events_energy",
+            "events_sensitivity"
+        ]
+    );
 }
 
 #[test]

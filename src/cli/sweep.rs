@@ -7,7 +7,7 @@ use std::path::Path;
 use super::{INVALID, USAGE, complain, open, print_out, warn_tracks};
 use crate::export::table_csv;
 use crate::file_io::{atomic_write, write_target};
-use crate::solve::{Solver, solve};
+use crate::solve::solve;
 use crate::sweep::{self, Base, Method, Outputs, Shard, Sweep, Vary};
 use crate::text::printable;
 
@@ -72,11 +72,10 @@ pub fn run(request: &Request) -> u8 {
         complain(format!("{}: cannot write: {e}", request.out.display()));
         return INVALID;
     }
-    let headline = Solver::default().solve_headline(&file.setup);
     let sweep = Sweep {
         base: Base::of(&file),
         vary,
-        first_wave_only: outputs.in_first_wave(&headline, &whole),
+        parts: outputs.parts_needed(&file.setup),
         outputs,
     };
     let mine: Vec<Vec<f64>> = points

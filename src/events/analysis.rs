@@ -215,7 +215,7 @@ pub struct Events {
     pub settings: EventsSettings,
     pub times: EventTimes,
     pub scores: Scores,
-    /// `events`, `events_energy`.
+    /// `events`, `events_total`, `events_energy`.
     pub tables: Vec<Table>,
 }
 

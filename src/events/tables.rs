@@ -1,4 +1,4 @@
-//! The events tables (`events`, `events_energy`) and the `events` object of `report --json`:
+//! The events tables (`events`, `events_total`, `events_energy`) and the `events` object of `report --json`:
 //! one model for screen, report and CSV.
 
 use serde_json::{Value as Json, json};
@@ -8,7 +8,7 @@ use super::energy::Energy;
 use super::points::{EfficiencyScore, Score};
 use super::reason;
 use super::settings::kwh;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE};
 
 const WHY: &str = "not finite for this setup";
 
@@ -90,7 +90,29 @@ fn efficiency_row(efficiency: &Result<EfficiencyScore, String>) -> Vec<Cell> {
 
 impl Events {
     pub(super) fn build_tables(&self) -> Vec<Table> {
-        vec![self.events_table(), self.energy_table()]
+        vec![self.events_table(), self.total_table(), self.energy_table()]
+    }
+
+    /// The points total alone, for CSV: the `events` table's numeric columns each hold one
+    /// kind of figure, so its sum is not a row of it.
+    fn total_table(&self) -> Table {
+        let row = vec![
+            Cell::from("points_total"),
+            Cell::from("points of the dynamic events scored"),
+            num(self.scores.points_total()),
+            Cell::from("-"),
+        ];
+        Table::of(
+            "events_total",
+            "FS dynamic events: the points total",
+            &[
+                (KEY, "key", ""),
+                (QUANTITY, "quantity", ""),
+                (VALUE, "value", ""),
+                (UNIT, "unit", ""),
+            ],
+            vec![row],
+        )
     }
 
     fn events_table(&self) -> Table {

@@ -151,4 +151,18 @@ impl Laps {
         laps.tables = laps.build_tables();
         laps
     }
+
+    /// The laps while the solve's second wave has not run them yet: every lap says so, and
+    /// there are no tables yet.
+    pub fn solving() -> Laps {
+        Laps {
+            autocross: Err(LAPS_SOLVING.into()),
+            endurance: Err(LAPS_SOLVING.into()),
+            selected: Err(LAPS_SOLVING.into()),
+            tables: Vec::new(),
+        }
+    }
 }
+
+/// Why a lap is missing in the first wave's results: the second wave solves the laps.
+pub const LAPS_SOLVING: &str = "the laps are still being solved";

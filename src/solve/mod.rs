@@ -1,13 +1,15 @@
 //! `Results = solve(&Setup)`: every analysis, each a stage cached on the part of the setup it
 //! reads, in two waves.
 //!
-//! The first wave has every screen's headline figures: the derived quantities; the axle tyres
-//! (matched, cheap), which acceleration and handling read; then side by side ([`fork`]) the
-//! acceleration run, ride, handling without its tangent-speed simulations and its
-//! roll-stiffness study, the limits of the quasi-steady car followed by its lap envelope and
-//! its laps, the steady tyre comparison and the transient tyre's step responses; last the
-//! Tyres analysis and the event scores put together from their stages' outputs. The second
-//! wave ([`second`]) has the costly views one screen shows: the acceleration studies, the
+//! The first wave has every screen's headline figures but the Lap screen's: the derived
+//! quantities; the axle tyres (matched, cheap), which acceleration and handling read; then side
+//! by side ([`fork`]) the acceleration run, ride, handling without its tangent-speed
+//! simulations and its roll-stiffness study, the limits of the quasi-steady car, the steady
+//! tyre comparison and the transient tyre's step responses; last the Tyres analysis put
+//! together from its stages' outputs, and the event scores (without the laps, until they land;
+//! with them when they are kept). The second wave ([`second`]) has the laps first (the lap
+//! envelope, the autocross and endurance laps and the events scored with them: the Lap
+//! screen's figures), then the costly views one screen shows: the acceleration studies, the
 //! tangent-speed simulations, the cleat runs and the events' sensitivity table.
 //! [`Solver::solve`] runs both; [`Solver::solve_headline`] the first, whose [`Results`] list
 //! the parts still to solve ([`Results::solving`]), and [`Solver::solve_next`] solves them one
@@ -52,8 +54,9 @@ use crate::tyre::responses::{StepResponses, TransientInputs};
 
 /// One solve's output. `generation` counts solves, so a screen can tell a current result
 /// from a stale one. After the first wave alone ([`Solver::solve_headline`]) the parts in
-/// `solving` are still to come: `accel_studies` and `events_sensitivity` are `None`, the
-/// handling cars carry the tangent-speed formula only and the rings no cleat run.
+/// `solving` are still to come: the laps say they are being solved (and the events are
+/// scored without them), `accel_studies` and `events_sensitivity` are `None`, the handling
+/// cars carry the tangent-speed formula only and the rings no cleat run.
 #[derive(Debug, Clone)]
 pub struct Results {
     pub generation: u64,
@@ -140,6 +143,39 @@ pub struct HandlingParts {
     tangent: Same<Vec<TangentSpeed>>,
 }
 
+/// What the laps and the events with them are solved from: the car of the limits, the
+/// tracks and lap settings, the acceleration run and the `[events]` settings.
+#[derive(Debug)]
+pub struct LapsWave {
+    limits: Arc<Limits>,
+    inputs: LapInputs,
+    accel: Arc<Accel>,
+    settings: EventsSettings,
+}
+
+/// The events scored from the analyses that time them, `laps` among them.
+fn score_events(
+    cache: &mut Cached<EventParts, Events>,
+    w: &LapsWave,
+    laps: &Arc<Laps>,
+) -> Arc<Events> {
+    let parts = EventParts {
+        accel: Same(Arc::clone(&w.accel)),
+        limits: Same(Arc::clone(&w.limits)),
+        laps: Same(Arc::clone(laps)),
+        settings: w.settings.clone(),
+    };
+    cache.get(parts, |p| {
+        let times = EventTimes::of(
+            p.accel.0.splits.t_75m_event_s,
+            &p.limits.0.skidpad,
+            &p.laps.0,
+            &p.settings.source(),
+        );
+        Events::of(times, &p.settings)
+    })
+}
+
 /// Solves setups one after another, re-running only what changed.
 #[derive(Debug, Default)]
 pub struct Solver {
@@ -175,9 +211,9 @@ impl Solver {
         results
     }
 
-    /// The first wave: every screen's headline figures, with the second-wave parts whose
-    /// stages are current; the others are listed in [`Results::solving`], for
-    /// [`Solver::solve_next`] or [`Solver::solve_rest`].
+    /// The first wave: every screen's headline figures but the laps', with the second-wave
+    /// parts whose stages are current; the others are listed in [`Results::solving`], for
+    /// [`Solver::solve_next`], [`Solver::solve_parts`] or [`Solver::solve_rest`].
     pub fn solve_headline(&mut self, setup: &Setup) -> Results {
         self.generation += 1;
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
@@ -195,11 +231,11 @@ impl Solver {
             self.ride.current(&ride_inputs).is_none(),
             self.handling.current(&handling_inputs).is_none(),
             self.tyre_steady.current(&axles).is_none(),
-            self.limits_stale(&car_inputs, &lap_inputs),
+            self.limits.current(&car_inputs).is_none(),
             self.handling_roll.current(&handling_inputs).is_none(),
             self.tyre_steps.current(&transient).is_none(),
         );
-        let (accel, ride, (handling, handling_roll), (limits, laps), steady, steps) =
+        let (accel, ride, (handling, handling_roll), limits, steady, steps) =
             std::thread::scope(|s| {
                 let accel = fork(s, stale.0, || self.accel.get(study.run.clone(), Accel::of));
                 let ride = fork(s, stale.1, || self.ride.get(ride_inputs, Ride::of));
@@ -211,23 +247,7 @@ impl Solver {
                     self.handling
                         .get(handling_inputs.clone(), Handling::without_tangent)
                 });
-                // The laps need the car of the limits and its envelope: one thread for all
-                // three.
-                let limits = fork(s, stale.4, || {
-                    let limits = self.limits.get(car_inputs, Limits::of);
-                    let table = self
-                        .lap_envelope
-                        .get(Same(Arc::clone(&limits)), |l| GgvTable::of(&l.0.car));
-                    let parts = LapParts {
-                        limits: Same(Arc::clone(&limits)),
-                        table: Same(table),
-                        inputs: lap_inputs,
-                    };
-                    let laps = self
-                        .laps
-                        .get(parts, |p| Laps::of(&p.limits.0.car, &p.table.0, &p.inputs));
-                    (limits, laps)
-                });
+                let limits = fork(s, stale.4, || self.limits.get(car_inputs, Limits::of));
                 let steady = fork(s, stale.3, || {
                     self.tyre_steady.get((*axles).clone(), SteadyTyres::of)
                 });
@@ -243,21 +263,17 @@ impl Solver {
                     steps.join(),
                 )
             });
-        let event_parts = EventParts {
-            accel: Same(Arc::clone(&accel)),
-            limits: Same(Arc::clone(&limits)),
-            laps: Same(Arc::clone(&laps)),
+        let laps = LapsWave {
+            limits: Arc::clone(&limits),
+            inputs: lap_inputs,
+            accel: Arc::clone(&accel),
             settings: EventsSettings::of(setup),
         };
-        let events = self.events.get(event_parts, |p| {
-            let times = EventTimes::of(
-                p.accel.0.splits.t_75m_event_s,
-                &p.limits.0.skidpad,
-                &p.laps.0,
-                &p.settings.source(),
-            );
-            Events::of(times, &p.settings)
-        });
+        // The laps are the second wave's first part; until they land, the events are scored
+        // without them (the Lap screen says they are being solved).
+        let laps_now = second::current_laps(&self.lap_envelope, &self.laps, &laps)
+            .unwrap_or_else(|| Arc::new(Laps::solving()));
+        let events = score_events(&mut self.events, &laps, &laps_now);
         let second = SecondWave {
             study,
             handling_inputs,
@@ -268,7 +284,7 @@ impl Solver {
             steps,
             speed_mps: transient.speed_mps,
             sensitivity: SensitivityInputs::of(setup),
-            events: Arc::clone(&events),
+            laps,
         };
         let mut results = Results {
             generation: self.generation,
@@ -280,7 +296,7 @@ impl Solver {
             handling,
             handling_roll,
             limits,
-            laps,
+            laps: laps_now,
             events,
             events_sensitivity: None,
             solving: Part::ALL.to_vec(),
@@ -288,22 +304,6 @@ impl Solver {
         self.take_current(&mut results, &second);
         self.second = Some((self.generation, second));
         results
-    }
-
-    /// The limits, their lap envelope or the laps have to be solved again.
-    fn limits_stale(&self, car_inputs: &CarInputs, lap_inputs: &LapInputs) -> bool {
-        let Some(limits) = self.limits.current(car_inputs) else {
-            return true;
-        };
-        let Some(table) = self.lap_envelope.current(&Same(Arc::clone(&limits))) else {
-            return true;
-        };
-        let parts = LapParts {
-            limits: Same(limits),
-            table: Same(table),
-            inputs: lap_inputs.clone(),
-        };
-        self.laps.current(&parts).is_none()
     }
 }
 

@@ -1,17 +1,24 @@
-//! The second wave of a solve: the costly views that one screen shows, each a part made of
-//! stages cached on what they read. [`Solver::solve_rest`] runs the missing parts side by
-//! side; [`Solver::solve_next`] one at a time, cheapest first, so that the workbench can show
-//! each as it lands and drop the rest when a newer edit comes.
+//! The second wave of a solve: the laps (the Lap screen's figures) and the costly views that
+//! one screen shows, each a part made of stages cached on what they read.
+//! [`Solver::solve_rest`] runs the missing parts side by side (the sensitivity table scored
+//! once the laps are in);
+//! [`Solver::solve_next`] one at a time, the laps first and then the cheapest, so that the
+//! workbench can show each as it lands and drop the rest when a newer edit comes.
 
 use std::sync::Arc;
 
 use super::cached::{Cached, Same};
 use super::fork::fork;
-use super::{HandlingParts, Results, SensitivityParts, Solver, TyreParts};
+use super::{
+    EventParts, HandlingParts, LapParts, LapsWave, Results, SensitivityParts, Solver, TyreParts,
+    score_events,
+};
 use crate::accel::{AccelStudies, StudyInputs};
+use crate::car::Limits;
 use crate::events::{Events, EventsSensitivity, SensitivityInputs, SensitivityRuns};
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs};
+use crate::lap::{GgvTable, Laps};
 use crate::tyre::analysis::TyreAnalysis;
 use crate::tyre::axle::AxleSet;
 use crate::tyre::cleat_runs::{CleatInputs, CleatRuns};
@@ -21,6 +28,9 @@ use crate::tyre::responses::StepResponses;
 /// A view of the second wave.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
+    /// The lap envelope, the autocross and endurance laps and the events scored with them
+    /// (the Lap screen).
+    Laps,
     /// The handling cars' tangent-speed simulations (the Handling screen's tangent table).
     TangentSpeeds,
     /// The transient tyre's cleat runs and the `tyre_cleat` table (the Tyres screen's cleat
@@ -33,8 +43,11 @@ pub enum Part {
 }
 
 impl Part {
-    /// Every part, cheapest first: the order [`Solver::solve_next`] takes them in.
-    pub const ALL: [Part; 4] = [
+    /// Every part, the laps first (a screen's headline figures, and the events the
+    /// sensitivity table compares against), then cheapest first: the order
+    /// [`Solver::solve_next`] takes them in.
+    pub const ALL: [Part; 5] = [
+        Part::Laps,
         Part::TangentSpeeds,
         Part::CleatRuns,
         Part::AccelStudies,
@@ -44,6 +57,7 @@ impl Part {
     /// What a screen or the status line calls the part.
     pub fn name(self) -> &'static str {
         match self {
+            Part::Laps => "laps",
             Part::TangentSpeeds => "tangent speeds",
             Part::CleatRuns => "cleat runs",
             Part::AccelStudies => "acceleration studies",
@@ -66,12 +80,13 @@ pub struct SecondWave {
     pub(super) steps: Arc<StepResponses>,
     pub(super) speed_mps: f64,
     pub(super) sensitivity: SensitivityInputs,
-    /// The setup's event scores, which the sensitivity table compares against.
-    pub(super) events: Arc<Events>,
+    pub(super) laps: LapsWave,
 }
 
 /// A part's output, to be put into the results.
 enum Landed {
+    /// The laps and the events scored with them.
+    Laps(Arc<Laps>, Arc<Events>),
     TangentSpeeds(Arc<Handling>),
     CleatRuns(Arc<TyreAnalysis>),
     AccelStudies(Arc<AccelStudies>),
@@ -81,6 +96,11 @@ enum Landed {
 impl Results {
     fn land(&mut self, landed: Landed) {
         let part = match landed {
+            Landed::Laps(laps, events) => {
+                self.laps = laps;
+                self.events = events;
+                Part::Laps
+            }
             Landed::TangentSpeeds(handling) => {
                 self.handling = handling;
                 Part::TangentSpeeds
@@ -104,6 +124,9 @@ impl Results {
 
 /// The cache slots of the second wave, borrowed apart so that parts run side by side.
 struct Slots<'a> {
+    lap_envelope: &'a mut Cached<Same<Limits>, Result<GgvTable, String>>,
+    laps: &'a mut Cached<LapParts, Laps>,
+    events: &'a mut Cached<EventParts, Events>,
     accel_studies: &'a mut Cached<StudyInputs, AccelStudies>,
     tangent_speeds: &'a mut Cached<HandlingInputs, Vec<TangentSpeed>>,
     handling_whole: &'a mut Cached<HandlingParts, Handling>,
@@ -116,6 +139,9 @@ struct Slots<'a> {
 impl Solver {
     fn slots(&mut self) -> (Slots<'_>, Option<&(u64, SecondWave)>) {
         let slots = Slots {
+            lap_envelope: &mut self.lap_envelope,
+            laps: &mut self.laps,
+            events: &mut self.events,
             accel_studies: &mut self.accel_studies,
             tangent_speeds: &mut self.tangent_speeds,
             handling_whole: &mut self.handling_whole,
@@ -132,7 +158,10 @@ impl Solver {
     pub(super) fn take_current(&mut self, results: &mut Results, second: &SecondWave) {
         let mut slots = self.slots().0;
         for part in Part::ALL {
-            if let Some(landed) = slots.current(part, second) {
+            // The sensitivity table compares against the setup's events, which need the laps.
+            let waits = part == Part::EventsSensitivity && results.is_solving(Part::Laps);
+            let events = Arc::clone(&results.events);
+            if let Some(landed) = slots.current(part, second, &events).filter(|_| !waits) {
                 results.land(landed);
             }
         }
@@ -149,6 +178,9 @@ impl Solver {
             return;
         }
         let Slots {
+            lap_envelope,
+            laps,
+            events,
             accel_studies,
             tangent_speeds,
             handling_whole,
@@ -158,7 +190,14 @@ impl Solver {
             events_sensitivity,
         } = &mut slots;
         let wanted = |part| results.is_solving(part);
-        let landed: Vec<Landed> = std::thread::scope(|s| {
+        // The sensitivity's re-solves do not read the laps: they start with the rest, and only
+        // their table, scored against the setup's events, waits for the laps.
+        let (landed, runs): (Vec<Landed>, _) = std::thread::scope(|s| {
+            let lapped = wanted(Part::Laps).then(|| {
+                fork(s, true, || {
+                    laps_part(lap_envelope, laps, events, &second.laps)
+                })
+            });
             let tangent = wanted(Part::TangentSpeeds).then(|| {
                 fork(s, true, || {
                     tangent_part(tangent_speeds, handling_whole, second)
@@ -168,23 +207,28 @@ impl Solver {
                 .then(|| fork(s, true, || cleat_part(tyre_cleat, tyres, second)));
             let studies = wanted(Part::AccelStudies)
                 .then(|| fork(s, true, || studies_part(accel_studies, second)));
-            let sensitivity = wanted(Part::EventsSensitivity).then(|| {
+            let runs = wanted(Part::EventsSensitivity).then(|| {
                 fork(s, true, || {
-                    sensitivity_part(sensitivity_runs, events_sensitivity, second)
+                    sensitivity_runs.get(second.sensitivity.clone(), SensitivityRuns::of)
                 })
             });
-            [
+            let landed = [
+                lapped.map(|f| f.join()),
                 tangent.map(|f| f.join()),
                 cleats.map(|f| f.join()),
                 studies.map(|f| f.join()),
-                sensitivity.map(|f| f.join()),
             ]
             .into_iter()
             .flatten()
-            .collect()
+            .collect();
+            (landed, runs.map(|f| f.join()))
         });
         for l in landed {
             results.land(l);
+        }
+        if let Some(runs) = runs {
+            let events = Arc::clone(&results.events);
+            results.land(sensitivity_table(events_sensitivity, runs, events));
         }
     }
 
@@ -193,38 +237,61 @@ impl Solver {
     /// has superseded them).
     pub fn solve_next(&mut self, results: &mut Results) -> Option<Part> {
         let part = *results.solving.first()?;
+        self.solve_part(results, part).then_some(part)
+    }
+
+    /// Solves the `parts` of the second wave `results` are still waiting for, one after
+    /// another in [`Part::ALL`]'s order, and the laps before the events sensitivity (which
+    /// compares against the events scored with them); the others stay to be solved.
+    pub fn solve_parts(&mut self, results: &mut Results, parts: &[Part]) {
+        let asked = |p: Part| {
+            parts.contains(&p) || p == Part::Laps && parts.contains(&Part::EventsSensitivity)
+        };
+        for part in Part::ALL.into_iter().filter(|p| asked(*p)) {
+            if results.is_solving(part) && !self.solve_part(results, part) {
+                return;
+            }
+        }
+    }
+
+    /// Solves `part` into `results`; false when `results` are not this solver's last.
+    fn solve_part(&mut self, results: &mut Results, part: Part) -> bool {
         let generation = results.generation;
         let (mut slots, Some((last, second))) = self.slots() else {
-            return None;
+            return false;
         };
         if *last != generation {
-            return None;
+            return false;
         }
-        results.land(slots.solve(part, second));
-        Some(part)
+        let events = Arc::clone(&results.events);
+        results.land(slots.solve(part, second, &events));
+        true
     }
 }
 
 impl Slots<'_> {
     /// `part` from its stages' kept outputs, when they are current.
-    fn current(&mut self, part: Part, w: &SecondWave) -> Option<Landed> {
+    fn current(&mut self, part: Part, w: &SecondWave, events: &Arc<Events>) -> Option<Landed> {
         let current = match part {
+            Part::Laps => current_laps(self.lap_envelope, self.laps, &w.laps).is_some(),
             Part::TangentSpeeds => self.tangent_speeds.current(&w.handling_inputs).is_some(),
             Part::CleatRuns => self.tyre_cleat.current(&w.cleat).is_some(),
             Part::AccelStudies => self.accel_studies.current(&w.study).is_some(),
             Part::EventsSensitivity => self.sensitivity_runs.current(&w.sensitivity).is_some(),
         };
         // Current stages answer at once (and what puts them together is cached too).
-        current.then(|| self.solve(part, w))
+        current.then(|| self.solve(part, w, events))
     }
 
-    fn solve(&mut self, part: Part, w: &SecondWave) -> Landed {
+    /// `part` solved; the events sensitivity compares against the setup's `events`.
+    fn solve(&mut self, part: Part, w: &SecondWave, events: &Arc<Events>) -> Landed {
         match part {
+            Part::Laps => laps_part(self.lap_envelope, self.laps, self.events, &w.laps),
             Part::TangentSpeeds => tangent_part(self.tangent_speeds, self.handling_whole, w),
             Part::CleatRuns => cleat_part(self.tyre_cleat, self.tyres, w),
             Part::AccelStudies => studies_part(self.accel_studies, w),
             Part::EventsSensitivity => {
-                sensitivity_part(self.sensitivity_runs, self.events_sensitivity, w)
+                sensitivity_part(self.sensitivity_runs, self.events_sensitivity, w, events)
             }
         }
     }
@@ -256,14 +323,57 @@ fn studies_part(studies: &mut Cached<StudyInputs, AccelStudies>, w: &SecondWave)
     Landed::AccelStudies(studies.get(w.study.clone(), AccelStudies::of))
 }
 
+/// The laps of `w` when the lap envelope and the laps are kept.
+pub(super) fn current_laps(
+    envelope: &Cached<Same<Limits>, Result<GgvTable, String>>,
+    laps: &Cached<LapParts, Laps>,
+    w: &LapsWave,
+) -> Option<Arc<Laps>> {
+    let table = envelope.current(&Same(Arc::clone(&w.limits)))?;
+    let parts = LapParts {
+        limits: Same(Arc::clone(&w.limits)),
+        table: Same(table),
+        inputs: w.inputs.clone(),
+    };
+    laps.current(&parts)
+}
+
+fn laps_part(
+    envelope: &mut Cached<Same<Limits>, Result<GgvTable, String>>,
+    laps: &mut Cached<LapParts, Laps>,
+    events: &mut Cached<EventParts, Events>,
+    w: &LapsWave,
+) -> Landed {
+    let table = envelope.get(Same(Arc::clone(&w.limits)), |l| GgvTable::of(&l.0.car));
+    let parts = LapParts {
+        limits: Same(Arc::clone(&w.limits)),
+        table: Same(table),
+        inputs: w.inputs.clone(),
+    };
+    let laps = laps.get(parts, |p| Laps::of(&p.limits.0.car, &p.table.0, &p.inputs));
+    let events = score_events(events, w, &laps);
+    Landed::Laps(laps, events)
+}
+
 fn sensitivity_part(
     runs: &mut Cached<SensitivityInputs, SensitivityRuns>,
     table: &mut Cached<SensitivityParts, EventsSensitivity>,
     w: &SecondWave,
+    events: &Arc<Events>,
+) -> Landed {
+    let runs = runs.get(w.sensitivity.clone(), SensitivityRuns::of);
+    sensitivity_table(table, runs, Arc::clone(events))
+}
+
+/// The sensitivity table: the re-solves scored against the setup's `events`.
+fn sensitivity_table(
+    table: &mut Cached<SensitivityParts, EventsSensitivity>,
+    runs: Arc<SensitivityRuns>,
+    events: Arc<Events>,
 ) -> Landed {
     let parts = SensitivityParts {
-        runs: Same(runs.get(w.sensitivity.clone(), SensitivityRuns::of)),
-        events: Same(Arc::clone(&w.events)),
+        runs: Same(runs),
+        events: Same(events),
     };
     Landed::EventsSensitivity(table.get(parts, |p| EventsSensitivity::of(&p.runs.0, &p.events.0)))
 }

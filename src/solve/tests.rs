@@ -125,20 +125,23 @@ fn the_event_stages_re_run_only_on_what_they_read() {
             s.events_sensitivity.runs,
         )
     };
-    assert_eq!(runs(&solver), (1, 1, 1));
+    // The events are scored twice where the laps are solved again: without them in the first
+    // wave, with them when the laps land.
+    assert_eq!(runs(&solver), (2, 1, 1));
     // A damper is read by the ride only.
     setup.suspension.front.damper_ns_per_m += 100.0;
     solver.solve(&setup);
-    assert_eq!(runs(&solver), (1, 1, 1));
-    // A reference time re-scores the events and the table, and solves nothing again.
+    assert_eq!(runs(&solver), (2, 1, 1));
+    // A reference time re-scores the events (with the kept laps) and the table, and solves
+    // nothing again.
     setup.events.autocross_t_min_s += 1.0;
     solver.solve(&setup);
-    assert_eq!(runs(&solver), (2, 1, 2));
+    assert_eq!(runs(&solver), (3, 1, 2));
     assert_eq!(solver.laps.runs, 1);
     // The mass is read by everything.
     setup.vehicle.mass_kg += 1.0;
     solver.solve(&setup);
-    assert_eq!(runs(&solver), (3, 2, 3));
+    assert_eq!(runs(&solver), (5, 2, 3));
 }
 
 /// The built-in setup and the shipped combustion car (a gearbox, another tyre file).
@@ -151,15 +154,26 @@ fn shipped() -> Vec<crate::setup::SetupFile> {
 }
 
 #[test]
-fn the_first_wave_alone_has_every_headline_figure() {
+fn the_first_wave_has_every_headline_figure_but_the_laps_which_come_first_after_it() {
     for file in shipped() {
-        let first = Solver::default().solve_headline(&file.setup);
-        assert_eq!(first.solving, Part::ALL, "{}", file.display_name());
+        let mut solver = Solver::default();
+        let mut results = solver.solve_headline(&file.setup);
+        assert_eq!(results.solving, Part::ALL, "{}", file.display_name());
         let whole = solve(&file.setup);
         let figures = |r: &Results| crate::headline::headlines(&crate::report::json(&file, r));
-        for ((h, at_first), (_, at_whole)) in figures(&first).into_iter().zip(figures(&whole)) {
-            assert!(at_whole.is_some(), "{}: {}", file.display_name(), h.path);
-            assert_eq!(at_first, at_whole, "{}: {}", file.display_name(), h.path);
+        let of_the_laps = |path: &str| path.starts_with("lap.") || path.starts_with("events.");
+        let first = figures(&results);
+        assert_eq!(solver.solve_next(&mut results), Some(Part::Laps));
+        let after_laps = figures(&results);
+        for (((h, at_first), (_, with_laps)), (_, at_whole)) in
+            first.into_iter().zip(after_laps).zip(figures(&whole))
+        {
+            let name = file.display_name();
+            assert!(at_whole.is_some(), "{name}: {}", h.path);
+            assert_eq!(with_laps, at_whole, "{name}: {}", h.path);
+            if !of_the_laps(h.path) {
+                assert_eq!(at_first, at_whole, "{name}: {}", h.path);
+            }
         }
     }
 }
@@ -190,10 +204,14 @@ fn an_edit_that_no_part_reads_has_the_whole_results_in_its_first_wave() {
     let first = solver.solve_headline(&setup);
     assert!(first.solving.is_empty());
     assert!(first.accel_studies.is_some() && first.events_sensitivity.is_some());
-    // The final drive is the acceleration run's: its studies and the events' table again.
+    // The final drive is the acceleration run's and the car's: the laps, the run's studies
+    // and the events' table again.
     setup.powertrain.final_drive_ratio += 0.5;
     let first = solver.solve_headline(&setup);
-    assert_eq!(first.solving, [Part::AccelStudies, Part::EventsSensitivity]);
+    assert_eq!(
+        first.solving,
+        [Part::Laps, Part::AccelStudies, Part::EventsSensitivity]
+    );
     assert!(first.accel_studies.is_none() && first.events_sensitivity.is_none());
 }
 

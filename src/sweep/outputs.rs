@@ -7,8 +7,9 @@ use serde_json::{Map, Value as Json};
 
 use crate::headline::{HEADLINES, number_at};
 use crate::report::{SECTIONS, section_json};
+use crate::setup::Setup;
 use crate::setup::problem::did_you_mean;
-use crate::solve::Results;
+use crate::solve::{Part, Results, Solver};
 
 /// The outputs of a sweep, in column order.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,13 +64,22 @@ impl Outputs {
             .collect()
     }
 
-    /// Whether the first solve wave (`Solver::solve_headline`) gives every output: each path
-    /// is a number path of the base setup's first wave, with the value its whole solve gives.
-    /// A path into a second-wave part (the acceleration studies, the events' sensitivity
-    /// table, the tangent-speed simulations) is not, so a sweep of it solves both waves.
-    pub fn in_first_wave(&self, headline: &Results, whole: &Results) -> bool {
-        let known = number_paths(headline);
-        self.paths.iter().all(|p| known.contains(p)) && self.values(headline) == self.values(whole)
+    /// The second-wave parts these outputs read: each part whose landing moves an output or
+    /// gives it a value, found by solving the parts of `setup`'s second wave one by one after
+    /// its first. A sweep solves the first wave and these parts only.
+    pub fn parts_needed(&self, setup: &Setup) -> Vec<Part> {
+        let mut solver = Solver::default();
+        let mut results = solver.solve_headline(setup);
+        let mut needed = Vec::new();
+        loop {
+            let before = self.values(&results);
+            let Some(part) = solver.solve_next(&mut results) else {
+                return needed;
+            };
+            if self.values(&results) != before {
+                needed.push(part);
+            }
+        }
     }
 
     /// Each output's value at one point; `None` where the report has no number there.
@@ -116,19 +126,20 @@ fn collect(node: &Json, path: &str, into: &mut BTreeSet<String>) {
 #[cfg(test)]
 mod wave_tests {
     use super::*;
-    use crate::solve::{Solver, solve};
+    use crate::solve::solve;
 
     #[test]
-    fn a_study_output_needs_the_second_wave_and_a_headline_does_not() {
+    fn an_output_needs_the_parts_that_move_it_only() {
         let setup = crate::setup::builtin(&[]).unwrap().setup;
-        let (whole, headline) = (solve(&setup), Solver::default().solve_headline(&setup));
+        let whole = solve(&setup);
         let of = |list: &str| Outputs::choose(Some(list), &whole).unwrap();
-        assert!(of("accel.t_75m_event_s,events.points_total").in_first_wave(&headline, &whole));
-        assert!(
-            Outputs::choose(None, &whole)
-                .unwrap()
-                .in_first_wave(&headline, &whole)
+        assert_eq!(of("accel.t_75m_event_s").parts_needed(&setup), []);
+        assert_eq!(of("events.points_total").parts_needed(&setup), [Part::Laps]);
+        assert_eq!(
+            of("accel.best_target_slip").parts_needed(&setup),
+            [Part::AccelStudies]
         );
-        assert!(!of("accel.best_target_slip").in_first_wave(&headline, &whole));
+        let headlines = Outputs::choose(None, &whole).unwrap();
+        assert_eq!(headlines.parts_needed(&setup), [Part::Laps]);
     }
 }

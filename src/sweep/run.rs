@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use super::outputs::Outputs;
 use super::vary::Vary;
 use crate::setup::{DEFAULT_SETUP_TOML, Override, Problems, Setup, SetupFile, parse};
-use crate::solve::{Results, Solver};
+use crate::solve::{Part, Results, Solver};
 
 /// The setup a sweep starts from, as text: every point is this text with its overrides, parsed
 /// and checked like `report --set`.
@@ -63,9 +63,9 @@ pub struct Sweep {
     pub base: Base,
     pub vary: Vec<Vary>,
     pub outputs: Outputs,
-    /// The outputs are all in the first solve wave ([`Outputs::in_first_wave`]): the costly
-    /// second-wave parts are not solved.
-    pub first_wave_only: bool,
+    /// The second-wave parts the outputs read ([`Outputs::parts_needed`]): the others are
+    /// not solved.
+    pub parts: Vec<Part>,
 }
 
 impl Sweep {
@@ -103,7 +103,7 @@ impl Sweep {
                 values: values.to_vec(),
                 outputs: self
                     .outputs
-                    .values(&solve_point(solver, &setup, self.first_wave_only)),
+                    .values(&solve_point(solver, &setup, &self.parts)),
                 reason: None,
             },
             Err(problems) => Row {
@@ -116,13 +116,11 @@ impl Sweep {
 }
 
 /// The one place a sweep solves a point: through the solve graph, cached on the part of the
-/// setup each stage reads; the first wave alone when it holds every output.
-fn solve_point(solver: &mut Solver, setup: &Setup, first_wave_only: bool) -> Results {
-    if first_wave_only {
-        solver.solve_headline(setup)
-    } else {
-        solver.solve(setup)
-    }
+/// setup each stage reads; the first wave and the second wave's `parts`.
+fn solve_point(solver: &mut Solver, setup: &Setup, parts: &[Part]) -> Results {
+    let mut results = solver.solve_headline(setup);
+    solver.solve_parts(&mut results, parts);
+    results
 }
 
 /// Why a point is not solved, on one line: each problem as `key: message`, joined by `; `.

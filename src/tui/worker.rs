@@ -125,7 +125,7 @@ mod tests {
             .filter(|a| a.request == 2)
             .map(|a| a.results.solving.len())
             .collect();
-        assert_eq!(parts, [4, 3, 2, 1, 0]);
+        assert_eq!(parts, [5, 4, 3, 2, 1, 0]);
         let whole = &answers.last().expect("the newer request's answers").results;
         let report = |r: &Results| {
             let file = crate::setup::builtin(&[]).unwrap();

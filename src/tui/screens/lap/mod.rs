@@ -23,11 +23,11 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::events::EventsSensitivity;
 use crate::lap::{Lap, LapLimit};
-use crate::solve::Results;
+use crate::solve::{Part, Results};
 use crate::table::{Cell, Table};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
+use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
 use crate::tui::widgets::text::{fit, join_to_fit};
 
 /// Why a cell is missing when its table has no such row or column.
@@ -150,6 +150,10 @@ impl Widget for Page<'_> {
             return;
         };
         self.header(results, header.width).render(header, buf);
+        if results.is_solving(Part::Laps) {
+            solving(theme, Part::Laps).render(rest, buf);
+            return;
+        }
         let wide = is_wide(area);
         let table_width = if wide { 62 } else { 49 };
         let lap = results.laps.selected.as_deref();
