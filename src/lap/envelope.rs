@@ -13,7 +13,7 @@
 //! powertrain's limit, (drive force − drag − rolling resistance)/m_eff, and its gear are
 //! tabulated apart, every [`POWER_STEP_MPS`], so that "power" and "drive grip" are told apart
 //! by the powertrain's own curve, not by an interpolated minimum of the two.
-//! Agreement with the direct search: `tests/lap.rs` (the error bound is stated there and in
+//! Agreement with the direct search: `tests/suite/lap.rs` (the error bound is stated there and in
 //! the README's Lap section).
 
 use super::search::{held_top_speed_mps, steady_speed_mps, tyre_limited_ax};

@@ -8,7 +8,7 @@
 //! Smoothing the curvature (not the positions) keeps a constant-radius arc at its radius away
 //! from its ends, and the digitising noise of the points (which enters the turning angles as a
 //! second difference) falls off as G″ does: points to 1 cm at 1 m spacing give each point's
-//! curvature within 0.002 1/m and an arc's mean within 0.1 % of 1/R (`tests/track.rs`). The
+//! curvature within 0.002 1/m and an arc's mean within 0.1 % of 1/R (`tests/suite/track.rs`). The
 //! price is that curvature varying over a few metres is flattened: a slalom of cones 10 m
 //! apart (a 20 m wave) keeps about 90 % of its peak curvature. Positions are the polyline's
 //! own, at a spacing of [`FINE_M`] between the file's points.

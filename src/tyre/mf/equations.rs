@@ -6,7 +6,7 @@
 //! λ'μ = Aμ·λ*μ/(1 + (Aμ − 1)·λ*μ) and suggest Aμ = 10. MFeval takes Aμ = 1 and λμV = 0 on
 //! purpose, stating beside those equations that this is what matches TNO's MF-Tyre, and
 //! trackside agrees with MFeval on every scaling factor changed from 1
-//! (`tests/mf61_reference.rs`, the scaled file). Aμ = 10 would move every result with a
+//! (`tests/suite/mf61_reference.rs`, the scaled file). Aμ = 10 would move every result with a
 //! friction scaling other than 1 away from the reference: it is not a bug to fix.
 
 use std::f64::consts::PI;
