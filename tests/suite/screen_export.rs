@@ -13,8 +13,7 @@
 //! around the data), the Inputs panel and the Setup screen (the file itself), the tab bar and
 //! the three status rows.
 
-mod common;
-
+use crate::common;
 use common::tui::{key, screen};
 use crossterm::event::KeyCode;
 use trackside::setup;
