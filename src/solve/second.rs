@@ -1,9 +1,9 @@
 //! The second wave of a solve: the laps (the Lap screen's figures) and the costly views that
 //! one screen shows, each a part made of stages cached on what they read.
 //! [`Solver::solve_rest`] runs the missing parts side by side (the sensitivity table scored
-//! once the laps are in);
-//! [`Solver::solve_next`] one at a time, the laps first and then the cheapest, so that the
-//! workbench can show each as it lands and drop the rest when a newer edit comes.
+//! once the laps are in); [`Solver::solve_next`] one at a time, the laps first and then the
+//! cheapest, so that the workbench can show each as it lands and drop the rest when a newer
+//! edit comes.
 
 use std::sync::Arc;
 
@@ -159,9 +159,11 @@ impl Solver {
         let mut slots = self.slots().0;
         for part in Part::ALL {
             // The sensitivity table compares against the setup's events, which need the laps.
-            let waits = part == Part::EventsSensitivity && results.is_solving(Part::Laps);
+            if part == Part::EventsSensitivity && results.is_solving(Part::Laps) {
+                continue;
+            }
             let events = Arc::clone(&results.events);
-            if let Some(landed) = slots.current(part, second, &events).filter(|_| !waits) {
+            if let Some(landed) = slots.current(part, second, &events) {
                 results.land(landed);
             }
         }
