@@ -1,12 +1,13 @@
 //! `cargo bench --bench latency`: what a nudge costs in the workbench. For each shipped setup,
-//! every numeric field is nudged by its step 30 times (`LATENCY_NUDGES`) on a warm `Solver` (up, back, up, …, so
-//! the value stays by the setup's), each edit done as the workbench does it: the rules between
-//! keys, the files attached, the first wave (every screen's headline figures but the Lap
-//! screen's), then the second wave part by part as the worker solves it, the laps first (the
-//! Lap screen's). Prints p50, p99 and the maximum of the headline figures (until the laps have
-//! landed) per field and per analysis group (the stages that edit re-runs), the p99 of the
-//! first wave alone and of the whole answer, against the budgets, and each setup's cold solve. With 30 samples p99 is the second-largest
-//! time. Budgets are reported, not asserted.
+//! every numeric field is nudged by its step 30 times (`LATENCY_NUDGES`) on a warm `Solver`
+//! (up, back, up, …, so the value stays by the setup's), each edit done as the workbench does
+//! it: the rules between keys, the files attached, the first wave (every screen's headline
+//! figures but the Lap screen's), then the second wave part by part as the worker solves it,
+//! the laps first (the Lap screen's). Prints p50, p99 and the maximum of the headline figures
+//! (until the laps have landed) per field and per analysis group (the stages that edit
+//! re-runs), the p99 of the first wave alone and of the whole answer, against the budgets, and
+//! each setup's cold solve. With 30 samples p99 is the second-largest time. Budgets are
+//! reported, not asserted.
 
 use std::path::Path;
 use std::time::{Duration, Instant};

@@ -1,5 +1,5 @@
-//! The events tables (`events`, `events_total`, `events_energy`) and the `events` object of `report --json`:
-//! one model for screen, report and CSV.
+//! The events tables (`events`, `events_total`, `events_energy`) and the `events` object of
+//! `report --json`: one model for screen, report and CSV.
 
 use serde_json::{Value as Json, json};
 

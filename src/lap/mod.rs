@@ -27,7 +27,7 @@ pub mod passes;
 pub mod search;
 pub mod tables;
 
-pub use analysis::{Endurance, LAPS_SOLVING, LapInputs, LapSettings, Laps};
+pub use analysis::{Endurance, LapInputs, LapSettings, Laps};
 pub use envelope::{DirectSearch, Envelope, GgvTable};
 
 /// What holds the car back at a point.

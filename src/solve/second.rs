@@ -182,7 +182,7 @@ impl Solver {
         let Slots {
             lap_envelope,
             laps,
-            events,
+            events: event_scores,
             accel_studies,
             tangent_speeds,
             handling_whole,
@@ -197,7 +197,7 @@ impl Solver {
         let (landed, runs): (Vec<Landed>, _) = std::thread::scope(|s| {
             let lapped = wanted(Part::Laps).then(|| {
                 fork(s, true, || {
-                    laps_part(lap_envelope, laps, events, &second.laps)
+                    laps_part(lap_envelope, laps, event_scores, &second.laps)
                 })
             });
             let tangent = wanted(Part::TangentSpeeds).then(|| {

@@ -144,8 +144,9 @@ pub struct TyreAnalysis {
     pub cases: Vec<LoadCase>,
     /// The speed of the transient views and the cleat run: the setup's ride speed, m/s.
     pub transient_speed_mps: f64,
-    /// `tyre_comparison`, `tyre_warnings`, `tyre_curves`, `tyre_derivation`, `tyre_property_files`,
-    /// `tyre_transient`, `tyre_cleat`, `tyre_ring`; shared with the stages that built them.
+    /// `tyre_comparison`, `tyre_warnings`, `tyre_curves`, `tyre_derivation`,
+    /// `tyre_property_files`, `tyre_transient`, `tyre_cleat`, `tyre_ring`; shared with the
+    /// stages that built them.
     pub tables: Vec<Arc<Table>>,
 }
 

@@ -139,6 +139,7 @@ pub fn comparison(axles: &AxleSet, cases: &[LoadCase]) -> Table {
 fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
     let t = traits(s.model);
     let fz = case.fz_n;
+    let [mu_x, mu_y] = case.friction(s);
     vec![
         Cell::from(case.axle.name()),
         Cell::Number(case.load_factor),
@@ -152,10 +153,10 @@ fn comparison_row(axle: &AxleTyres, case: &LoadCase, s: &Summary) -> Vec<Cell> {
         Cell::from(t.transient),
         Cell::number(s.peak_fx_n, "no peak"),
         Cell::number(s.kappa_at_peak_fx, "no peak"),
-        Cell::number(case.friction(s)[0], "no load"),
+        Cell::number(mu_x, "no load"),
         Cell::number(s.peak_fy_n, "no peak"),
         Cell::number(s.alpha_at_peak_fy_rad.to_degrees(), "no peak"),
-        Cell::number(case.friction(s)[1], "no load"),
+        Cell::number(mu_y, "no load"),
         Cell::number(s.cornering_stiffness_n_per_rad, "no slope"),
         Cell::number(s.slip_stiffness_n, "no slope"),
         match s.peak_mz_nm {

@@ -16,7 +16,7 @@ use crate::accel::TIME_KEYS;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
 use crate::setup::choice::{self, Choice};
 use crate::solve::Part;
-use crate::table::{Cell, KEY, QUANTITY, UNIT, VALUE, format_significant};
+use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE, format_significant};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
@@ -193,25 +193,31 @@ impl Page<'_> {
     fn splits(&self, accel: &Accel, width: u16) -> Paragraph<'static> {
         let width = width.saturating_sub(2) as usize;
         // The header shows the times already: the panel lists the rest of the splits.
-        let mut lines: Vec<Line> = accel
-            .splits_table()
-            .map(|t| t.rows.iter().map(move |row| (t, row)))
-            .into_iter()
-            .flatten()
-            .filter(|(t, row)| !matches!(t.cell(row, KEY), Cell::Text(k) if TIME_KEYS.contains(&k.as_str())))
-            .map(|(t, row)| {
-                let value = t.cell(row, VALUE).display(4);
-                let unit = match t.cell(row, UNIT).display(4) {
-                    u if u == "-" => String::new(),
-                    u => u,
-                };
-                let room = width.saturating_sub(value.len() + unit.len() + 2);
-                Line::raw(format!(
-                    "{:<room$} {value} {unit}",
-                    fit(&t.cell(row, QUANTITY).display(4), room, self.theme.ellipsis())
-                ))
-            })
-            .collect();
+        let shown_in_header = |t: &Table, row: &[Cell]| match t.cell(row, KEY) {
+            Cell::Text(k) => TIME_KEYS.contains(&k.as_str()),
+            _ => false,
+        };
+        let mut lines: Vec<Line> = match accel.splits_table() {
+            None => Vec::new(),
+            Some(t) => t
+                .rows
+                .iter()
+                .filter(|row| !shown_in_header(t, row))
+                .map(|row| {
+                    let value = t.cell(row, VALUE).display(4);
+                    let unit = match t.cell(row, UNIT).display(4) {
+                        u if u == "-" => String::new(),
+                        u => u,
+                    };
+                    let room = width.saturating_sub(value.len() + unit.len() + 2);
+                    let quantity = t.cell(row, QUANTITY).display(4);
+                    Line::raw(format!(
+                        "{:<room$} {value} {unit}",
+                        fit(&quantity, room, self.theme.ellipsis())
+                    ))
+                })
+                .collect(),
+        };
         lines.push(Line::styled(
             "Chart: a number marks a shift into that gear; under the curve, what limits the \
              drive: T tyre, E engine, P power cap, S shift",
