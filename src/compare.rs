@@ -5,6 +5,7 @@ use serde_json::{Value as Json, json};
 
 use crate::headline::{Better, Headline, headlines};
 use crate::setup::{Setup, fields};
+use crate::table::format_significant;
 
 /// A key whose value differs, as each setup gives it.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,6 +46,23 @@ impl Figure {
             "same"
         })
     }
+
+    /// How the other setup fares against the base, in a word: "better" or "worse"; `None`
+    /// where they are the same, better has no meaning for the figure or a value is missing.
+    pub fn verdict(&self) -> Option<&'static str> {
+        match self.better()? {
+            "other" => Some("better"),
+            "base" => Some("worse"),
+            _ => None,
+        }
+    }
+}
+
+/// A difference with its sign always written, its size to `digits` significant figures:
+/// `+0.01230`, `-3.100`, `+0`.
+pub fn signed(delta: f64, digits: usize) -> String {
+    let sign = if delta < 0.0 { "-" } else { "+" };
+    format!("{sign}{}", format_significant(delta.abs(), digits))
 }
 
 /// The keys whose values differ between two setups, in the field table's order.

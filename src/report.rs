@@ -2,8 +2,8 @@
 
 use serde_json::{Map, Value as Json, json};
 
-use crate::compare::{ChangedKey, Figure};
-use crate::headline::headlines;
+use crate::compare::{ChangedKey, Figure, signed};
+use crate::headline::{HEADLINES, headlines};
 use crate::setup::SetupFile;
 use crate::solve::Results;
 use crate::table::{Cell, Table, format_significant};
@@ -196,6 +196,22 @@ pub fn section_json(results: &Results, section: &str) -> Json {
     }
 }
 
+/// The analysis objects the headline figures are read from, alone (no tables): enough for
+/// [`crate::headline::headlines`] and [`crate::compare::figures`], at a fraction of the
+/// whole report's cost.
+pub fn headline_json(results: &Results) -> Json {
+    let sections: Map<String, Json> = SECTIONS
+        .iter()
+        .filter(|s| {
+            HEADLINES
+                .iter()
+                .any(|h| h.path.split('.').next() == Some(**s))
+        })
+        .map(|s| ((*s).to_string(), section_json(results, s)))
+        .collect();
+    Json::Object(sections)
+}
+
 /// The whole report as JSON: `setup`, one object per analysis, and every table (from both
 /// waves' results: a part still being solved has no keys yet).
 pub fn json(file: &SetupFile, results: &Results) -> Json {
@@ -255,18 +271,12 @@ pub fn compare_text(
             } else {
                 f.headline.unit
             };
-            let delta = match (f.delta(), f.better()) {
-                (Some(d), better) => {
-                    let verdict = match better {
-                        Some("other") => " (better)",
-                        Some("base") => " (worse)",
-                        _ => "",
-                    };
-                    let sign = if d < 0.0 { "-" } else { "+" };
-                    let size = format_significant(d.abs(), DIGITS - 1);
-                    format!("{sign}{size} {unit}{verdict}").replace("  (", " (")
+            let delta = match f.delta() {
+                Some(d) => {
+                    let verdict = f.verdict().map(|v| format!(" ({v})")).unwrap_or_default();
+                    format!("{} {unit}{verdict}", signed(d, DIGITS - 1)).replace("  (", " (")
                 }
-                (None, _) => "(none)".into(),
+                None => "(none)".into(),
             };
             [
                 f.headline.name.to_string(),
