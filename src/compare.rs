@@ -5,7 +5,7 @@ use serde_json::{Value as Json, json};
 
 use crate::headline::{Better, Headline, headlines};
 use crate::setup::{Setup, fields};
-use crate::table::format_significant;
+use crate::table::{Cell, Table, format_significant};
 
 /// A key whose value differs, as each setup gives it.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,6 +63,52 @@ impl Figure {
 pub fn signed(delta: f64, digits: usize) -> String {
     let sign = if delta < 0.0 { "-" } else { "+" };
     format!("{sign}{}", format_significant(delta.abs(), digits))
+}
+
+/// Other − base of two table cells, where both are numbers (or counts).
+pub fn cell_delta(base: &Cell, other: &Cell) -> Option<f64> {
+    let number = |cell: &Cell| match cell {
+        Cell::Number(v) => Some(*v),
+        Cell::Count(n) => Some(*n as f64),
+        _ => None,
+    };
+    Some(number(other)? - number(base)?).filter(|d| d.is_finite())
+}
+
+/// The row of `base` that stands for `row` of `other`: the one whose cells in the columns
+/// keyed `by` are the same (the key of a key/value table, an event's name, a case).
+pub fn same_row<'a>(
+    base: &'a Table,
+    other: &Table,
+    row: &[Cell],
+    by: &[&str],
+) -> Option<&'a [Cell]> {
+    let index = |t: &Table, key: &str| t.columns.iter().position(|c| c.key == key);
+    let wanted: Vec<(usize, &Cell)> = by
+        .iter()
+        .map(|key| Some((index(base, key)?, row.get(index(other, key)?)?)))
+        .collect::<Option<_>>()?;
+    base.rows
+        .iter()
+        .find(|r| wanted.iter().all(|(i, cell)| r.get(*i) == Some(*cell)))
+        .map(Vec::as_slice)
+}
+
+/// Other − base of column `column` in the row of `base` that stands for `row` of `other`
+/// (see [`same_row`]).
+pub fn row_delta(
+    base: &Table,
+    other: &Table,
+    row: &[Cell],
+    by: &[&str],
+    column: &str,
+) -> Option<f64> {
+    let base_row = same_row(base, other, row, by)?;
+    let cell = |t: &Table, r: &[Cell]| {
+        let i = t.columns.iter().position(|c| c.key == column)?;
+        r.get(i).cloned()
+    };
+    cell_delta(&cell(base, base_row)?, &cell(other, row)?)
 }
 
 /// The keys whose values differ between two setups, in the field table's order.

@@ -6,6 +6,7 @@
 
 pub mod accel;
 pub mod assets;
+pub mod baseline;
 pub mod car;
 pub mod cli;
 pub mod compare;

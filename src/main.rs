@@ -18,6 +18,11 @@ struct Args {
     /// Plain ASCII borders and charts.
     #[arg(long)]
     ascii: bool,
+    /// Compare against another setup file, or against SETUP as committed at a git revision
+    /// (git:REV, e.g. git:HEAD~1): every header shows the difference (checked like `check`;
+    /// a bad one exits 1).
+    #[arg(long, value_name = "OTHER.toml|git:REV")]
+    baseline: Option<String>,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -245,8 +250,10 @@ impl TyreCommand {
 fn main() -> ExitCode {
     let args = Args::parse();
     let code = match args.command {
-        None => match cli::open(args.setup.as_deref(), &[]) {
-            Ok(file) => match tui::run(file, Theme::from_env(args.ascii)) {
+        None => match cli::open(args.setup.as_deref(), &[])
+            .and_then(|file| Ok((cli::baseline(args.baseline.as_deref(), &file)?, file)))
+        {
+            Ok((baseline, file)) => match tui::run(file, baseline, Theme::from_env(args.ascii)) {
                 Ok(()) => cli::OK,
                 Err(e) => {
                     eprintln!("trackside: terminal error: {e}");

@@ -6,6 +6,7 @@ use std::fmt::Display;
 use std::io::Write;
 use std::path::Path;
 
+use crate::baseline::{Baseline, Source};
 use crate::file_io;
 use crate::setup::{self, DEFAULT_SETUP_TOML, Override, SetupFile, fields};
 use crate::solve::solve;
@@ -45,6 +46,20 @@ pub fn open(path: Option<&Path>, overrides: &[Override]) -> Result<SetupFile, u8
         complain(e);
         INVALID
     })
+}
+
+/// `--baseline OTHER.toml | git:REV` of the workbench opening `file`: loaded and checked,
+/// printing what is wrong (as `check` does) on failure.
+pub fn baseline(argument: Option<&str>, file: &SetupFile) -> Result<Option<Baseline>, u8> {
+    let Some(argument) = argument else {
+        return Ok(None);
+    };
+    crate::baseline::load(&Source::of(argument), file.path.as_deref())
+        .map(Some)
+        .map_err(|e| {
+            complain(e);
+            INVALID
+        })
 }
 
 /// `--track FILE`: the track read (relative to the working folder, or a shipped track's name)

@@ -14,6 +14,8 @@ pub enum Context {
     Browse,
     /// Browsing, on a screen that shows fields: moving between them and editing them.
     Fields,
+    /// Browsing with a baseline: clearing it.
+    Baseline,
     /// Typing a value, a file name or a folder.
     Typing,
     /// A yes/no question.
@@ -87,7 +89,7 @@ impl Binding {
     }
 }
 
-use Context::{Browse, Fields, Help, Question, Typing};
+use Context::{Baseline, Browse, Fields, Help, Question, Typing};
 use KeyCode::{
     BackTab, Backspace, Down, End, Enter, Esc, Home, Left, PageDown, PageUp, Right, Tab, Up,
 };
@@ -244,6 +246,21 @@ pub static BINDINGS: &[Binding] = &[
         Action::Quit,
     )
     .in_bar("q", "quit"),
+    bind(
+        Browse,
+        &[ch('b')],
+        "b",
+        "baseline: pin this setup",
+        Action::PinBaseline,
+    ),
+    bind(
+        Baseline,
+        &[ch('B')],
+        "B",
+        "clear the baseline",
+        Action::ClearBaseline,
+    )
+    .in_bar("b/B", "Δ"),
     bind(Typing, &[key(Enter)], "Enter", "accept", Action::Submit).in_bar("Enter", "accept"),
     bind(
         Typing,
@@ -348,7 +365,8 @@ pub fn table(context: Context) -> impl Iterator<Item = &'static Binding> {
 }
 
 /// What the keys do now: in the app's mode, on its screen. Browsing, that is the screen's
-/// own keys, the field keys where the screen shows fields, and the keys of every screen.
+/// own keys, the field keys where the screen shows fields, the keys of every screen and, with
+/// a baseline, the key that clears it.
 pub fn offered(app: &App) -> Vec<&'static Binding> {
     let context = context(&app.mode);
     let screen = app.screen();
@@ -357,12 +375,13 @@ pub fn offered(app: &App) -> Vec<&'static Binding> {
         _ => Vec::new(),
     };
     let fields = context == Browse && screen.fields().any();
+    let baseline = context == Browse && app.baseline().is_some();
     own.into_iter()
-        .chain(
-            BINDINGS
-                .iter()
-                .filter(|b| b.context == context || (fields && b.context == Fields)),
-        )
+        .chain(BINDINGS.iter().filter(|b| {
+            b.context == context
+                || (fields && b.context == Fields)
+                || (baseline && b.context == Baseline)
+        }))
         .collect()
 }
 

@@ -15,6 +15,7 @@ use std::time::{Duration, Instant};
 use crossterm::event::{self, DisableBracketedPaste, EnableBracketedPaste, Event, KeyEventKind};
 use crossterm::execute;
 
+use crate::baseline::Baseline;
 use crate::setup::SetupFile;
 use app::App;
 use theme::Theme;
@@ -22,10 +23,11 @@ use theme::Theme;
 /// The longest a burst of queued events is read before the next frame is drawn.
 const DRAIN_BUDGET: Duration = Duration::from_millis(30);
 
-/// Runs the workbench until the user quits. The terminal is restored on return and on panic.
+/// Runs the workbench, compared against `baseline` when there is one, until the user quits.
+/// The terminal is restored on return and on panic.
 /// Bracketed paste is on, so that a paste arrives as one piece of text and not as keys (a
 /// pasted line break would otherwise press Enter, and a pasted `q` quit).
-pub fn run(file: SetupFile, theme: Theme) -> std::io::Result<()> {
+pub fn run(file: SetupFile, baseline: Option<Baseline>, theme: Theme) -> std::io::Result<()> {
     let mut terminal = ratatui::init();
     let ratatui_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
@@ -33,7 +35,8 @@ pub fn run(file: SetupFile, theme: Theme) -> std::io::Result<()> {
         ratatui_hook(info);
     }));
     execute!(std::io::stdout(), EnableBracketedPaste).ok();
-    let result = event_loop(&mut terminal, App::new(file).with_worker(), &theme);
+    let app = App::new(file).with_worker().with_baseline(baseline);
+    let result = event_loop(&mut terminal, app, &theme);
     execute!(std::io::stdout(), DisableBracketedPaste).ok();
     ratatui::restore();
     result

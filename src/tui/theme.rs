@@ -65,6 +65,16 @@ impl Theme {
         self.fg(Color::Magenta)
     }
 
+    /// A difference from the baseline that is an improvement.
+    pub fn better(&self) -> Style {
+        self.fg(Color::Green)
+    }
+
+    /// A difference from the baseline that makes the figure worse.
+    pub fn worse(&self) -> Style {
+        self.fg(Color::Red)
+    }
+
     /// The style of the `i`-th curve of a chart.
     pub fn series(&self, i: usize) -> Style {
         const COLORS: [Color; 4] = [Color::Cyan, Color::Yellow, Color::Magenta, Color::Green];

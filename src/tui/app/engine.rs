@@ -134,6 +134,7 @@ impl App {
     /// one. (The first solve, in [`App::new`], ran here: the first frame has results.)
     pub fn with_worker(mut self) -> App {
         self.engine.start_worker();
+        self.baseline_engine.start_worker();
         self
     }
 
@@ -142,20 +143,23 @@ impl App {
         self.engine.is_solving()
     }
 
-    /// An answer to the last request is still to come (its first wave or a second-wave part).
+    /// An answer to the last request is still to come (its first wave or a second-wave part),
+    /// for the setup or for the baseline.
     pub fn is_waiting(&self) -> bool {
-        self.engine.is_waiting()
+        self.engine.is_waiting() || self.baseline_engine.is_waiting()
     }
 
-    /// Takes the worker's latest answer to the last request, if one has come; true when it did.
+    /// Takes the workers' latest answers to the last requests, the setup's and the
+    /// baseline's, if any have come; true when one did.
     pub fn receive(&mut self) -> bool {
-        match self.engine.receive() {
+        let setup = match self.engine.receive() {
             Some(solved) => {
                 self.accept(solved);
                 true
             }
             None => false,
-        }
+        };
+        self.receive_baseline() || setup
     }
 
     /// Waits for the last request's results (export needs the current ones).
@@ -188,6 +192,7 @@ impl App {
         } else {
             self.results = None;
             self.engine.forget();
+            self.compare_with_baseline();
         }
     }
 
@@ -206,5 +211,6 @@ impl App {
     fn accept(&mut self, (results, took): Solved) {
         self.results = Some(results);
         self.last_solve = Some(took);
+        self.compare_with_baseline();
     }
 }

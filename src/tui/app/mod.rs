@@ -3,6 +3,7 @@
 //! on disk in `files`, solving in `engine`.
 
 mod apply;
+mod baseline;
 mod engine;
 mod files;
 mod history;
@@ -16,6 +17,7 @@ use super::screens::{Screen, ViewAction, registry};
 use crate::setup::rules::Broken;
 use crate::setup::{Field, Setup, SetupFile, fields};
 use crate::solve::Results;
+pub use baseline::Baseline;
 use engine::Engine;
 use history::History;
 
@@ -56,6 +58,9 @@ pub enum Action {
     Reload,
     /// Puts into the setup what an analysis found (one undo step).
     Apply(Found),
+    /// The setup as it is now becomes the baseline every header compares against.
+    PinBaseline,
+    ClearBaseline,
 }
 
 /// What an analysis found that a key puts into the setup.
@@ -132,6 +137,9 @@ pub struct App {
     pub problems_stop_ride_only: bool,
     /// The `[ride]` table of the last setup that broke no rule.
     last_good_ride: Option<crate::setup::model::Ride>,
+    /// The setup compared against, solved by an engine of its own.
+    baseline: Option<Baseline>,
+    baseline_engine: Engine,
     pub last_solve: Option<Duration>,
     pub quit: bool,
 }
@@ -153,6 +161,8 @@ impl App {
             problems: Vec::new(),
             problems_stop_ride_only: false,
             last_good_ride: None,
+            baseline: None,
+            baseline_engine: Engine::default(),
             last_solve: None,
             quit: false,
         };

@@ -101,6 +101,8 @@ impl App {
             Action::GoToScreen(i) => self.error(format!("there is no screen {}", i + 1)),
             Action::View(view) => self.screens[self.current].act(view, &self.setup),
             Action::Apply(found) => self.apply_found(found),
+            Action::PinBaseline => self.pin_baseline(),
+            Action::ClearBaseline => self.clear_baseline(),
             Action::Help => self.mode = Mode::Help { scroll: 0 },
             Action::Quit if self.is_dirty() => self.mode = Mode::ConfirmQuit,
             Action::Quit => self.quit = true,

@@ -22,6 +22,7 @@ use ratatui::layout::Rect;
 use super::app::App;
 use super::keys::Binding;
 use super::theme::Theme;
+use super::widgets::against::Shown;
 use super::widgets::editor::Input;
 use crate::setup::Setup;
 
@@ -46,6 +47,12 @@ pub trait Screen: Any {
     /// The setup fields the screen shows, which the field keys (move, nudge, type a value)
     /// reach while it is shown.
     fn fields(&self) -> Fields;
+
+    /// The headline figures its header shows, compared with the baseline's when there is one
+    /// (none: the screen has no headline figure).
+    fn headlines(&self) -> &'static [Shown] {
+        &[]
+    }
 
     /// The screen's own keys in its current state, each changing something it shows; they
     /// are dispatched, listed in help and put in the key bar like the table's own.

@@ -31,12 +31,16 @@ fn sections(app: &App) -> Vec<(String, Vec<&'static Binding>)> {
     if !own.is_empty() {
         sections.push((format!("{} screen", screen.title()), own));
     }
-    for (context, title) in [
-        (Context::Browse, "Every screen"),
+    let mut contexts = vec![(Context::Browse, "Every screen")];
+    if app.baseline().is_some() {
+        contexts.push((Context::Baseline, "With a baseline"));
+    }
+    contexts.extend([
         (Context::Typing, "Typing a value or name"),
         (Context::Question, "Questions"),
         (Context::Help, "Help"),
-    ] {
+    ]);
+    for (context, title) in contexts {
         sections.push((title.to_string(), keys::table(context).collect()));
     }
     sections

@@ -141,6 +141,12 @@ fn info_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
             format_number(coarse)
         );
     }
+    if let Some(b) = app.baseline() {
+        let base = f.value(&b.setup);
+        if base != f.value(&app.setup) {
+            text += &format!(" · baseline {}", base.display());
+        }
+    }
     match app.problem_for(f.key) {
         Some(p) => Line::styled(format!(" {}: {p}", f.key), theme.error()),
         None => Line::styled(text, theme.dim()),
@@ -180,6 +186,12 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
             format!(" · not solved: {} problem(s)", app.problems.len()),
             theme.error(),
         )),
+    }
+    if let Some(b) = app.baseline() {
+        spans.push(Span::raw(format!(" · Δ vs {}", b.label)));
+        if b.is_solving() {
+            spans.push(Span::styled(" (solving…)", theme.changed()));
+        }
     }
     if let Some(s) = &app.status
         && !matches!(app.mode, Mode::ConfirmOverwrite { .. })

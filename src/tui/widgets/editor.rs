@@ -7,6 +7,7 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
+use super::against::{self, Shown};
 use super::text::{fit, fit_left};
 use crate::setup::fields::field;
 use crate::setup::{Field, Value};
@@ -37,21 +38,27 @@ pub struct Editor<'a> {
 pub const COLUMN_WIDTH: u16 = 26;
 const VALUE_WIDTH: usize = 8;
 
-/// The frame of an analysis screen: a header line, the compact editor of the setup `keys`
-/// (drawn here) and the rest; returns the header and the rest.
+/// The frame of an analysis screen: a header line, with a baseline the line against it (its
+/// `shown` figures, drawn here), the compact editor of the setup `keys` (drawn here) and the
+/// rest; returns the header and the rest.
 pub fn analysis_layout(
     app: &App,
     theme: &Theme,
-    inputs: &'static [Input],
+    (inputs, shown): (&'static [Input], &[Shown]),
     area: Rect,
     buf: &mut Buffer,
 ) -> [Rect; 2] {
-    let [header, editor, rest] = Layout::vertical([
+    let against = against::line(app, theme, shown, None, area.width);
+    let [header, baseline, editor, rest] = Layout::vertical([
         Constraint::Length(1),
+        Constraint::Length(u16::from(against.is_some())),
         Constraint::Length(Editor::height(inputs, area.width)),
         Constraint::Min(0),
     ])
     .areas(area);
+    if let Some(line) = against {
+        line.render(baseline, buf);
+    }
     Editor { app, theme, inputs }.render(editor, buf);
     [header, rest]
 }

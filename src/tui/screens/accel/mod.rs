@@ -5,7 +5,7 @@
 mod screen;
 
 pub use screen::AccelScreen;
-use screen::EDITOR;
+use screen::{AGAINST, EDITOR};
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -18,6 +18,7 @@ use crate::solve::Part;
 use crate::table::format_significant;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits, table_delta};
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
 use crate::tui::widgets::plot::{Plot, Series};
 use crate::tui::widgets::text::fit;
@@ -50,7 +51,7 @@ fn limit_glyph(limit: Limit) -> (char, usize) {
 impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
+        let [header, rest] = analysis_layout(app, theme, (EDITOR, AGAINST), area, buf);
         let Some(results) = &app.results else {
             message(theme, unsolved(app, "acceleration run")).render(rest, buf);
             return;
@@ -189,6 +190,8 @@ impl Page<'_> {
             ))
     }
 
+    /// The splits the header does not show, each with its difference from the baseline's
+    /// when there is one.
     fn splits(&self, accel: &Accel, width: u16) -> Paragraph<'static> {
         let width = width.saturating_sub(2) as usize;
         let table = &accel.tables[0];
@@ -203,11 +206,22 @@ impl Page<'_> {
                     u if u == "-" => String::new(),
                     u => u,
                 };
-                let room = width.saturating_sub(value.len() + unit.len() + 2);
-                Line::raw(format!(
-                    "{:<room$} {value} {unit}",
-                    fit(&row[1].display(4), room, self.theme.ellipsis())
-                ))
+                let delta = table_delta(
+                    self.app,
+                    table,
+                    row,
+                    (&["key"], "value"),
+                    Digits::Significant(4),
+                )
+                .map(|d| format!(" Δ{d}"))
+                .unwrap_or_default();
+                let room =
+                    width.saturating_sub(value.len() + unit.len() + delta.chars().count() + 2);
+                let label = fit(&row[1].display(4), room, self.theme.ellipsis());
+                Line::raw(match (unit.is_empty(), delta.is_empty()) {
+                    (true, false) => format!("{label:<room$} {value}{delta} "),
+                    _ => format!("{label:<room$} {value} {unit}{delta}"),
+                })
             })
             .collect();
         lines.push(Line::styled(

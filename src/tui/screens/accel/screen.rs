@@ -10,6 +10,10 @@ use crate::tui::app::{Action, App, Found};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{
+    Digits::{Decimals, Significant},
+    Shown, also, shown,
+};
 use crate::tui::widgets::editor::{Input, input};
 
 /// The compact editor: the setup keys that matter here, with their short labels.
@@ -27,6 +31,14 @@ pub const EDITOR: &[Input] = &[
     input("driver.slip_mode", "slip mode"),
     input("powertrain.front_torque_fraction", "front torque"),
     input("powertrain.power_cap_kw", "power cap"),
+];
+
+/// The headline figures of the header, compared with the baseline's.
+pub const AGAINST: &[Shown] = &[
+    shown("accel.t_75m_event_s", "FS event", Decimals(3)),
+    shown("accel.t_100m_s", "0-100 m", Decimals(3)),
+    shown("accel.t_0_100kmh_s", "0-100 km/h", Decimals(3)),
+    also("accel.v_75m_kmh", "v at 75 m", Significant(4)),
 ];
 
 /// What the Acceleration screen shows.
@@ -74,6 +86,10 @@ impl Screen for AccelScreen {
 
     fn fields(&self) -> Fields {
         Fields::These(EDITOR)
+    }
+
+    fn headlines(&self) -> &'static [Shown] {
+        AGAINST
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

@@ -8,8 +8,8 @@
 
 mod screen;
 
-use screen::EDITOR;
 pub use screen::HandlingScreen;
+use screen::{AGAINST, EDITOR};
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -53,7 +53,7 @@ fn is_wide(area: Rect) -> bool {
 impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
+        let [header, rest] = analysis_layout(app, theme, (EDITOR, AGAINST), area, buf);
         let Some(results) = &app.results else {
             message(self.theme, unsolved(app, "handling analysis")).render(rest, buf);
             return;
@@ -88,7 +88,7 @@ impl Widget for Page<'_> {
         let which = self.view.table % HandlingScreen::TABLES.len();
         let layout = Columns::new(table.width, wide, which);
         let lines = match which {
-            0 => derivatives_table(h, v, layout, theme),
+            0 => derivatives_table(app, h, v, layout, theme),
             1 => stability_table(h, v, layout, theme),
             2 if results.is_solving(Part::TangentSpeeds) => vec![Line::styled(
                 format!("{}: solving…", Part::TangentSpeeds.name()),

@@ -10,6 +10,7 @@ use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits::Significant, Shown, also, shown};
 use crate::tui::widgets::editor::{Input, input};
 
 /// The compact editor: the setup keys that matter here, with their short labels.
@@ -26,6 +27,27 @@ pub const EDITOR: &[Input] = &[
     input("handling.rear_cornering_stiffness_n_per_rad", "Cr tyres"),
     input("handling.step_steer_rad", "steer step"),
     input("handling.speeds_mps", "speeds"),
+];
+
+/// The headline figures of the header, compared with the baseline's.
+pub const AGAINST: &[Shown] = &[
+    shown("handling.k_s2_per_m2", "K", Significant(3)),
+    shown(
+        "handling.cornering_stiffness_n_per_rad.front",
+        "C_f",
+        Significant(3),
+    ),
+    shown(
+        "handling.cornering_stiffness_n_per_rad.rear",
+        "C_r",
+        Significant(3),
+    ),
+    also("handling.static_margin", "static margin", Significant(3)),
+    also(
+        "handling.tangent_speed.0.formula_mps",
+        "tangent speed",
+        Significant(4),
+    ),
 ];
 
 /// What the Handling screen shows.
@@ -78,6 +100,10 @@ impl Screen for HandlingScreen {
 
     fn fields(&self) -> Fields {
         Fields::These(EDITOR)
+    }
+
+    fn headlines(&self) -> &'static [Shown] {
+        AGAINST
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

@@ -3,11 +3,14 @@
 use ratatui::text::Line;
 
 use super::{DIGITS, number};
+use crate::compare::same_row;
 use crate::handling::derivatives::DESCRIBE;
 use crate::handling::tables::NOT_FINITE;
 use crate::handling::{Case, Handling};
 use crate::table::{Cell, Table};
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits, table_delta};
 use crate::tui::widgets::text::fit;
 
 /// Significant figures of the tangent speeds, which differ in the fourth.
@@ -52,14 +55,20 @@ pub(super) struct CaseTable<'a> {
 impl<'a> CaseTable<'a> {
     /// Starts with the heading: `head` over the labels, then the trio's names.
     fn new(theme: &'a Theme, columns: Columns, head: &str, trio: &[Case]) -> CaseTable<'a> {
+        let names: Vec<&str> = trio.iter().map(|c| c.kind.name()).collect();
+        CaseTable::named(theme, columns, head, &names)
+    }
+
+    /// Starts with the heading: `head` over the labels, then the columns' `names`.
+    fn named(theme: &'a Theme, columns: Columns, head: &str, names: &[&str]) -> CaseTable<'a> {
         let value = columns.value;
         let mut text = format!(
             "{:<w$}",
             fit(head, columns.label, theme.ellipsis()),
             w = columns.label
         );
-        for case in trio {
-            text += &format!("{:>value$}", case.kind.name());
+        for name in names {
+            text += &format!("{name:>value$}");
         }
         CaseTable {
             theme,
@@ -195,6 +204,37 @@ impl<'h> CaseRows<'h> {
             .collect()
     }
 
+    /// The setup car's difference in column `key` from the baseline's setup car at the same
+    /// speed.
+    fn delta(&self, app: &App, key: &str) -> String {
+        let setup = self.rows.first().and_then(|(_, row)| *row);
+        match self.table.zip(setup) {
+            Some((table, row)) => table_delta(
+                app,
+                table,
+                row,
+                (&["case", "v_mps"], key),
+                Digits::Significant(DIGITS),
+            )
+            .unwrap_or_default(),
+            None => "(none)".into(),
+        }
+    }
+
+    /// Whether the baseline has the setup car's row (at the same speed), once it is solved.
+    fn in_baseline(&self, app: &App) -> bool {
+        let setup = self.rows.first().and_then(|(_, row)| *row);
+        let base = app
+            .baseline()
+            .and_then(|b| b.table(self.table?.id.as_str()));
+        match (self.table, setup, base) {
+            (Some(table), Some(row), Some(base)) => {
+                same_row(base, table, row, &["case", "v_mps"]).is_some()
+            }
+            _ => app.baseline().is_some_and(|b| b.is_solving()),
+        }
+    }
+
     /// The column's own label and unit on a wide terminal, else `short`.
     fn label(&self, key: &str, short: &str, columns: Columns) -> String {
         let column = self
@@ -226,21 +266,35 @@ pub(super) fn speed_head(v: Option<f64>) -> String {
 }
 
 /// The six derivatives with their units (and names and signs when wide), then the axle
-/// stiffnesses and the CG position of each car.
+/// stiffnesses and the CG position of each car. With a baseline, the setup car's difference
+/// from the baseline's takes the place of the opposite car.
 pub(super) fn derivatives_table(
+    app: &App,
     h: &Handling,
     v: Option<f64>,
     columns: Columns,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let rows = CaseRows::of(h, "handling_derivatives", v);
-    let mut out = CaseTable::new(theme, columns, &speed_head(v), &h.trio);
+    let against = app.baseline().is_some();
+    let mut out = if against {
+        let mut names: Vec<&str> = h.trio.iter().map(|c| c.kind.name()).collect();
+        names.truncate(2);
+        names.push("Δ setup");
+        CaseTable::named(theme, columns, &speed_head(v), &names)
+    } else {
+        CaseTable::new(theme, columns, &speed_head(v), &h.trio)
+    };
+    let cells = |key: &str| {
+        let mut cells = rows.cells(key);
+        if against {
+            cells.truncate(2);
+            cells.push(("Δ setup", Cell::Text(rows.delta(app, key))));
+        }
+        cells
+    };
     for d in &DESCRIBE {
-        out.row(
-            &format!("{} {}", d.symbol, d.unit),
-            &rows.cells(d.key),
-            DIGITS,
-        );
+        out.row(&format!("{} {}", d.symbol, d.unit), &cells(d.key), DIGITS);
         out.note(&format!("{}; {}", d.name, d.sign));
     }
     out.section("axles and CG");
@@ -249,7 +303,13 @@ pub(super) fn derivatives_table(
         ("cr_n_per_rad", "C_r N/rad"),
         ("a_m", "a m"),
     ] {
-        out.row(label, &rows.cells(key), DIGITS);
+        out.row(label, &cells(key), DIGITS);
+    }
+    if against && !rows.in_baseline(app) {
+        out.dim(&format!(
+            "Δ (none): the baseline has no analysis {}",
+            speed_head(v)
+        ));
     }
     out.finish()
 }

@@ -12,7 +12,7 @@ mod map;
 mod screen;
 mod tables;
 
-use screen::EDITOR;
+use screen::{AGAINST, EDITOR};
 pub use screen::{LapScreen, MapColouring};
 
 use ratatui::buffer::Buffer;
@@ -144,7 +144,7 @@ impl<'a> Rows<'a> {
 impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
+        let [header, rest] = analysis_layout(app, theme, (EDITOR, AGAINST), area, buf);
         let Some(results) = &app.results else {
             message(theme, unsolved(app, "lap")).render(rest, buf);
             return;
@@ -176,7 +176,7 @@ impl Widget for Page<'_> {
         let which = self.view.table % LapScreen::TABLES.len();
         let inner = table.width.saturating_sub(2);
         let lines = match which {
-            0 => tables::events_and_points(results, wide, theme),
+            0 => tables::events_and_points(app, results, wide, theme),
             1 => tables::sensitivity_time(sensitivity, inner, theme),
             2 => tables::sensitivity_points(sensitivity, inner, wide, theme),
             _ => tables::sectors_and_corners(results, table, theme),

@@ -11,6 +11,7 @@ use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits::Significant, Shown, shown};
 use crate::tui::widgets::editor::{Input, input};
 
 /// The compact editor: the keys an engineer tunes for the lap and the points, each with its
@@ -39,6 +40,13 @@ pub enum MapColouring {
     /// By speed, in five bands from the lap's slowest to its fastest point.
     Speed,
 }
+
+/// The headline figures of the header, compared with the baseline's.
+pub const AGAINST: &[Shown] = &[
+    shown("lap.time_s", "lap", Significant(4)),
+    shown("events.points_total", "points", Significant(4)),
+    shown("events.endurance.energy_kwh", "endurance", Significant(3)),
+];
 
 /// What the Lap screen shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -90,6 +98,10 @@ impl Screen for LapScreen {
 
     fn fields(&self) -> Fields {
         Fields::These(EDITOR)
+    }
+
+    fn headlines(&self) -> &'static [Shown] {
+        AGAINST
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

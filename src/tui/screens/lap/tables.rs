@@ -13,7 +13,9 @@ use crate::events::sensitivity::EVENTS;
 use crate::solve::Results;
 use crate::table::Cell;
 use crate::text::short_number;
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{self, Digits, table_delta};
 use crate::tui::widgets::text::fit;
 
 /// Significant figures of times and points.
@@ -98,57 +100,95 @@ fn plain(text: &str, theme: &Theme) -> String {
 
 /// Each event's time, its reference T_min (and on a wide panel T_max and the event's
 /// maximum), its points and the points lost to T_min, the points total, and the endurance's
-/// laps and energy.
+/// laps and energy. With a baseline, the differences of the times and the points from the
+/// baseline's take the places of T_max and the points lost (narrow: of T_min too).
 pub(super) fn events_and_points(
+    app: &App,
     results: &Results,
     wide: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let events = &results.events;
     let rows = Rows::of(&events.tables, "events");
-    let columns: &[(&str, &str, usize)] = if wide {
-        &[
-            ("event", "", 13),
-            ("time s", "time_s", 8),
-            ("T_min s", "t_min_s", 8),
-            ("T_max s", "t_max_s", 8),
-            ("points", "points", 8),
-            ("of", "max_points", 7),
-            ("lost", "points_lost", 8),
-        ]
-    } else {
-        &[
-            ("event", "", 13),
-            ("time s", "time_s", 8),
-            ("T_min s", "t_min_s", 8),
-            ("points", "points", 8),
-            ("lost", "points_lost", 8),
-        ]
+    let against = app.baseline().is_some();
+    // (heading, column key, width, whether the column is the difference from the baseline)
+    let columns: &[(&str, &str, usize, bool)] = match (wide, against) {
+        (true, false) => &[
+            ("event", "", 13, false),
+            ("time s", "time_s", 8, false),
+            ("T_min s", "t_min_s", 8, false),
+            ("T_max s", "t_max_s", 8, false),
+            ("points", "points", 8, false),
+            ("of", "max_points", 7, false),
+            ("lost", "points_lost", 8, false),
+        ],
+        (true, true) => &[
+            ("event", "", 13, false),
+            ("time s", "time_s", 8, false),
+            ("Δ s", "time_s", 8, true),
+            ("T_min s", "t_min_s", 8, false),
+            ("points", "points", 8, false),
+            ("of", "max_points", 7, false),
+            ("Δ pts", "points", 8, true),
+        ],
+        (false, false) => &[
+            ("event", "", 13, false),
+            ("time s", "time_s", 8, false),
+            ("T_min s", "t_min_s", 8, false),
+            ("points", "points", 8, false),
+            ("lost", "points_lost", 8, false),
+        ],
+        (false, true) => &[
+            ("event", "", 13, false),
+            ("time s", "time_s", 8, false),
+            ("Δ s", "time_s", 8, true),
+            ("points", "points", 8, false),
+            ("Δ pts", "points", 8, true),
+        ],
     };
     let widths: Vec<usize> = columns.iter().map(|c| c.2).collect();
     let mut grid = Grid::new(&widths, theme);
-    let mut lines = vec![grid.header(&columns.iter().map(|c| c.0).collect::<Vec<_>>())];
+    let headings: Vec<String> = columns.iter().map(|c| plain(c.0, theme)).collect();
+    let mut lines = vec![grid.header(&headings.iter().map(String::as_str).collect::<Vec<_>>())];
     for event in EVENTS {
         let mut texts = vec![event.to_string()];
-        for (_, key, _) in &columns[1..] {
-            let cell = rows.lookup(&[("event", event)], key);
-            texts.push(grid.text(&cell, DIGITS));
+        for (_, key, _, delta) in &columns[1..] {
+            let text = match (delta, rows.table, rows.find(&[("event", event)])) {
+                (true, Some(table), Some(row)) => table_delta(
+                    app,
+                    table,
+                    row,
+                    (&["event"], key),
+                    Digits::Significant(DIGITS),
+                )
+                .unwrap_or_default(),
+                (true, ..) => "(none)".into(),
+                (false, ..) => {
+                    let cell = rows.lookup(&[("event", event)], key);
+                    grid.text(&cell, DIGITS)
+                }
+            };
+            texts.push(text);
         }
         lines.push(grid.row(&texts));
     }
     let mut total = vec!["total".to_string()];
-    total.extend(columns[1..].iter().map(|(_, key, _)| {
-        if *key == "points" {
-            Cell::Number(events.scores.points_total()).display(DIGITS)
-        } else {
-            String::new()
-        }
-    }));
+    total.extend(
+        columns[1..]
+            .iter()
+            .map(|(_, key, _, delta)| match (*key, delta) {
+                ("points", false) => Cell::Number(events.scores.points_total()).display(DIGITS),
+                ("points", true) => points_delta(app),
+                _ => String::new(),
+            }),
+    );
     lines.push(Line::styled(grid.line(&total), theme.title()));
-    lines.push(Line::styled(
-        "lost: the points lost to T_min".to_string(),
-        theme.dim(),
-    ));
+    if !against {
+        lines.push(Line::styled(
+            "lost: the points lost to T_min".to_string(),
+            theme.dim(),
+        ));
+    }
     let energy = Rows::of(&events.tables, "events_energy");
     let of = |key: &str| energy.lookup(&[("part", "endurance")], key);
     let drawn = if events.settings.is_electric() {
@@ -163,6 +203,15 @@ pub(super) fn events_and_points(
     )));
     lines.extend(grid.notes());
     lines
+}
+
+/// The points total's difference from the baseline's, as the header's line has it.
+fn points_delta(app: &App) -> String {
+    let figure = app.against("events.points_total");
+    match figure.and_then(|f| Some((f.delta()?, f.other?))) {
+        Some((d, total)) => against::signed(d, total, Digits::Significant(DIGITS)),
+        None => "(none)".into(),
+    }
 }
 
 /// The parameters of the sensitivity table in its order, each with its short label (the

@@ -11,8 +11,8 @@ mod charts;
 mod screen;
 mod tables;
 
-use screen::EDITOR;
 pub use screen::LimitsScreen;
+use screen::{AGAINST, EDITOR};
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -109,7 +109,7 @@ fn shown(cell: &Cell, digits: usize) -> String {
 impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
+        let [header, rest] = analysis_layout(app, theme, (EDITOR, AGAINST), area, buf);
         let Some(results) = &app.results else {
             message(theme, unsolved(app, "limits")).render(rest, buf);
             return;
@@ -138,7 +138,7 @@ impl Widget for Page<'_> {
         }
         let which = self.view.table % LimitsScreen::TABLES.len();
         let lines = match which {
-            0 => tables::skidpad_and_car(limits, table.width, theme),
+            0 => tables::skidpad_and_car(app, limits, table.width, theme),
             _ => tables::at_each_speed(limits, speed, table, wide, theme),
         };
         let names = LimitsScreen::TABLES;

@@ -11,6 +11,7 @@ use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits::Significant, Shown, also, shown};
 use crate::tui::widgets::editor::{Input, input};
 
 /// The compact editor: what the car at its limit reads most, each key with its short label
@@ -34,6 +35,18 @@ pub const EDITOR: &[Input] = &[
     input("environment.grip_scale", "grip scale"),
     input("brakes.front_share", "front brake"),
     input("events.skidpad_radius_m", "skidpad R"),
+];
+
+/// The headline figures of the header, compared with the baseline's.
+pub const AGAINST: &[Shown] = &[
+    shown(
+        "limits.ggv.lateral_max_g.0",
+        "lateral at 5 m/s",
+        Significant(3),
+    ),
+    shown("limits.top_speed_mps", "top speed", Significant(3)),
+    also("limits.skidpad.time_s", "skidpad", Significant(4)),
+    also("limits.skidpad.lateral_g", "skidpad a_y", Significant(4)),
 ];
 
 /// What the Limits screen shows.
@@ -89,6 +102,10 @@ impl Screen for LimitsScreen {
 
     fn fields(&self) -> Fields {
         Fields::These(EDITOR)
+    }
+
+    fn headlines(&self) -> &'static [Shown] {
+        AGAINST
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

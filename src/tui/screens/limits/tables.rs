@@ -7,7 +7,9 @@ use ratatui::text::Line;
 use super::{DIGITS, Rows, shown};
 use crate::car::Limits;
 use crate::table::Cell;
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{Digits, table_delta};
 use crate::tui::widgets::text::fit;
 
 /// The skidpad's figures differ in the fourth figure between setups worth comparing.
@@ -33,16 +35,33 @@ fn line(
 }
 
 /// The skidpad's laps (left, right and their mean, the FS time) and the car's roll stiffness,
-/// its front share and the lateral load transfer per g of each axle.
-pub(super) fn skidpad_and_car(limits: &Limits, width: u16, theme: &Theme) -> Vec<Line<'static>> {
+/// its front share and the lateral load transfer per g of each axle. With a baseline, the
+/// mean's difference from the baseline's takes the place of the right lap (the mirror image
+/// of the left).
+pub(super) fn skidpad_and_car(
+    app: &App,
+    limits: &Limits,
+    width: u16,
+    theme: &Theme,
+) -> Vec<Line<'static>> {
     let inner = width.saturating_sub(2) as usize;
     let value = 8;
     let label = inner.saturating_sub(3 * value);
     let skidpad = Rows::of(limits, "limits_skidpad");
-    let laps: Vec<&Vec<Cell>> = ["left", "right", "mean"]
+    let against = app.baseline().is_some();
+    let shown_laps: &[&str] = if against {
+        &["left", "mean"]
+    } else {
+        &["left", "right", "mean"]
+    };
+    let laps: Vec<&Vec<Cell>> = shown_laps
         .iter()
         .filter_map(|lap| skidpad.find("lap", lap))
         .collect();
+    let mut heads: Vec<String> = shown_laps.iter().map(|l| (*l).to_string()).collect();
+    if against {
+        heads.push("Δ mean".into());
+    }
     let radius = laps.first().map_or_else(
         || format!("{} m", limits.skidpad_radius_m),
         |row| {
@@ -53,13 +72,7 @@ pub(super) fn skidpad_and_car(limits: &Limits, width: u16, theme: &Theme) -> Vec
         },
     );
     let mut lines = vec![Line::styled(
-        line(
-            &format!("R {radius}"),
-            &["left".into(), "right".into(), "mean".into()],
-            label,
-            value,
-            theme,
-        ),
+        line(&format!("R {radius}"), &heads, label, value, theme),
         theme.section(),
     )];
     match &limits.skidpad {
@@ -70,10 +83,26 @@ pub(super) fn skidpad_and_car(limits: &Limits, width: u16, theme: &Theme) -> Vec
                 ("speed m/s", "speed_mps"),
                 ("a_y g", "lateral_g"),
             ] {
-                let values: Vec<String> = laps
+                let mut values: Vec<String> = laps
                     .iter()
                     .map(|row| shown(&skidpad.cell(row, key), SKIDPAD_DIGITS))
                     .collect();
+                if against {
+                    let mean = skidpad.table.zip(laps.last());
+                    values.push(mean.map_or_else(
+                        || "(none)".into(),
+                        |(table, row)| {
+                            table_delta(
+                                app,
+                                table,
+                                row,
+                                (&["lap"], key),
+                                Digits::Significant(SKIDPAD_DIGITS),
+                            )
+                            .unwrap_or_default()
+                        },
+                    ));
+                }
                 lines.push(Line::raw(line(name, &values, label, value, theme)));
             }
             // Left and right are mirror images: one limiter, said once.

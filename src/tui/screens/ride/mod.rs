@@ -7,8 +7,8 @@
 
 mod screen;
 
-use screen::EDITOR;
 pub use screen::RideScreen;
+use screen::{AGAINST, EDITOR};
 
 mod charts;
 mod panels;
@@ -122,7 +122,7 @@ fn first_fitting(options: &[String], width: usize, ellipsis: &str) -> String {
 impl Widget for Page<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let (app, theme) = (self.app, self.theme);
-        let [header, rest] = analysis_layout(app, theme, EDITOR, area, buf);
+        let [header, rest] = analysis_layout(app, theme, (EDITOR, AGAINST), area, buf);
         let results = match &app.results {
             Some(results) if !app.ride_stopped() => results,
             Some(_) => {

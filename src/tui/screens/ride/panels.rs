@@ -12,6 +12,7 @@ use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
 use crate::ride::{OUTPUT_UNITS, Solution};
 use crate::setup::fields::format_number;
+use crate::tui::widgets::against::{Digits, table_delta};
 use crate::tui::widgets::text::fit;
 
 impl Page<'_> {
@@ -92,11 +93,18 @@ impl Page<'_> {
         let cell = if 12 + n * 8 <= width { 8 } else { 7 };
         let tag = if 12 + n * cell <= width { 6 } else { 5 };
         let optima_widths = [tag, 6, 6, 13, width.saturating_sub(tag + 25)];
-        let mut lines = vec![self.heading(
-            &["metric", "Cf", "Cr", "min RMS", "on edge"],
-            &optima_widths,
-        )];
-        for o in &s.optima {
+        // With a baseline, the difference of each minimum from the baseline's takes the
+        // place of the box edge.
+        let optima = self
+            .app
+            .results
+            .as_ref()
+            .and_then(|r| r.ride.tables.iter().find(|t| t.id == "ride_optima"));
+        let against = self.app.baseline().is_some();
+        let last = if against { "Δ min RMS" } else { "on edge" };
+        let mut lines =
+            vec![self.heading(&["metric", "Cf", "Cr", "min RMS", last], &optima_widths)];
+        for (k, o) in s.optima.iter().enumerate() {
             let edge: Vec<String> = o
                 .bounds
                 .iter()
@@ -118,7 +126,18 @@ impl Page<'_> {
                 damper(o.dampers[0]),
                 damper(o.dampers[1]),
                 format!("{} {}", sig(o.rms, 4), OUTPUT_UNITS[o.metric]),
-                edge,
+                match optima.and_then(|t| Some((t, t.rows.get(k)?))) {
+                    Some((t, row)) if against => table_delta(
+                        self.app,
+                        t,
+                        row,
+                        (&["metric"], "rms_min"),
+                        Digits::Significant(4),
+                    )
+                    .unwrap_or_default(),
+                    _ if against => "(none)".into(),
+                    _ => edge,
+                },
             ];
             lines.push(Line::raw(row(&cells, &optima_widths, e)));
         }

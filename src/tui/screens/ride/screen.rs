@@ -10,6 +10,10 @@ use crate::tui::app::{Action, App, Found};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::{
+    Digits::{Decimals, Significant},
+    Shown, also, shown,
+};
 use crate::tui::widgets::editor::{Input, input};
 
 /// The compact editor: the setup keys that matter here, with their short labels.
@@ -26,6 +30,14 @@ pub const EDITOR: &[Input] = &[
     input("ride.weight_front_patch", "w front Fz"),
     input("ride.weight_heave", "w heave"),
     input("ride.weight_pitch", "w pitch"),
+];
+
+/// The headline figures of the header, compared with the baseline's.
+pub const AGAINST: &[Shown] = &[
+    shown("ride.baseline.cost", "J setup", Decimals(4)),
+    shown("ride.best.cost", "best case", Decimals(4)),
+    shown("ride.j_optimum.cost", "optimum", Decimals(4)),
+    also("ride.weighted_rms", "weighted RMS", Significant(4)),
 ];
 
 /// What the Ride screen shows.
@@ -79,6 +91,10 @@ impl Screen for RideScreen {
 
     fn fields(&self) -> Fields {
         Fields::These(EDITOR)
+    }
+
+    fn headlines(&self) -> &'static [Shown] {
+        AGAINST
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

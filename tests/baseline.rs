@@ -1,0 +1,395 @@
+//! The workbench against a baseline: `--baseline OTHER.toml` and `--baseline git:REV`, the
+//! pin (`b`) and clear (`B`) keys, every header's line against the baseline, the Δ columns
+//! and the Setup screen's marks, driven by real key events and drawn at 80x24 and 120x40.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::tui::{builtin_app, go_to, key, screen, screen_with, show, snapshot};
+use common::{setup_path, stderr, trackside};
+use crossterm::event::KeyCode;
+use serde_json::Value;
+use trackside::baseline::{self, Source};
+use trackside::headline::{HEADLINES, number_at};
+use trackside::setup;
+use trackside::tui::app::App;
+use trackside::tui::screens::accel::AccelScreen;
+use trackside::tui::screens::lap::LapScreen;
+use trackside::tui::screens::registry;
+use trackside::tui::screens::ride::RideScreen;
+use trackside::tui::theme::Theme;
+
+/// The FS EV setup in the workbench, against the combustion car as its baseline, both named
+/// as a user in the project's folder names them (tests run there).
+fn ev_against_combustion() -> App {
+    let ev = setup::load(Path::new("setups/fs-ev.toml"), &[]).unwrap();
+    let combustion = Path::new("setups/fs-combustion.toml");
+    let base = baseline::load(&Source::File(combustion), None).unwrap();
+    App::new(ev).with_baseline(Some(base))
+}
+
+/// `report --json` of a setup file, from the real binary.
+fn report(path: &Path) -> Value {
+    let o = trackside(&["report", path.to_str().unwrap(), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+/// The number after `Δ` that follows `name ` on the screen's baseline line (the line that
+/// starts ` base`), as drawn.
+fn drawn_delta(text: &str, name: &str) -> f64 {
+    let line = text
+        .lines()
+        .find(|l| l.starts_with(" base"))
+        .unwrap_or_else(|| panic!("no baseline line in\n{text}"));
+    let after = line
+        .split(&format!("{name} "))
+        .nth(1)
+        .unwrap_or_else(|| panic!("{name} not in {line:?}"));
+    let delta = after
+        .split('Δ')
+        .nth(1)
+        .unwrap_or_else(|| panic!("no Δ after {name} in {line:?}"));
+    let number: String = delta
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.'))
+        .collect();
+    number.parse().unwrap_or_else(|_| panic!("{delta:?}"))
+}
+
+#[test]
+fn every_screen_compares_headline_figures_only() {
+    for screen in registry() {
+        for shown in screen.headlines() {
+            assert!(
+                HEADLINES.iter().any(|h| h.path == shown.path),
+                "{}: {} is not a headline figure",
+                screen.title(),
+                shown.path
+            );
+        }
+    }
+}
+
+#[test]
+fn the_screens_against_a_baseline_file() {
+    let mut app = ev_against_combustion();
+    snapshot("setup_against_combustion", &app);
+    show::<AccelScreen>(&mut app);
+    snapshot("acceleration_against_combustion", &app);
+    show::<RideScreen>(&mut app);
+    snapshot("ride_against_combustion", &app);
+}
+
+#[test]
+fn the_header_delta_is_the_difference_of_two_reports() {
+    let base = report(&setup_path("fs-combustion.toml"));
+    let other = report(&setup_path("fs-ev.toml"));
+    let delta = |path: &str| number_at(&other, path).unwrap() - number_at(&base, path).unwrap();
+    let mut app = ev_against_combustion();
+    for (index, name, path, decimals) in [
+        (1, "FS event", "accel.t_75m_event_s", 3),
+        (1, "0-100 m", "accel.t_100m_s", 3),
+        (2, "J setup", "ride.baseline.cost", 4),
+        (6, "lap", "lap.time_s", 2),
+    ] {
+        app.update(trackside::tui::app::Action::GoToScreen(index));
+        let text = screen(&app, 120, 40);
+        let drawn = drawn_delta(&text, name);
+        let scale = 10f64.powi(decimals);
+        assert!(
+            (drawn - (delta(path) * scale).round() / scale).abs() < 0.5 / scale,
+            "{path}: drawn {drawn}, the reports differ by {}",
+            delta(path)
+        );
+        assert_ne!(delta(path), 0.0, "{path}: the two setups should differ");
+    }
+}
+
+#[test]
+fn without_colour_better_and_worse_are_words() {
+    let mut app = ev_against_combustion();
+    show::<AccelScreen>(&mut app);
+    let plain = Theme {
+        color: false,
+        ascii: false,
+    };
+    for (w, h) in [(80, 24), (120, 40)] {
+        let text = screen_with(&app, &plain, w, h);
+        let line = text.lines().find(|l| l.starts_with(" base")).unwrap();
+        assert!(
+            line.contains("(better)") || line.contains("(worse)"),
+            "{w}x{h}: {line:?}"
+        );
+        assert!(line.chars().count() <= usize::from(w), "{line:?}");
+    }
+}
+
+#[test]
+fn no_header_line_is_cut_with_a_baseline() {
+    let mut app = ev_against_combustion();
+    for index in 0..app.screens().len() {
+        app.update(trackside::tui::app::Action::GoToScreen(index));
+        for (w, h) in [(80, 24), (120, 40)] {
+            let text = screen(&app, w, h);
+            for line in text.lines().take(3) {
+                assert!(line.chars().count() <= usize::from(w), "{line:?}");
+                assert!(!line.contains("NaN"), "{line:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn pin_then_edit_shows_the_edits_effect_and_clear_takes_it_away() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    let status = app.status.clone().unwrap().text;
+    assert!(status.starts_with("baseline pinned: "), "{status}");
+    let pinned = app.baseline().unwrap().results.as_ref().unwrap().generation;
+    // Every figure is its own baseline.
+    for h in HEADLINES {
+        let f = app.against(h.path).unwrap();
+        assert!(f.delta().is_none_or(|d| d == 0.0), "{}: {f:?}", h.path);
+    }
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    assert_eq!(app.setup.vehicle.mass_kg, 290.0);
+    // The baseline is not solved again by an edit.
+    assert_eq!(
+        app.baseline().unwrap().results.as_ref().unwrap().generation,
+        pinned
+    );
+    // The effect of the edit, from two independent solves of the built-in setup.
+    let solve = |mass: &str| {
+        let o = trackside(&[
+            "report",
+            "--json",
+            "--set",
+            &format!("vehicle.mass_kg={mass}"),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        serde_json::from_slice::<Value>(&o.stdout).unwrap()
+    };
+    let (before, after) = (solve("285"), solve("290"));
+    let effect = |path: &str| number_at(&after, path).unwrap() - number_at(&before, path).unwrap();
+    let event = app.against("accel.t_75m_event_s").unwrap();
+    assert!((event.delta().unwrap() - effect("accel.t_75m_event_s")).abs() < 1e-12);
+    assert_eq!(event.verdict(), Some("worse"), "more mass, a slower run");
+    show::<AccelScreen>(&mut app);
+    let text = screen(&app, 120, 40);
+    let drawn = drawn_delta(&text, "FS event");
+    assert!((drawn - (effect("accel.t_75m_event_s") * 1e3).round() / 1e3).abs() < 5e-4);
+    snapshot("acceleration_pinned_then_mass_290", &app);
+    show::<LapScreen>(&mut app);
+    let drawn = drawn_delta(&screen(&app, 120, 40), "lap");
+    assert!((drawn - (effect("lap.time_s") * 100.0).round() / 100.0).abs() < 5e-3);
+
+    key(&mut app, KeyCode::Char('B'));
+    assert_eq!(app.status.clone().unwrap().text, "baseline cleared");
+    assert!(app.baseline().is_none() && app.against("lap.time_s").is_none());
+    for (w, h) in [(80, 24), (120, 40)] {
+        let text = screen(&app, w, h);
+        let against = text.lines().any(|l| l.starts_with(" base"));
+        assert!(!text.contains('Δ') && !against, "{text}");
+    }
+}
+
+#[test]
+fn the_setup_screen_marks_the_keys_that_differ_with_the_baseline_value() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.cg_height_m");
+    key(&mut app, KeyCode::Right);
+    key(&mut app, KeyCode::Right);
+    let text = screen(&app, 80, 24);
+    let line = text.lines().find(|l| l.contains("CG height")).unwrap();
+    assert!(
+        line.contains('≠') && line.contains("0.27 →") && line.contains("0.28"),
+        "{line}"
+    );
+    assert!(text.contains("1 key differs"), "{text}");
+    assert!(
+        text.contains("baseline 0.27"),
+        "the field info names it too:\n{text}"
+    );
+    snapshot("setup_pinned_then_cg_up", &app);
+}
+
+#[test]
+fn help_and_the_key_bar_show_the_baseline_keys() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('?'));
+    let help = screen(&app, 120, 40);
+    assert!(help.contains("baseline: pin this setup"), "{help}");
+    assert!(
+        !help.contains("clear the baseline"),
+        "no baseline, nothing to clear"
+    );
+    key(&mut app, KeyCode::Esc);
+    assert!(!screen(&app, 80, 24).contains("b/B"));
+    key(&mut app, KeyCode::Char('b'));
+    let bar = screen(&app, 80, 24);
+    assert!(
+        bar.lines().last().unwrap().ends_with("q quit  b/B Δ"),
+        "{bar}"
+    );
+    key(&mut app, KeyCode::Char('?'));
+    let help = screen(&app, 120, 40);
+    assert!(
+        help.contains("With a baseline") && help.contains("clear the baseline"),
+        "{help}"
+    );
+}
+
+#[test]
+fn a_setup_that_breaks_a_rule_is_not_pinned() {
+    let mut app = builtin_app();
+    go_to(&mut app, "ride.weight_heave");
+    key(&mut app, KeyCode::Right);
+    assert!(!app.problems.is_empty());
+    key(&mut app, KeyCode::Char('b'));
+    assert!(app.baseline().is_none());
+    assert!(
+        app.status
+            .clone()
+            .unwrap()
+            .text
+            .starts_with("nothing to pin")
+    );
+    // Without a baseline, B is not bound.
+    let status = app.status.clone();
+    key(&mut app, KeyCode::Char('B'));
+    assert_eq!(app.status, status);
+}
+
+/// Runs git in `dir` with a fixed identity, so a commit needs no configuration.
+fn git(dir: &Path, args: &[&str]) {
+    let o = Command::new("git")
+        .args([
+            "-c",
+            "user.name=t",
+            "-c",
+            "user.email=t@t",
+            "-c",
+            "commit.gpgsign=false",
+        ])
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("git runs");
+    assert!(o.status.success(), "git {args:?}: {}", stderr(&o));
+}
+
+#[test]
+fn git_rev_is_the_setup_as_committed() {
+    let dir = tempfile::tempdir().unwrap();
+    let cars = dir.path().join("cars");
+    std::fs::create_dir(&cars).unwrap();
+    let file = cars.join("car.toml");
+    std::fs::copy(setup_path("fs-ev.toml"), &file).unwrap();
+    git(dir.path(), &["init", "-q"]);
+    git(dir.path(), &["add", "."]);
+    git(dir.path(), &["commit", "-q", "-m", "car"]);
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.contains("mass_kg = 285"));
+    std::fs::write(&file, text.replace("mass_kg = 285", "mass_kg = 301")).unwrap();
+
+    let opened = setup::load(&file, &[]).unwrap();
+    assert_eq!(opened.setup.vehicle.mass_kg, 301.0);
+    let base = baseline::load(&Source::of("git:HEAD"), Some(&file)).unwrap();
+    assert_eq!(base.label, "git:HEAD");
+    assert_eq!(base.setup.vehicle.mass_kg, 285.0);
+    // The baseline is the committed file: only the edited key differs.
+    let changed = trackside::compare::changed_keys(&base.setup, &opened.setup);
+    assert_eq!(changed.len(), 1, "{changed:?}");
+    assert_eq!(changed[0].key, "vehicle.mass_kg");
+
+    // A revision without the file, and one that does not exist, are named.
+    std::fs::write(dir.path().join("other.txt"), "x").unwrap();
+    git(dir.path(), &["add", "other.txt"]);
+    git(dir.path(), &["commit", "-q", "-m", "other"]);
+    git(dir.path(), &["rm", "-q", "--cached", "cars/car.toml"]);
+    git(dir.path(), &["commit", "-q", "-m", "car gone"]);
+    let error = baseline::load(&Source::of("git:HEAD"), Some(&file))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("car.toml") && error.contains("cars/car.toml is not in revision `HEAD`"),
+        "{error}"
+    );
+    let error = baseline::load(&Source::of("git:nope"), Some(&file))
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("no revision `nope`"), "{error}");
+    // The first commit has it still.
+    let base = baseline::load(&Source::of("git:HEAD~2"), Some(&file)).unwrap();
+    assert_eq!(base.setup.vehicle.mass_kg, 285.0);
+}
+
+#[test]
+fn a_committed_setup_that_fails_validation_is_placed_in_its_revision() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("car.toml");
+    let good = std::fs::read_to_string(setup_path("fs-ev.toml")).unwrap();
+    std::fs::write(&file, good.replace("mass_kg = 285", "mass_kg = -3")).unwrap();
+    git(dir.path(), &["init", "-q"]);
+    git(dir.path(), &["add", "."]);
+    git(dir.path(), &["commit", "-q", "-m", "bad"]);
+    std::fs::write(&file, &good).unwrap();
+    let error = baseline::load(&Source::of("git:HEAD"), Some(&file))
+        .unwrap_err()
+        .to_string();
+    let line = good.lines().position(|l| l.starts_with("mass_kg")).unwrap() + 1;
+    assert!(
+        error.starts_with(&format!("HEAD:car.toml:{line}:")) && error.contains("vehicle.mass_kg"),
+        "{error}"
+    );
+}
+
+#[test]
+fn the_workbench_refuses_a_bad_baseline_before_it_starts() {
+    // Outside a git repository (the search for one stops at the temporary folder).
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("car.toml");
+    std::fs::copy(setup_path("fs-ev.toml"), &file).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_trackside"))
+        .args([file.to_str().unwrap(), "--baseline", "git:HEAD~1"])
+        .env("GIT_CEILING_DIRECTORIES", dir.path().parent().unwrap())
+        .output()
+        .unwrap();
+    let message = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{message}");
+    assert!(
+        message.contains("car.toml")
+            && message.contains("git:HEAD~1")
+            && message.contains("not in a git repository"),
+        "{message}"
+    );
+
+    // The built-in setup is in no revision.
+    let o = trackside(&["--baseline", "git:HEAD"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("built-in setup"), "{}", stderr(&o));
+
+    // A baseline file that fails validation: `check`'s messages, the same exit code.
+    let bad = dir.path().join("bad.toml");
+    let good = std::fs::read_to_string(setup_path("fs-ev.toml")).unwrap();
+    std::fs::write(&bad, good.replace("cg_height_m = 0.27", "cg_height_m = 9")).unwrap();
+    let bad = bad.to_str().unwrap();
+    let check = trackside(&["check", bad]);
+    let o = trackside(&["setups/fs-ev.toml", "--baseline", bad]);
+    assert_eq!(o.status.code(), check.status.code());
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stderr(&o), stderr(&check));
+    assert!(stderr(&o).contains("vehicle.cg_height_m"), "{}", stderr(&o));
+
+    // A missing one, as for the setup itself.
+    let o = trackside(&["setups/fs-ev.toml", "--baseline", "setups/no-such.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("setups/no-such.toml"), "{}", stderr(&o));
+}
