@@ -64,6 +64,15 @@ impl Part {
             Part::EventsSensitivity => "events sensitivity",
         }
     }
+
+    /// The report sections whose headline figures this part writes: until it comes, the
+    /// first wave's are placeholders (the events scored without their laps).
+    pub fn headline_sections(self) -> &'static [&'static str] {
+        match self {
+            Part::Laps => &["lap", "events"],
+            _ => &[],
+        }
+    }
 }
 
 /// What the second wave reads: its stages' inputs and the first wave's outputs it builds on.

@@ -161,18 +161,38 @@ fn the_first_wave_has_every_headline_figure_but_the_laps_which_come_first_after_
         assert_eq!(results.solving, Part::ALL, "{}", file.display_name());
         let whole = solve(&file.setup);
         let figures = |r: &Results| crate::headline::headlines(&crate::report::json(&file, r));
-        let of_the_laps = |path: &str| path.starts_with("lap.") || path.starts_with("events.");
+        // The parts that write headline figures say so: the others' sections are whole.
+        let written_by = |part: Part, path: &str| {
+            part.headline_sections()
+                .iter()
+                .any(|s| path.split('.').next() == Some(*s))
+        };
+        let of_the_laps = |path: &str| written_by(Part::Laps, path);
+        assert!(
+            Part::ALL[1..]
+                .iter()
+                .all(|p| p.headline_sections().is_empty())
+        );
         let first = figures(&results);
+        // The headline objects leave the laps' figures out while the laps are to come.
+        let headline_first = crate::headline::headlines(&crate::report::headline_json(&results));
         assert_eq!(solver.solve_next(&mut results), Some(Part::Laps));
         let after_laps = figures(&results);
-        for (((h, at_first), (_, with_laps)), (_, at_whole)) in
-            first.into_iter().zip(after_laps).zip(figures(&whole))
+        for (i, (((h, at_first), (_, with_laps)), (_, at_whole))) in first
+            .into_iter()
+            .zip(after_laps)
+            .zip(figures(&whole))
+            .enumerate()
         {
             let name = file.display_name();
             assert!(at_whole.is_some(), "{name}: {}", h.path);
             assert_eq!(with_laps, at_whole, "{name}: {}", h.path);
-            if !of_the_laps(h.path) {
+            let (_, in_headline_first) = headline_first[i];
+            if of_the_laps(h.path) {
+                assert_eq!(in_headline_first, None, "{name}: {}", h.path);
+            } else {
                 assert_eq!(at_first, at_whole, "{name}: {}", h.path);
+                assert_eq!(in_headline_first, at_whole, "{name}: {}", h.path);
             }
         }
     }

@@ -12,6 +12,7 @@ mod common;
 mod accel;
 mod accel_physics;
 mod attack_inputs;
+mod baseline;
 mod bounded_inputs;
 mod cli;
 mod compare;
