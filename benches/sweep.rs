@@ -1,5 +1,5 @@
 //! `cargo bench --bench sweep`: sweep throughput, points per second, on the built-in setup
-//! with every core, as `trackside sweep` runs (each point parsed and checked like `--set`,
+//! with every core, as `trackside sweep` runs (each point's setup checked like `--set`,
 //! solved, its outputs read; no file written). Three sweeps: accel outputs over the final
 //! drive (a key only the acceleration stages and the events read), accel outputs over the
 //! mass (a key every analysis reads) and the headline figures of every analysis over the
@@ -20,24 +20,25 @@ fn main() {
         (
             "accel outputs, final drive varied",
             Some(ACCEL),
-            "powertrain.final_drive_ratio=8:12:24",
+            "powertrain.final_drive_ratio=8:12:400",
             500.0,
         ),
         (
             "accel outputs, mass varied",
             Some(ACCEL),
-            "vehicle.mass_kg=260:310:12",
+            "vehicle.mass_kg=260:310:400",
             500.0,
         ),
         (
             "every analysis's headline figures, mass varied",
             None,
-            "vehicle.mass_kg=260:310:12",
+            "vehicle.mass_kg=260:310:60",
             20.0,
         ),
     ];
-    // What a point is made of, one at a time: its setup through the `--set` path, and a cold
-    // solve of every analysis (what a point costs when no stage can be kept).
+    // What a point is made of, one at a time: its setup (written into the base's and checked,
+    // as a point that breaks no rule is), and a cold solve of every analysis (what a point
+    // would cost if no stage could be kept).
     let sweep_base = Base::of(&file);
     let vary = [Vary::parse("vehicle.mass_kg=285:285:1").expect("a good --vary")];
     let start = Instant::now();
@@ -52,7 +53,7 @@ fn main() {
     let solve_ms = start.elapsed().as_secs_f64() * 1e3 / 3.0;
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!(
-        "one point's setup (--set, checks): {parse_ms:.2} ms; one cold solve: {solve_ms:.0} ms; \
+        "one point's setup (written, checked): {parse_ms:.2} ms; one cold solve: {solve_ms:.0} ms; \
          load average {}",
         load.split_whitespace()
             .take(3)
@@ -63,12 +64,7 @@ fn main() {
     for (name, outputs, vary, budget) in cases {
         let vary = vec![Vary::parse(vary).expect("a good --vary")];
         let outputs = Outputs::choose(outputs, &base).expect("known outputs");
-        let sweep = Sweep {
-            base: Base::of(&file),
-            parts: outputs.parts_needed(&file.setup),
-            outputs,
-            vary,
-        };
+        let sweep = Sweep::new(Base::of(&file), vary, outputs, &file.setup);
         let points = points(&sweep.vary, Method::Grid).expect("a grid");
         let start = Instant::now();
         let rows = sweep

@@ -72,12 +72,7 @@ pub fn run(request: &Request) -> u8 {
         complain(format!("{}: cannot write: {e}", request.out.display()));
         return INVALID;
     }
-    let sweep = Sweep {
-        base: Base::of(&file),
-        vary,
-        parts: outputs.parts_needed(&file.setup),
-        outputs,
-    };
+    let sweep = Sweep::new(Base::of(&file), vary, outputs, &file.setup);
     let mine: Vec<Vec<f64>> = points
         .into_iter()
         .enumerate()

@@ -11,6 +11,15 @@ pub struct Cached<I, O> {
     pub runs: u64,
 }
 
+impl<I: Clone, O> Clone for Cached<I, O> {
+    fn clone(&self) -> Self {
+        Cached {
+            last: self.last.clone(),
+            runs: self.runs,
+        }
+    }
+}
+
 impl<I, O> Default for Cached<I, O> {
     fn default() -> Self {
         Cached {
@@ -32,6 +41,26 @@ impl<I: PartialEq, O> Cached<I, O> {
         out
     }
 
+    /// The output for `inputs` when `wanted`; when not, the last output kept, whatever it
+    /// was for (running `analysis` only when there is none yet): for a solve that reads
+    /// other stages only ([`super::Needs`]).
+    pub fn get_if(&mut self, wanted: bool, inputs: I, analysis: impl FnOnce(&I) -> O) -> Arc<O> {
+        match self.kept() {
+            Some(kept) if !wanted => kept,
+            _ => self.get(inputs, analysis),
+        }
+    }
+
+    /// The last output kept, whatever it was for.
+    pub fn kept(&self) -> Option<Arc<O>> {
+        self.last.as_ref().map(|(_, out)| Arc::clone(out))
+    }
+
+    /// Whether [`Cached::get_if`] would run the analysis.
+    pub fn would_run(&self, wanted: bool, inputs: &I) -> bool {
+        self.last.is_none() || wanted && self.current(inputs).is_none()
+    }
+
     /// The output kept for `inputs`, when they are the last ones.
     pub fn current(&self, inputs: &I) -> Option<Arc<O>> {
         match &self.last {
@@ -45,6 +74,12 @@ impl<I: PartialEq, O> Cached<I, O> {
 /// re-run), so a stage that only puts others together never compares their contents.
 #[derive(Debug)]
 pub struct Same<T>(pub Arc<T>);
+
+impl<T> Clone for Same<T> {
+    fn clone(&self) -> Self {
+        Same(Arc::clone(&self.0))
+    }
+}
 
 impl<T> PartialEq for Same<T> {
     fn eq(&self, other: &Self) -> bool {

@@ -22,6 +22,7 @@
 
 mod cached;
 mod fork;
+mod needs;
 mod second;
 #[cfg(test)]
 mod tests;
@@ -31,6 +32,7 @@ use std::sync::Arc;
 pub use cached::Cached;
 use cached::Same;
 use fork::fork;
+pub use needs::{Analysis, Needs};
 pub use second::Part;
 use second::SecondWave;
 
@@ -100,7 +102,7 @@ impl Results {
 
 /// What the Tyres analysis is put together from: its stages' outputs, by identity (the cleat
 /// runs once the second wave has them).
-#[derive(Debug, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TyreParts {
     axles: Same<AxleSet>,
     steady: Same<SteadyTyres>,
@@ -111,7 +113,7 @@ pub struct TyreParts {
 
 /// What the laps are solved from: the car (the limits stage's), its envelope (by identity)
 /// and the tracks and lap settings.
-#[derive(Debug, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LapParts {
     limits: Same<Limits>,
     table: Same<Result<GgvTable, String>>,
@@ -120,7 +122,7 @@ pub struct LapParts {
 
 /// What the events are scored from: the analyses that time them (by identity) and the
 /// `[events]` settings.
-#[derive(Debug, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct EventParts {
     accel: Same<Accel>,
     limits: Same<Limits>,
@@ -130,14 +132,14 @@ pub struct EventParts {
 
 /// What the sensitivity table is scored from: its re-solves and the setup's events, by
 /// identity.
-#[derive(Debug, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SensitivityParts {
     runs: Same<SensitivityRuns>,
     events: Same<Events>,
 }
 
 /// The handling analysis whole: the first wave's, with its tangent-speed simulations.
-#[derive(Debug, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct HandlingParts {
     handling: Same<Handling>,
     tangent: Same<Vec<TangentSpeed>>,
@@ -145,7 +147,7 @@ pub struct HandlingParts {
 
 /// What the laps and the events with them are solved from: the car of the limits, the
 /// tracks and lap settings, the acceleration run and the `[events]` settings.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct LapsWave {
     limits: Arc<Limits>,
     inputs: LapInputs,
@@ -176,8 +178,9 @@ fn score_events(
     })
 }
 
-/// Solves setups one after another, re-running only what changed.
-#[derive(Debug, Default)]
+/// Solves setups one after another, re-running only what changed. A clone shares the outputs
+/// kept (a sweep's threads each start from the base setup's solve).
+#[derive(Debug, Default, Clone)]
 pub struct Solver {
     generation: u64,
     /// What the second wave of the last solve reads, with that solve's generation.
@@ -215,6 +218,12 @@ impl Solver {
     /// parts whose stages are current; the others are listed in [`Results::solving`], for
     /// [`Solver::solve_next`], [`Solver::solve_parts`] or [`Solver::solve_rest`].
     pub fn solve_headline(&mut self, setup: &Setup) -> Results {
+        self.solve_needed(setup, Needs::ALL)
+    }
+
+    /// The first wave with only the analyses `needs` names made current: the others keep
+    /// the output of the last setup they ran for (a sweep reads none of them).
+    pub fn solve_needed(&mut self, setup: &Setup, needs: Needs) -> Results {
         self.generation += 1;
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
         let derived = self.derived.get(setup.clone(), Derived::new);
@@ -226,33 +235,62 @@ impl Solver {
         let ride_inputs = RideInputs::of(setup);
         let lap_inputs = LapInputs::of(setup);
         let transient = TransientInputs::of(setup, &axles);
-        let stale = (
-            self.accel.current(&study.run).is_none(),
-            self.ride.current(&ride_inputs).is_none(),
-            self.handling.current(&handling_inputs).is_none(),
-            self.tyre_steady.current(&axles).is_none(),
-            self.limits.current(&car_inputs).is_none(),
-            self.handling_roll.current(&handling_inputs).is_none(),
-            self.tyre_steps.current(&transient).is_none(),
+        let runs = (
+            self.accel.would_run(needs.has(Analysis::Accel), &study.run),
+            self.ride.would_run(needs.has(Analysis::Ride), &ride_inputs),
+            self.handling
+                .would_run(needs.has(Analysis::Handling), &handling_inputs),
+            self.tyre_steady
+                .would_run(needs.has(Analysis::Tyres), &axles),
+            self.limits
+                .would_run(needs.has(Analysis::Limits), &car_inputs),
+            self.handling_roll
+                .would_run(needs.has(Analysis::Handling), &handling_inputs),
+            self.tyre_steps
+                .would_run(needs.has(Analysis::Tyres), &transient),
         );
         let (accel, ride, (handling, handling_roll), limits, steady, steps) =
             std::thread::scope(|s| {
-                let accel = fork(s, stale.0, || self.accel.get(study.run.clone(), Accel::of));
-                let ride = fork(s, stale.1, || self.ride.get(ride_inputs, Ride::of));
+                let accel = fork(s, runs.0, || {
+                    self.accel
+                        .get_if(needs.has(Analysis::Accel), study.run.clone(), Accel::of)
+                });
+                let ride = fork(s, runs.1, || {
+                    self.ride
+                        .get_if(needs.has(Analysis::Ride), ride_inputs, Ride::of)
+                });
                 let roll_inputs = handling_inputs.clone();
-                let roll = fork(s, stale.5, || {
-                    self.handling_roll.get(roll_inputs, RollStudy::of)
+                let roll = fork(s, runs.5, || {
+                    self.handling_roll.get_if(
+                        needs.has(Analysis::Handling),
+                        roll_inputs,
+                        RollStudy::of,
+                    )
                 });
-                let handling = fork(s, stale.2, || {
-                    self.handling
-                        .get(handling_inputs.clone(), Handling::without_tangent)
+                let handling = fork(s, runs.2, || {
+                    self.handling.get_if(
+                        needs.has(Analysis::Handling),
+                        handling_inputs.clone(),
+                        Handling::without_tangent,
+                    )
                 });
-                let limits = fork(s, stale.4, || self.limits.get(car_inputs, Limits::of));
-                let steady = fork(s, stale.3, || {
-                    self.tyre_steady.get((*axles).clone(), SteadyTyres::of)
+                let limits = fork(s, runs.4, || {
+                    self.limits
+                        .get_if(needs.has(Analysis::Limits), car_inputs, Limits::of)
                 });
-                let steps = fork(s, stale.6, || {
-                    self.tyre_steps.get(transient.clone(), StepResponses::of)
+                let steady = fork(s, runs.3, || {
+                    self.tyre_steady.get_if(
+                        needs.has(Analysis::Tyres),
+                        (*axles).clone(),
+                        SteadyTyres::of,
+                    )
+                });
+                let steps = fork(s, runs.6, || {
+                    self.tyre_steps.get_if(
+                        needs.has(Analysis::Tyres),
+                        transient.clone(),
+                        StepResponses::of,
+                    )
                 });
                 (
                     accel.join(),
@@ -273,7 +311,10 @@ impl Solver {
         // without them (the Lap screen says they are being solved).
         let laps_now = second::current_laps(&self.lap_envelope, &self.laps, &laps)
             .unwrap_or_else(|| Arc::new(Laps::solving()));
-        let events = score_events(&mut self.events, &laps, &laps_now);
+        let events = match self.events.kept() {
+            Some(kept) if !needs.has(Analysis::Events) => kept,
+            _ => score_events(&mut self.events, &laps, &laps_now),
+        };
         let second = SecondWave {
             study,
             handling_inputs,
@@ -289,7 +330,12 @@ impl Solver {
         let mut results = Results {
             generation: self.generation,
             derived,
-            tyres: second::first_tyres(&mut self.tyres, &self.tyre_cleat, &second),
+            tyres: second::first_tyres(
+                &mut self.tyres,
+                &self.tyre_cleat,
+                &second,
+                needs.has(Analysis::Tyres),
+            ),
             accel,
             accel_studies: None,
             ride,
@@ -301,7 +347,11 @@ impl Solver {
             events_sensitivity: None,
             solving: Part::ALL.to_vec(),
         };
-        self.take_current(&mut results, &second);
+        // A solve of some analyses takes only the parts it asks for (`solve_parts`): a part
+        // current on analyses it left as they were would land the events scored again.
+        if needs == Needs::ALL {
+            self.take_current(&mut results, &second);
+        }
         self.second = Some((self.generation, second));
         results
     }

@@ -76,7 +76,7 @@ impl Part {
 }
 
 /// What the second wave reads: its stages' inputs and the first wave's outputs it builds on.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct SecondWave {
     pub(super) study: StudyInputs,
     pub(super) handling_inputs: HandlingInputs,
@@ -395,8 +395,12 @@ pub(super) fn first_tyres(
     tyres: &mut Cached<TyreParts, TyreAnalysis>,
     cleat: &Cached<CleatInputs, CleatRuns>,
     w: &SecondWave,
+    wanted: bool,
 ) -> Arc<TyreAnalysis> {
-    assemble_tyres(tyres, w, cleat.current(&w.cleat))
+    match tyres.kept() {
+        Some(kept) if !wanted => kept,
+        _ => assemble_tyres(tyres, w, cleat.current(&w.cleat)),
+    }
 }
 
 /// The Tyres analysis put together from its stages, with the cleat runs when they are in.

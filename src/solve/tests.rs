@@ -248,3 +248,61 @@ fn a_newer_solve_supersedes_the_second_wave_of_an_older_one() {
     solver.solve_rest(&mut newer);
     assert!(newer.solving.is_empty());
 }
+
+#[test]
+fn a_solve_of_some_sections_makes_them_current_and_re_runs_no_other_analysis() {
+    let setup = crate::setup::builtin(&[]).unwrap().setup;
+    // The mass is read by every analysis: each would re-run.
+    let mut heavier = setup.clone();
+    heavier.vehicle.mass_kg += 15.0;
+    let whole = solve(&heavier);
+    let runs = |s: &Solver| {
+        [
+            s.accel.runs,
+            s.ride.runs,
+            s.handling.runs,
+            s.handling_roll.runs,
+            s.limits.runs,
+            s.tyre_steady.runs,
+            s.tyre_steps.runs,
+            s.tyres.runs,
+            s.events.runs,
+        ]
+    };
+    for section in crate::report::SECTIONS {
+        let needs = Needs::of_sections(&[section]);
+        let mut solver = Solver::default();
+        solver.solve(&setup);
+        let before = runs(&solver);
+        let mut results = solver.solve_needed(&heavier, needs);
+        // The second-wave parts that complete the section, as a sweep's outputs ask for.
+        let parts = match *section {
+            "accel" => vec![Part::AccelStudies],
+            "handling" => vec![Part::TangentSpeeds],
+            "lap" => vec![Part::Laps],
+            "events" => vec![Part::Laps, Part::EventsSensitivity],
+            _ => vec![],
+        };
+        solver.solve_parts(&mut results, &parts);
+        assert_eq!(
+            crate::report::section_json(&results, section),
+            crate::report::section_json(&whole, section),
+            "{section}"
+        );
+        let wanted = [
+            needs.has(Analysis::Accel),
+            needs.has(Analysis::Ride),
+            needs.has(Analysis::Handling),
+            needs.has(Analysis::Handling),
+            needs.has(Analysis::Limits),
+            needs.has(Analysis::Tyres),
+            needs.has(Analysis::Tyres),
+            needs.has(Analysis::Tyres),
+            // The laps part scores the events with its laps.
+            needs.has(Analysis::Events) || parts.contains(&Part::Laps),
+        ];
+        for ((after, before), wanted) in runs(&solver).into_iter().zip(before).zip(wanted) {
+            assert_eq!(after > before, wanted, "{section}: {:?}", runs(&solver));
+        }
+    }
+}

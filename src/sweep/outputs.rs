@@ -66,9 +66,9 @@ impl Outputs {
 
     /// The second-wave parts these outputs read: each part whose landing moves an output or
     /// gives it a value, found by solving the parts of `setup`'s second wave one by one after
-    /// its first. A sweep solves the first wave and these parts only.
-    pub fn parts_needed(&self, setup: &Setup) -> Vec<Part> {
-        let mut solver = Solver::default();
+    /// its first, with `solver` (which keeps the whole solve of `setup`). A sweep solves the
+    /// first wave and these parts only.
+    pub fn parts_needed(&self, setup: &Setup, solver: &mut Solver) -> Vec<Part> {
         let mut results = solver.solve_headline(setup);
         let mut needed = Vec::new();
         loop {
@@ -133,13 +133,22 @@ mod wave_tests {
         let setup = crate::setup::builtin(&[]).unwrap().setup;
         let whole = solve(&setup);
         let of = |list: &str| Outputs::choose(Some(list), &whole).unwrap();
-        assert_eq!(of("accel.t_75m_event_s").parts_needed(&setup), []);
-        assert_eq!(of("events.points_total").parts_needed(&setup), [Part::Laps]);
         assert_eq!(
-            of("accel.best_target_slip").parts_needed(&setup),
+            of("accel.t_75m_event_s").parts_needed(&setup, &mut Solver::default()),
+            []
+        );
+        assert_eq!(
+            of("events.points_total").parts_needed(&setup, &mut Solver::default()),
+            [Part::Laps]
+        );
+        assert_eq!(
+            of("accel.best_target_slip").parts_needed(&setup, &mut Solver::default()),
             [Part::AccelStudies]
         );
         let headlines = Outputs::choose(None, &whole).unwrap();
-        assert_eq!(headlines.parts_needed(&setup), [Part::Laps]);
+        assert_eq!(
+            headlines.parts_needed(&setup, &mut Solver::default()),
+            [Part::Laps]
+        );
     }
 }

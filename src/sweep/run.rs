@@ -8,11 +8,14 @@ use rayon::prelude::*;
 
 use super::outputs::Outputs;
 use super::vary::Vary;
-use crate::setup::{DEFAULT_SETUP_TOML, Override, Problems, Setup, SetupFile, parse};
-use crate::solve::{Part, Results, Solver};
+use crate::setup::files::attach;
+use crate::setup::rules::broken_rules;
+use crate::setup::{DEFAULT_SETUP_TOML, Override, Problems, Setup, SetupFile, field, parse};
+use crate::solve::{Needs, Part, Results, Solver};
 
-/// The setup a sweep starts from, as text: every point is this text with its overrides, parsed
-/// and checked like `report --set`.
+/// The setup a sweep starts from: its text, every point being this text with its overrides,
+/// parsed and checked like `report --set`; and that text's setup, the short way to a point
+/// that breaks no rule.
 #[derive(Debug, Clone)]
 pub struct Base {
     /// The name in messages: the file's path, or `(built-in fs-ev)`.
@@ -20,6 +23,8 @@ pub struct Base {
     pub text: String,
     /// Where the setup's relative paths (`tir`, tracks) are read from.
     pub dir: PathBuf,
+    /// `text` parsed and checked, with its files.
+    setup: Setup,
 }
 
 /// One point's row: the varied values, then each output (empty where there is no number), or
@@ -40,11 +45,37 @@ impl Base {
             name: file.display_name(),
             text: text.strip_prefix('\u{feff}').unwrap_or(text).to_string(),
             dir: file.base_dir(),
+            setup: file.setup.clone(),
         }
     }
 
-    /// The setup at one point: `values[i]` given to `vary[i]` as `--set KEY=VALUE`.
+    /// The setup at one point: `values[i]` given to `vary[i]` as `--set KEY=VALUE`. A point
+    /// that breaks no rule is the base's setup with the values written in, each parsed and
+    /// checked as `--set` parses it, the rules between keys and the files checked again;
+    /// one that breaks a rule goes the `--set` way, for its words ([`Base::parsed`]).
     pub fn at(&self, vary: &[Vary], values: &[f64]) -> Result<Setup, Problems> {
+        match self.written(vary, values) {
+            Some(setup) => Ok(setup),
+            None => self.parsed(vary, values),
+        }
+    }
+
+    /// The base's setup with the point's values written in; `None` when a value, a rule
+    /// between keys or a file refuses it.
+    fn written(&self, vary: &[Vary], values: &[f64]) -> Option<Setup> {
+        let mut setup = self.setup.clone();
+        for (v, x) in vary.iter().zip(values) {
+            let f = field(v.key)?;
+            let value = f.parse(&x.to_string()).ok()?;
+            f.apply(&mut setup, value);
+        }
+        let files = attach(&mut setup, &self.dir);
+        (files.is_empty() && broken_rules(&setup).is_empty()).then_some(setup)
+    }
+
+    /// The setup at one point the `--set` way: the base's text parsed with the values as
+    /// overrides and checked whole.
+    pub fn parsed(&self, vary: &[Vary], values: &[f64]) -> Result<Setup, Problems> {
         let overrides: Vec<Override> = vary
             .iter()
             .zip(values)
@@ -63,16 +94,34 @@ pub struct Sweep {
     pub base: Base,
     pub vary: Vec<Vary>,
     pub outputs: Outputs,
+    /// The first wave's analyses the outputs are written from: the others are not re-run.
+    pub needs: Needs,
     /// The second-wave parts the outputs read ([`Outputs::parts_needed`]): the others are
     /// not solved.
     pub parts: Vec<Part>,
+    /// The base setup solved whole: each thread's solver starts as a copy, so its first point
+    /// re-runs only what the outputs need of what that point changed.
+    warm: Solver,
 }
 
 impl Sweep {
+    /// A sweep of `base` (whose setup is `setup`) over `vary`, solving what `outputs` read.
+    pub fn new(base: Base, vary: Vec<Vary>, outputs: Outputs, setup: &Setup) -> Sweep {
+        let mut warm = Solver::default();
+        Sweep {
+            base,
+            vary,
+            needs: Needs::of_sections(&outputs.sections()),
+            parts: outputs.parts_needed(setup, &mut warm),
+            outputs,
+            warm,
+        }
+    }
+
     /// The rows of `points`, in their order whatever the pool: the points are shared out
     /// between the threads of a pool of the sweep's own (`jobs`, or one per core), each
-    /// thread with its own solver, so a point whose neighbour changed only some inputs re-runs
-    /// only the stages that read them. The pool is not rayon's global one: the solve's own
+    /// thread with its own solver (a copy of the base's), so a point whose neighbour changed
+    /// only some inputs re-runs only the stages that read them. The pool is not rayon's global one: the solve's own
     /// stages run on threads of their own and hand their parallel parts (the events'
     /// sensitivity table) to the global pool, which must never wait on a sweep's point.
     /// `progress` counts the points solved.
@@ -88,11 +137,14 @@ impl Sweep {
         Ok(pool.install(|| {
             points
                 .par_iter()
-                .map_init(Solver::default, |solver, values| {
-                    let row = self.row(solver, values);
-                    progress.inc(1);
-                    row
-                })
+                .map_init(
+                    || self.warm.clone(),
+                    |solver, values| {
+                        let row = self.row(solver, values);
+                        progress.inc(1);
+                        row
+                    },
+                )
                 .collect()
         }))
     }
@@ -103,7 +155,7 @@ impl Sweep {
                 values: values.to_vec(),
                 outputs: self
                     .outputs
-                    .values(&solve_point(solver, &setup, &self.parts)),
+                    .values(&solve_point(solver, &setup, self.needs, &self.parts)),
                 reason: None,
             },
             Err(problems) => Row {
@@ -116,9 +168,10 @@ impl Sweep {
 }
 
 /// The one place a sweep solves a point: through the solve graph, cached on the part of the
-/// setup each stage reads; the first wave and the second wave's `parts`.
-fn solve_point(solver: &mut Solver, setup: &Setup, parts: &[Part]) -> Results {
-    let mut results = solver.solve_headline(setup);
+/// setup each stage reads; the first wave's analyses the outputs need and the second wave's
+/// `parts`.
+fn solve_point(solver: &mut Solver, setup: &Setup, needs: Needs, parts: &[Part]) -> Results {
+    let mut results = solver.solve_needed(setup, needs);
     solver.solve_parts(&mut results, parts);
     results
 }

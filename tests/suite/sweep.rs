@@ -1,11 +1,12 @@
 //! `trackside sweep`, the real binary: its rows against `report --json --set` at the same
 //! points, shards against the whole run, one thread against two, rule-breaking points and bad
-//! arguments.
+//! arguments; a point written into the base setup against the same point the `--set` way.
 
 use crate::common;
 
 use common::{stderr, stdout, trackside};
 use serde_json::Value as Json;
+use trackside::sweep::{Base, Method, Vary, points};
 
 /// Runs `sweep` with `args` into a fresh CSV file; returns the output and the file's text.
 fn sweep(args: &[&str]) -> (std::process::Output, String) {
@@ -245,4 +246,41 @@ fn bad_arguments_exit_1_naming_the_problem() {
     let (o, _) = sweep(&["--vary", "vehicle.mass_kg=1:2", "--method", "lhs"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("needs --samples"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_point_written_into_the_base_setup_is_the_setup_set_gives() {
+    // A wide grid over keys read by rules (the mass and the weight split), by the files (the
+    // shipped skidpad track, here the autocross's, follows the skidpad radius) and by nothing
+    // else, out of range too.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("skidpad-laps.toml");
+    let text = std::fs::read_to_string(common::setup_path("fs-ev.toml")).unwrap();
+    let text = text.replace("[events]\n", "[events]\nautocross_track = \"fs-skidpad\"\n");
+    std::fs::write(&path, text).unwrap();
+    let file = trackside::setup::load(&path, &[]).unwrap();
+    assert_eq!(file.setup.events.autocross_track, "fs-skidpad");
+    let base = Base::of(&file);
+    let vary: Vec<Vary> = [
+        "vehicle.mass_kg=40:400:4",
+        "vehicle.front_weight_fraction=0.05:0.8:4",
+        "events.skidpad_radius_m=0.5:30:3",
+        "aero.downforce_coefficient=-3:3.3:2",
+    ]
+    .iter()
+    .map(|v| Vary::parse(v).unwrap())
+    .collect();
+    let (mut kept, mut refused) = (0, 0);
+    for values in points(&vary, Method::Grid).unwrap() {
+        let written = base.at(&vary, &values);
+        assert_eq!(written, base.parsed(&vary, &values), "{values:?}");
+        match written {
+            Ok(_) => kept += 1,
+            Err(_) => refused += 1,
+        }
+    }
+    assert!(
+        kept >= 10 && refused >= 10,
+        "{kept} kept, {refused} refused"
+    );
 }
