@@ -17,7 +17,7 @@ mod vary;
 pub use outputs::Outputs;
 pub use points::{MAX_POINTS, Method, Shard, points};
 pub use progress::bar;
-pub use run::{Base, Row, Sweep};
+pub use run::{Base, Row, Sweep, solve_point, written};
 pub use vary::Vary;
 
 use crate::table::{Cell, Column, Table};

@@ -1,7 +1,7 @@
 //! Solving the points: each one's setup built through the setup layer's `--set` path, solved,
 //! and its outputs read; in parallel over the points, the rows in point order.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use indicatif::ProgressBar;
 use rayon::prelude::*;
@@ -25,6 +25,20 @@ pub struct Base {
     pub dir: PathBuf,
     /// `text` parsed and checked, with its files.
     setup: Setup,
+}
+
+/// `base` (a setup that breaks no rule, its files read from `dir`) with `values[i]` given to
+/// `keys[i]`, each parsed and checked as `--set` parses it, the rules between keys and the
+/// files checked again; `None` when any refuses it.
+pub fn written(base: &Setup, dir: &Path, keys: &[&str], values: &[f64]) -> Option<Setup> {
+    let mut setup = base.clone();
+    for (key, x) in keys.iter().zip(values) {
+        let f = field(key)?;
+        let value = f.parse(&x.to_string()).ok()?;
+        f.apply(&mut setup, value);
+    }
+    let files = attach(&mut setup, dir);
+    (files.is_empty() && broken_rules(&setup).is_empty()).then_some(setup)
 }
 
 /// One point's row: the varied values, then each output (empty where there is no number), or
@@ -63,14 +77,8 @@ impl Base {
     /// The base's setup with the point's values written in; `None` when a value, a rule
     /// between keys or a file refuses it.
     fn written(&self, vary: &[Vary], values: &[f64]) -> Option<Setup> {
-        let mut setup = self.setup.clone();
-        for (v, x) in vary.iter().zip(values) {
-            let f = field(v.key)?;
-            let value = f.parse(&x.to_string()).ok()?;
-            f.apply(&mut setup, value);
-        }
-        let files = attach(&mut setup, &self.dir);
-        (files.is_empty() && broken_rules(&setup).is_empty()).then_some(setup)
+        let keys: Vec<&str> = vary.iter().map(|v| v.key).collect();
+        written(&self.setup, &self.dir, &keys, values)
     }
 
     /// The setup at one point the `--set` way: the base's text parsed with the values as
@@ -170,7 +178,7 @@ impl Sweep {
 /// The one place a sweep solves a point: through the solve graph, cached on the part of the
 /// setup each stage reads; the first wave's analyses the outputs need and the second wave's
 /// `parts`.
-fn solve_point(solver: &mut Solver, setup: &Setup, needs: Needs, parts: &[Part]) -> Results {
+pub fn solve_point(solver: &mut Solver, setup: &Setup, needs: Needs, parts: &[Part]) -> Results {
     let mut results = solver.solve_needed(setup, needs);
     solver.solve_parts(&mut results, parts);
     results

@@ -5,6 +5,7 @@ pub mod app;
 pub mod ascii;
 pub mod keys;
 pub mod screens;
+pub mod sweeper;
 pub mod theme;
 pub mod ui;
 pub mod widgets;
@@ -56,7 +57,11 @@ fn event_loop(
         if redraw {
             terminal.draw(|frame| ui::render(&app, theme, frame))?;
         }
-        let wait = if app.is_waiting() { 5 } else { 200 };
+        let wait = if app.is_waiting() || app.sweep().is_solving() {
+            5
+        } else {
+            200
+        };
         redraw = false;
         if event::poll(Duration::from_millis(wait))? {
             let started = Instant::now();

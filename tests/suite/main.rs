@@ -49,6 +49,7 @@ mod screen_handling;
 mod screen_lap;
 mod screen_limits;
 mod screen_ride;
+mod screen_sweep;
 mod screen_tyres;
 mod setup_validation;
 mod sweep;

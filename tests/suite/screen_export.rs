@@ -10,8 +10,8 @@
 //! pressure in the Tyres header) count as exported: they are the file beside the export.
 //! Left out: numbers with fewer than three significant figures (gear digits, 0, 50: too
 //! common to say anything), names (ISO 8608), the charts' axis ends (the view's range, padded
-//! around the data), the Inputs panel and the Setup screen (the file itself), the tab bar and
-//! the three status rows.
+//! around the data), the Inputs panel, the Setup screen (the file itself) and the Sweep screen
+//! (other setups: the points around this one), the tab bar and the three status rows.
 
 use crate::common;
 use common::tui::{key, screen};
@@ -205,9 +205,13 @@ fn drawn(app: &mut App, width: u16, height: u16) -> Vec<Drawn> {
     let mut out = Vec::new();
     // The first screen is the Setup screen: the file itself.
     for index in 1..app.screens().len() {
+        let title = app.screens()[index].title();
+        // The Sweep screen's numbers are other setups' (the points around this one).
+        if title == "Sweep" {
+            continue;
+        }
         let digit = char::from_digit(index as u32 + 1, 10).unwrap();
         key(app, KeyCode::Char(digit));
-        let title = app.screens()[index].title();
         let text = screen(app, width, height);
         for row in result_rows(&text) {
             for (number, shown) in numbers(&without_axes(row)) {

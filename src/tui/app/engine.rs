@@ -135,6 +135,7 @@ impl App {
     pub fn with_worker(mut self) -> App {
         self.engine.start_worker();
         self.baseline_engine.start_worker();
+        self.sweeper.start_worker();
         self
     }
 
@@ -159,7 +160,8 @@ impl App {
             }
             None => false,
         };
-        self.receive_baseline() || setup
+        let sweep = self.sweeper.receive();
+        self.receive_baseline() || setup || sweep
     }
 
     /// Waits for the last request's results (export needs the current ones).

@@ -14,6 +14,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use super::screens::{Screen, ViewAction, registry};
+use super::sweeper::Sweeper;
 use crate::setup::rules::Broken;
 use crate::setup::{Field, Setup, SetupFile, fields};
 use crate::solve::Results;
@@ -140,6 +141,8 @@ pub struct App {
     /// The setup compared against, solved by an engine of its own.
     baseline: Option<Baseline>,
     baseline_engine: Engine,
+    /// The Sweep screen's points, solved by a worker of their own while it is shown.
+    sweeper: Sweeper,
     pub last_solve: Option<Duration>,
     pub quit: bool,
 }
@@ -163,11 +166,24 @@ impl App {
             last_good_ride: None,
             baseline: None,
             baseline_engine: Engine::default(),
+            sweeper: Sweeper::default(),
             last_solve: None,
             quit: false,
         };
         app.resolve();
         app
+    }
+
+    /// The sweep the Sweep screen shows and its points so far.
+    pub fn sweep(&self) -> &Sweeper {
+        &self.sweeper
+    }
+
+    /// Asks the sweep worker for what the screen shown sweeps (nothing, when it sweeps
+    /// nothing: a sweep being solved is cancelled).
+    fn ask_sweep(&mut self) {
+        let request = self.screen().sweep(self);
+        self.sweeper.ask(request);
     }
 
     /// The screen shown.

@@ -4,11 +4,17 @@ use std::path::PathBuf;
 
 use super::{Action, App, Mode, Purpose};
 use crate::setup::{Field, Kind, Value, fields};
-use crate::tui::screens::Fields;
+use crate::tui::screens::sweep::SweepScreen;
+use crate::tui::screens::{Fields, ViewAction};
 use crate::tui::ui::help;
 
 impl App {
     pub fn update(&mut self, action: Action) {
+        self.act(action);
+        self.ask_sweep();
+    }
+
+    fn act(&mut self, action: Action) {
         match self.mode.clone() {
             Mode::Browse => self.browse(action),
             Mode::Editing { buffer, .. } => self.edit(action, buffer),
@@ -99,6 +105,7 @@ impl App {
             }
             Action::GoToScreen(i) if i < self.screens.len() => self.show(i),
             Action::GoToScreen(i) => self.error(format!("there is no screen {}", i + 1)),
+            Action::View(ViewAction::PinField) => self.pin_sweep_field(),
             Action::View(view) => self.screens[self.current].act(view, &self.setup),
             Action::Apply(found) => self.apply_found(found),
             Action::PinBaseline => self.pin_baseline(),
@@ -108,6 +115,15 @@ impl App {
             Action::Quit => self.quit = true,
             _ => {}
         }
+    }
+
+    /// The selected field becomes the Sweep map's rows (the field selected next goes across).
+    fn pin_sweep_field(&mut self) {
+        let key = self.field().key;
+        if let Some(sweep) = self.view_mut::<SweepScreen>() {
+            sweep.pinned = Some(key);
+        }
+        self.info(format!("{key}: the map's rows; ↑/↓ the field across"));
     }
 
     /// Whether the screen shown shows the selected field: the field keys change only what

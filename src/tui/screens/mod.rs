@@ -12,6 +12,7 @@ pub mod lap;
 pub mod limits;
 pub mod ride;
 pub mod setup;
+pub mod sweep;
 pub mod tyres;
 
 use std::any::Any;
@@ -21,6 +22,7 @@ use ratatui::layout::Rect;
 
 use super::app::App;
 use super::keys::Binding;
+use super::sweeper::Request;
 use super::theme::Theme;
 use super::widgets::against::Shown;
 use super::widgets::editor::Input;
@@ -36,6 +38,7 @@ pub fn registry() -> Vec<Box<dyn Screen>> {
         Box::new(tyres::TyresScreen::default()),
         Box::new(limits::LimitsScreen::default()),
         Box::new(lap::LapScreen::default()),
+        Box::new(sweep::SweepScreen::default()),
     ]
 }
 
@@ -63,6 +66,12 @@ pub trait Screen: Any {
     /// What one of the screen's own keys asks of its view; the setup is there for views that
     /// count what it holds (the analysis speeds).
     fn act(&mut self, _action: ViewAction, _setup: &Setup) {}
+
+    /// The sweep the screen shows, asked of the sweep worker whenever it changes (the Sweep
+    /// screen; the others show none).
+    fn sweep(&self, _app: &App) -> Option<Request> {
+        None
+    }
 
     /// Draws the screen into the frame's body.
     fn render(&self, app: &App, theme: &Theme, area: Rect, buf: &mut Buffer);
@@ -112,4 +121,10 @@ pub enum ViewAction {
     NextStretch,
     /// Lap: the track map by what limits or by speed.
     NextColouring,
+    /// Sweep: the selected field becomes the map's rows (the app gives the screen the key).
+    PinField,
+    /// Sweep: the next figures (the map: the next figure), a wider or narrower range.
+    NextFigure,
+    Wider,
+    Narrower,
 }

@@ -188,7 +188,7 @@ impl Screen for TyresScreen {
             }
             ViewAction::NextChart => next(&mut self.chart, Self::CHARTS.len()),
             ViewAction::NextTable => self.details = !self.details,
-            ViewAction::NextSpeed | ViewAction::PreviousSpeed | ViewAction::NextColouring => {}
+            _ => {}
         }
     }
 
