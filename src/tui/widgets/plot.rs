@@ -34,6 +34,18 @@ pub struct Plot<'a> {
 /// Width of the y tick labels.
 pub const Y_LABELS: u16 = 7;
 
+/// A y tick label in the room beside the chart (a space before the curves): three
+/// significant figures, fewer where they would not fit (`-0.0157` as `-0.016`, `-7.14e-5` as
+/// `-7e-5`).
+fn y_label(value: f64) -> String {
+    let room = usize::from(Y_LABELS) - 1;
+    (1..=3)
+        .rev()
+        .map(|digits| format_significant(value, digits))
+        .find(|text| text.chars().count() <= room)
+        .unwrap_or_else(|| format_significant(value, 1))
+}
+
 impl Plot<'_> {
     fn bounds(&self) -> Option<([f64; 2], [f64; 2])> {
         let points = self
@@ -103,7 +115,7 @@ impl Widget for Plot<'_> {
         };
         let dim = self.theme.dim();
         for (row, value) in [(plot.y, yb[1]), (plot.y + plot.height - 1, yb[0])] {
-            let text = format!("{:>6} ", format_significant(value, 3));
+            let text = format!("{:>6} ", y_label(value));
             buf.set_stringn(inner.x, row, text, Y_LABELS as usize, dim);
         }
         // The ends' values at the ends, the axis label between them with a space either side
@@ -271,4 +283,18 @@ impl Canvas {
 fn braille_bit(x: usize, y: usize) -> u8 {
     const BITS: [[u8; 2]; 4] = [[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]];
     BITS[y][x]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::y_label;
+
+    #[test]
+    fn y_labels_keep_a_space_before_the_curves() {
+        assert_eq!(y_label(3.65), "3.65");
+        assert_eq!(y_label(43060.0), "43060");
+        assert_eq!(y_label(-0.0157), "-0.016");
+        assert_eq!(y_label(-7.14e-5), "-7e-5");
+        assert_eq!(y_label(0.824), "0.824");
+    }
 }
