@@ -149,3 +149,29 @@ fn on_the_worker_the_next_edit_cancels_the_sweep_and_its_points_are_the_new_setu
     key(&mut app, KeyCode::Char('2'));
     assert!(app.sweep().request().is_none());
 }
+
+#[test]
+fn points_that_break_a_rule_are_gaps_the_header_counts() {
+    // The ride cost weights must sum to one: every point but the setup's own breaks it.
+    let app = sweeping("ride.weight_heave", |s| s.span = 1);
+    let request = app.sweep().request().expect("a sweep");
+    let broken: Vec<bool> = app
+        .sweep()
+        .points()
+        .iter()
+        .map(|p| matches!(p, Some(None)))
+        .collect();
+    let by_the_rules: Vec<bool> = request
+        .points
+        .iter()
+        .map(|at| {
+            let mut setup = app.setup.clone();
+            setup.ride.weight_heave = at[0];
+            !trackside::setup::rules::broken_rules(&setup).is_empty()
+        })
+        .collect();
+    assert_eq!(broken, by_the_rules);
+    assert_eq!(broken, [true, false, true]);
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("2 point(s) break a rule (gaps)"), "{text}");
+}

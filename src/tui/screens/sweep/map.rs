@@ -116,7 +116,8 @@ impl Widget for Map<'_> {
         Line::from(vec![
             Span::styled(" low ", dim),
             Span::raw(shades.iter().collect::<String>()),
-            Span::styled(" high · * best · o the setup · x breaks a rule", dim),
+            // Semicolons: `--ascii` spells a middle dot as `*`, the best cell's mark.
+            Span::styled(" high; * best; o the setup; x breaks a rule", dim),
         ])
         .render(
             Rect {
