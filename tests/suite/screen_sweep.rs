@@ -134,6 +134,10 @@ fn on_the_worker_the_next_edit_cancels_the_sweep_and_its_points_are_the_new_setu
     assert_eq!(app.field().key, "vehicle.mass_kg");
     let asked = app.sweep().request().expect("a sweep").clone();
     assert_eq!(asked.setup, app.setup);
+    // Until its points come (they are taken in by `receive`), each chart says so.
+    let waiting = screen(&app, 120, 40);
+    assert!(waiting.contains("Sweep · solving 0/3…"), "{waiting}");
+    assert_eq!(waiting.matches("│solving…").count(), 12, "{waiting}");
     let start = std::time::Instant::now();
     while app.sweep().is_solving() {
         app.receive();

@@ -3,7 +3,7 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::widgets::Widget;
+use ratatui::widgets::{Block, Paragraph, Widget};
 
 use super::{output, unit};
 use crate::headline::HEADLINES;
@@ -56,6 +56,28 @@ impl Widget for Curves<'_> {
                 "" => h.name.to_string(),
                 u => format!("{} ({u})", h.name),
             };
+            let cell = Rect {
+                x: area.x + c * width,
+                y: area.y + r * height,
+                width,
+                height,
+            };
+            if curve.is_empty() {
+                let why = if self.points.iter().any(Option::is_none) {
+                    "solving…"
+                } else {
+                    "no number at any point"
+                };
+                Paragraph::new(why)
+                    .style(self.theme.dim())
+                    .block(
+                        Block::bordered()
+                            .border_set(self.theme.border())
+                            .title(format!(" {title} ")),
+                    )
+                    .render(cell, buf);
+                continue;
+            }
             Plot {
                 title,
                 x_label: key,
@@ -69,15 +91,7 @@ impl Widget for Curves<'_> {
                 band: Vec::new(),
                 theme: self.theme,
             }
-            .render(
-                Rect {
-                    x: area.x + c * width,
-                    y: area.y + r * height,
-                    width,
-                    height,
-                },
-                buf,
-            );
+            .render(cell, buf);
         }
     }
 }
