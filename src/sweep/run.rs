@@ -1,5 +1,6 @@
-//! Solving the points: each one's setup built through the setup layer's `--set` path, solved,
-//! and its outputs read; in parallel over the points, the rows in point order.
+//! Solving the points: each one's setup written into the base setup and checked (or, where a
+//! check refuses it, built the `--set` way for its words), solved, and its outputs read; in
+//! parallel over the points, the rows in point order.
 
 use std::path::{Path, PathBuf};
 
@@ -129,9 +130,10 @@ impl Sweep {
     /// The rows of `points`, in their order whatever the pool: the points are shared out
     /// between the threads of a pool of the sweep's own (`jobs`, or one per core), each
     /// thread with its own solver (a copy of the base's), so a point whose neighbour changed
-    /// only some inputs re-runs only the stages that read them. The pool is not rayon's global one: the solve's own
-    /// stages run on threads of their own and hand their parallel parts (the events'
-    /// sensitivity table) to the global pool, which must never wait on a sweep's point.
+    /// only some inputs re-runs only the stages that read them. The pool is not rayon's global
+    /// one: the solve's own stages run on threads of their own and hand their parallel parts
+    /// (the events' sensitivity table) to the global pool, which must never wait on a sweep's
+    /// point.
     /// `progress` counts the points solved.
     pub fn rows(
         &self,
