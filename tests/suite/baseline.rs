@@ -431,3 +431,50 @@ fn on_the_worker_the_laps_figures_are_compared_once_both_sides_laps_have_come() 
         assert!(!text.contains("Δ…"), "screen {index} still waits:\n{text}");
     }
 }
+
+#[test]
+fn the_handling_stability_table_has_the_setup_cars_delta() {
+    let solve = |mass: &str| {
+        let o = trackside(&[
+            "report",
+            "--json",
+            "--set",
+            &format!("vehicle.mass_kg={mass}"),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        serde_json::from_slice::<Value>(&o.stdout).unwrap()
+    };
+    // Pinned, then 5 kg heavier: the same analysis speeds on both sides.
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    show::<trackside::tui::screens::handling::HandlingScreen>(&mut app);
+    key(&mut app, KeyCode::Char('d'));
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("Δ setup"), "{text}");
+    let row = text
+        .lines()
+        .find(|l| l.contains("stat margin"))
+        .unwrap_or_else(|| panic!("no static margin row in\n{text}"));
+    let drawn: f64 = row
+        .split_whitespace()
+        .rev()
+        .find_map(|w| w.trim_matches('│').parse().ok())
+        .unwrap_or_else(|| panic!("no number in {row:?}"));
+    let path = "handling.static_margin";
+    let (base, other) = (solve("285"), solve("290"));
+    let (b, o) = (
+        number_at(&base, path).unwrap(),
+        number_at(&other, path).unwrap(),
+    );
+    // Written to three significant figures of the larger value.
+    assert!(
+        (drawn - (o - b)).abs() <= 0.006 * b.abs().max(o.abs()),
+        "{path}: drawn {drawn}, the reports differ by {}\n{row}",
+        o - b
+    );
+    assert_ne!(o, b, "the mass moves the static margin");
+}

@@ -89,7 +89,7 @@ impl Widget for Page<'_> {
         let layout = Columns::new(table.width, wide, which);
         let lines = match which {
             0 => derivatives_table(app, h, v, layout, theme),
-            1 => stability_table(h, v, layout, theme),
+            1 => stability_table(app, h, v, layout, theme),
             2 if results.is_solving(Part::TangentSpeeds) => vec![Line::styled(
                 format!("{}: solving…", Part::TangentSpeeds.name()),
                 theme.dim(),

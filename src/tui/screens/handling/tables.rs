@@ -221,6 +221,41 @@ impl<'h> CaseRows<'h> {
         }
     }
 
+    /// Each case's cell of column `key`; with a baseline, the first two cars' and the setup
+    /// car's difference from the baseline's in place of the third (none for a word).
+    fn cells_against(&self, app: &App, key: &str) -> Vec<(&'static str, Cell)> {
+        let mut cells = self.cells(key);
+        if app.baseline().is_some() {
+            let setup_is_text = matches!(cells.first(), Some((_, Cell::Text(_))));
+            cells.truncate(2);
+            let delta = if setup_is_text {
+                String::new()
+            } else {
+                self.delta(app, key)
+            };
+            cells.push((AGAINST, Cell::Text(delta)));
+        }
+        cells
+    }
+
+    /// A row per `(key, short label)`, against the baseline where there is one.
+    fn rows_against(&self, app: &App, out: &mut CaseTable, keys: &[(&str, &str)], digits: usize) {
+        for (key, short) in keys {
+            let label = self.label(key, short, out.columns);
+            out.row(&label, &self.cells_against(app, key), digits);
+        }
+    }
+
+    /// Under the table, why its Δ column is empty: the baseline has no analysis at `v`.
+    fn note_missing(&self, app: &App, out: &mut CaseTable, v: Option<f64>) {
+        if app.baseline().is_some() && !self.in_baseline(app) {
+            out.dim(&format!(
+                "Δ (none): the baseline has no analysis {}",
+                speed_head(v)
+            ));
+        }
+    }
+
     /// Whether the baseline has the setup car's row (at the same speed), once it is solved.
     fn in_baseline(&self, app: &App) -> bool {
         let setup = self.rows.first().and_then(|(_, row)| *row);
@@ -261,6 +296,28 @@ impl<'h> CaseRows<'h> {
     }
 }
 
+/// The third column's name with a baseline: the setup car's difference from the baseline's.
+const AGAINST: &str = "Δ setup";
+
+/// A table of the three cars, or with a baseline of the first two and the setup car's
+/// difference from the baseline's (see [`CaseRows::cells_against`]).
+fn case_table<'a>(
+    app: &App,
+    h: &Handling,
+    theme: &'a Theme,
+    columns: Columns,
+    head: &str,
+) -> CaseTable<'a> {
+    if app.baseline().is_some() {
+        let mut names: Vec<&str> = h.trio.iter().map(|c| c.kind.name()).collect();
+        names.truncate(2);
+        names.push(AGAINST);
+        CaseTable::named(theme, columns, head, &names)
+    } else {
+        CaseTable::new(theme, columns, head, &h.trio)
+    }
+}
+
 pub(super) fn speed_head(v: Option<f64>) -> String {
     v.map_or_else(|| "no speed".into(), |v| format!("at {} m/s", number(v)))
 }
@@ -276,25 +333,10 @@ pub(super) fn derivatives_table(
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let rows = CaseRows::of(h, "handling_derivatives", v);
-    let against = app.baseline().is_some();
-    let mut out = if against {
-        let mut names: Vec<&str> = h.trio.iter().map(|c| c.kind.name()).collect();
-        names.truncate(2);
-        names.push("Δ setup");
-        CaseTable::named(theme, columns, &speed_head(v), &names)
-    } else {
-        CaseTable::new(theme, columns, &speed_head(v), &h.trio)
-    };
-    let cells = |key: &str| {
-        let mut cells = rows.cells(key);
-        if against {
-            cells.truncate(2);
-            cells.push(("Δ setup", Cell::Text(rows.delta(app, key))));
-        }
-        cells
-    };
+    let mut out = case_table(app, h, theme, columns, &speed_head(v));
     for d in &DESCRIBE {
-        out.row(&format!("{} {}", d.symbol, d.unit), &cells(d.key), DIGITS);
+        let cells = rows.cells_against(app, d.key);
+        out.row(&format!("{} {}", d.symbol, d.unit), &cells, DIGITS);
         out.note(&format!("{}; {}", d.name, d.sign));
     }
     out.section("axles and CG");
@@ -303,14 +345,9 @@ pub(super) fn derivatives_table(
         ("cr_n_per_rad", "C_r N/rad"),
         ("a_m", "a m"),
     ] {
-        out.row(label, &cells(key), DIGITS);
+        out.row(label, &rows.cells_against(app, key), DIGITS);
     }
-    if against && !rows.in_baseline(app) {
-        out.dim(&format!(
-            "Δ (none): the baseline has no analysis {}",
-            speed_head(v)
-        ));
-    }
+    rows.note_missing(app, &mut out, v);
     out.finish()
 }
 
@@ -318,15 +355,17 @@ pub(super) fn derivatives_table(
 /// steer's figures; when wide, V_char and V_crit apart, the step steer on the tyre curves and
 /// the nonlinear limit.
 pub(super) fn stability_table(
+    app: &App,
     h: &Handling,
     v: Option<f64>,
     columns: Columns,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let rows = CaseRows::of(h, "handling_derivatives", v);
-    let mut out = CaseTable::new(theme, columns, &speed_head(v), &h.trio);
+    let mut out = case_table(app, h, theme, columns, &speed_head(v));
     out.section("stability");
-    rows.rows(
+    rows.rows_against(
+        app,
         &mut out,
         &[
             ("k_s2_per_m2", "K s²/m²"),
@@ -335,30 +374,45 @@ pub(super) fn stability_table(
         DIGITS,
     );
     if columns.wide {
-        rows.rows(
+        rows.rows_against(
+            app,
             &mut out,
             &[("v_char_mps", "V_char m/s"), ("v_crit_mps", "V_crit m/s")],
             DIGITS,
         );
     } else {
+        // With a baseline, the Δ of the one the setup car has.
+        let setup_has_v_char =
+            matches!(rows.cells("v_char_mps").first(), Some((_, Cell::Number(_))));
+        let against = if setup_has_v_char {
+            "v_char_mps"
+        } else {
+            "v_crit_mps"
+        };
         let either: Vec<_> = rows
-            .cells("v_char_mps")
+            .cells_against(app, "v_char_mps")
             .into_iter()
-            .zip(rows.cells("v_crit_mps"))
-            .map(|((case, v_char), (_, v_crit))| (case, either(v_char, v_crit)))
+            .zip(rows.cells_against(app, "v_crit_mps"))
+            .zip(rows.cells_against(app, against))
+            .map(|(((case, v_char), (_, v_crit)), (_, delta))| match case {
+                AGAINST => (case, delta),
+                _ => (case, either(v_char, v_crit)),
+            })
             .collect();
         out.row("V_ch/cr m/s", &either, DIGITS);
     }
-    rows.rows(
+    rows.rows_against(
+        app,
         &mut out,
         &[("nsp_fraction", "NSP /l"), ("static_margin", "stat margin")],
         DIGITS,
     );
     out.section("step steer");
     if columns.wide {
-        rows.rows(&mut out, &[("form", "form")], DIGITS);
+        rows.rows_against(app, &mut out, &[("form", "form")], DIGITS);
     }
-    rows.rows(
+    rows.rows_against(
+        app,
         &mut out,
         &[
             ("wn_rad_per_s", "ω_n rad/s"),
@@ -370,7 +424,8 @@ pub(super) fn stability_table(
         DIGITS,
     );
     if columns.wide {
-        rows.rows(
+        rows.rows_against(
+            app,
             &mut out,
             &[
                 ("r_ss_rad_per_s", "r_ss rad/s"),
@@ -382,7 +437,8 @@ pub(super) fn stability_table(
             DIGITS,
         );
         out.section("tyre curves");
-        rows.rows(
+        rows.rows_against(
+            app,
             &mut out,
             &[
                 ("ay_limit_mps2", ""),
@@ -392,6 +448,7 @@ pub(super) fn stability_table(
             DIGITS,
         );
     }
+    rows.note_missing(app, &mut out, v);
     out.finish()
 }
 
