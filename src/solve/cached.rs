@@ -52,7 +52,7 @@ impl<I: PartialEq, O> Cached<I, O> {
     }
 
     /// The last output kept, whatever it was for.
-    pub fn kept(&self) -> Option<Arc<O>> {
+    fn kept(&self) -> Option<Arc<O>> {
         self.last.as_ref().map(|(_, out)| Arc::clone(out))
     }
 

@@ -155,11 +155,13 @@ pub struct LapsWave {
     settings: EventsSettings,
 }
 
-/// The events scored from the analyses that time them, `laps` among them.
+/// The events scored from the analyses that time them, `laps` among them; when not `wanted`,
+/// the last scores kept ([`Cached::get_if`]).
 fn score_events(
     cache: &mut Cached<EventParts, Events>,
     w: &LapsWave,
     laps: &Arc<Laps>,
+    wanted: bool,
 ) -> Arc<Events> {
     let parts = EventParts {
         accel: Same(Arc::clone(&w.accel)),
@@ -167,7 +169,7 @@ fn score_events(
         laps: Same(Arc::clone(laps)),
         settings: w.settings.clone(),
     };
-    cache.get(parts, |p| {
+    cache.get_if(wanted, parts, |p| {
         let times = EventTimes::of(
             p.accel.0.splits.t_75m_event_s,
             &p.limits.0.skidpad,
@@ -311,10 +313,12 @@ impl Solver {
         // without them (the Lap screen says they are being solved).
         let laps_now = second::current_laps(&self.lap_envelope, &self.laps, &laps)
             .unwrap_or_else(|| Arc::new(Laps::solving()));
-        let events = match self.events.kept() {
-            Some(kept) if !needs.has(Analysis::Events) => kept,
-            _ => score_events(&mut self.events, &laps, &laps_now),
-        };
+        let events = score_events(
+            &mut self.events,
+            &laps,
+            &laps_now,
+            needs.has(Analysis::Events),
+        );
         let second = SecondWave {
             study,
             handling_inputs,

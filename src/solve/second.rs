@@ -327,7 +327,7 @@ fn cleat_part(
     w: &SecondWave,
 ) -> Landed {
     let runs = cleat.get(w.cleat.clone(), CleatRuns::of);
-    Landed::CleatRuns(assemble_tyres(tyres, w, Some(runs)))
+    Landed::CleatRuns(assemble_tyres(tyres, w, Some(runs), true))
 }
 
 fn studies_part(studies: &mut Cached<StudyInputs, AccelStudies>, w: &SecondWave) -> Landed {
@@ -362,7 +362,7 @@ fn laps_part(
         inputs: w.inputs.clone(),
     };
     let laps = laps.get(parts, |p| Laps::of(&p.limits.0.car, &p.table.0, &p.inputs));
-    let events = score_events(events, w, &laps);
+    let events = score_events(events, w, &laps, true);
     Landed::Laps(laps, events)
 }
 
@@ -397,10 +397,7 @@ pub(super) fn first_tyres(
     w: &SecondWave,
     wanted: bool,
 ) -> Arc<TyreAnalysis> {
-    match tyres.kept() {
-        Some(kept) if !wanted => kept,
-        _ => assemble_tyres(tyres, w, cleat.current(&w.cleat)),
-    }
+    assemble_tyres(tyres, w, cleat.current(&w.cleat), wanted)
 }
 
 /// The Tyres analysis put together from its stages, with the cleat runs when they are in.
@@ -408,6 +405,7 @@ fn assemble_tyres(
     tyres: &mut Cached<TyreParts, TyreAnalysis>,
     w: &SecondWave,
     cleats: Option<Arc<CleatRuns>>,
+    wanted: bool,
 ) -> Arc<TyreAnalysis> {
     let parts = TyreParts {
         axles: Same(Arc::clone(&w.axles)),
@@ -416,7 +414,7 @@ fn assemble_tyres(
         cleats: cleats.map(Same),
         speed_mps: w.speed_mps,
     };
-    tyres.get(parts, |p| {
+    tyres.get_if(wanted, parts, |p| {
         TyreAnalysis::assemble(
             Arc::clone(&p.axles.0),
             &p.steady.0,

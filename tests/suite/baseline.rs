@@ -142,6 +142,18 @@ fn no_header_line_is_cut_with_a_baseline() {
     }
 }
 
+/// `report --json` of the built-in setup at `mass`, kg.
+fn report_at_mass(mass: &str) -> Value {
+    let o = trackside(&[
+        "report",
+        "--json",
+        "--set",
+        &format!("vehicle.mass_kg={mass}"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
 #[test]
 fn pin_then_edit_shows_the_edits_effect_and_clear_takes_it_away() {
     let mut app = builtin_app();
@@ -165,17 +177,7 @@ fn pin_then_edit_shows_the_edits_effect_and_clear_takes_it_away() {
         pinned
     );
     // The effect of the edit, from two independent solves of the built-in setup.
-    let solve = |mass: &str| {
-        let o = trackside(&[
-            "report",
-            "--json",
-            "--set",
-            &format!("vehicle.mass_kg={mass}"),
-        ]);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        serde_json::from_slice::<Value>(&o.stdout).unwrap()
-    };
-    let (before, after) = (solve("285"), solve("290"));
+    let (before, after) = (report_at_mass("285"), report_at_mass("290"));
     let effect = |path: &str| number_at(&after, path).unwrap() - number_at(&before, path).unwrap();
     let event = app.against("accel.t_75m_event_s").unwrap();
     assert!((event.delta().unwrap() - effect("accel.t_75m_event_s")).abs() < 1e-12);
@@ -434,16 +436,6 @@ fn on_the_worker_the_laps_figures_are_compared_once_both_sides_laps_have_come() 
 
 #[test]
 fn the_handling_stability_table_has_the_setup_cars_delta() {
-    let solve = |mass: &str| {
-        let o = trackside(&[
-            "report",
-            "--json",
-            "--set",
-            &format!("vehicle.mass_kg={mass}"),
-        ]);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        serde_json::from_slice::<Value>(&o.stdout).unwrap()
-    };
     // Pinned, then 5 kg heavier: the same analysis speeds on both sides.
     let mut app = builtin_app();
     key(&mut app, KeyCode::Char('b'));
@@ -465,7 +457,7 @@ fn the_handling_stability_table_has_the_setup_cars_delta() {
         .find_map(|w| w.trim_matches('│').parse().ok())
         .unwrap_or_else(|| panic!("no number in {row:?}"));
     let path = "handling.static_margin";
-    let (base, other) = (solve("285"), solve("290"));
+    let (base, other) = (report_at_mass("285"), report_at_mass("290"));
     let (b, o) = (
         number_at(&base, path).unwrap(),
         number_at(&other, path).unwrap(),

@@ -42,15 +42,16 @@ impl Widget for Curves<'_> {
             if k >= HEADLINES.len() {
                 break;
             }
-            let figure = (self.first + k) % HEADLINES.len();
-            let h = &HEADLINES[figure];
-            // The request asks for every headline figure, in their order.
+            let h = &HEADLINES[(self.first + k) % HEADLINES.len()];
+            let Some(i) = self.request.outputs.iter().position(|p| *p == h.path) else {
+                continue;
+            };
             let curve: Vec<(f64, f64)> = self
                 .request
                 .points
                 .iter()
                 .zip(self.points)
-                .filter_map(|(at, point)| Some((at[0], output(point, figure)?)))
+                .filter_map(|(at, point)| Some((at[0], output(point, i)?)))
                 .collect();
             let title = match unit(h) {
                 "" => h.name.to_string(),

@@ -98,7 +98,7 @@ impl SweepScreen {
 
     /// What the screen asks the sweep worker for, as the setup and the view are now; `None`
     /// while the setup breaks a rule or the selected field is not a number that is set.
-    pub fn request(&self, app: &App) -> Option<Request> {
+    fn request(&self, app: &App) -> Option<Request> {
         if !app.problems.is_empty() {
             return None;
         }
