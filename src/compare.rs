@@ -4,6 +4,7 @@
 use serde_json::{Value as Json, json};
 
 use crate::headline::{Better, Headline, headlines};
+use crate::numeric::interpolate;
 use crate::setup::{Setup, fields};
 use crate::table::{Cell, Table, format_significant};
 
@@ -111,6 +112,35 @@ pub fn row_delta(
     cell_delta(&cell(base, base_row)?, &cell(other, row)?)
 }
 
+/// Other − base of column `column` at `row`'s value in column `along` (a speed, say): the
+/// base's column read linearly between its rows either side of that value (increasing in
+/// `along`), for tables whose rows are at values that move with the setup. `None` outside
+/// the base's rows (nothing is extrapolated) or where a cell is not a number.
+pub fn delta_along(
+    base: &Table,
+    other: &Table,
+    row: &[Cell],
+    along: &str,
+    column: &str,
+) -> Option<f64> {
+    let number = |t: &Table, r: &[Cell], key: &str| match t.cell(r, key) {
+        Cell::Number(v) if v.is_finite() => Some(v),
+        _ => None,
+    };
+    let (x, y) = (number(other, row, along)?, number(other, row, column)?);
+    let (xs, ys): (Vec<f64>, Vec<f64>) = base
+        .rows
+        .iter()
+        .filter_map(|r| Some((number(base, r, along)?, number(base, r, column)?)))
+        .unzip();
+    let (first, last) = (*xs.first()?, *xs.last()?);
+    let tolerance = 1e-9 * first.abs().max(last.abs()).max(1.0);
+    let increasing = xs.windows(2).all(|w| w[1] > w[0]);
+    (increasing && x >= first - tolerance && x <= last + tolerance)
+        .then(|| y - interpolate(&xs, &ys, x))
+        .filter(|d| d.is_finite())
+}
+
 /// The keys whose values differ between two setups, in the field table's order.
 pub fn changed_keys(base: &Setup, other: &Setup) -> Vec<ChangedKey> {
     fields()
@@ -184,5 +214,29 @@ mod tests {
         assert_eq!(figure(Better::Higher, 3.0, 3.0).better(), Some("same"));
         assert_eq!(figure(Better::Neither, 3.0, 3.5).better(), None);
         assert_eq!(figure(Better::Lower, 3.0, 3.5).delta(), Some(0.5));
+    }
+
+    fn speeds(rows: &[(f64, f64)]) -> Table {
+        Table::of(
+            "limits_speed",
+            "limits",
+            &[("speed_mps", "v", "m/s"), ("lateral_max_g", "lateral", "g")],
+            rows.iter()
+                .map(|&(v, g)| vec![Cell::Number(v), Cell::Number(g)])
+                .collect(),
+        )
+    }
+
+    /// The base read between its rows: a straight line through (10, 1.5) and (20, 1.7) is
+    /// 1.6 at 15 m/s, so a setup at 1.65 there is 0.05 above it.
+    #[test]
+    fn a_difference_along_a_column_reads_the_base_between_its_rows() {
+        let base = speeds(&[(10.0, 1.5), (20.0, 1.7), (30.0, 1.8)]);
+        let other = speeds(&[(15.0, 1.65), (20.0, 1.6), (31.0, 1.9)]);
+        let at =
+            |i: usize| delta_along(&base, &other, &other.rows[i], "speed_mps", "lateral_max_g");
+        assert!((at(0).unwrap() - 0.05).abs() < 1e-12);
+        assert!((at(1).unwrap() + 0.1).abs() < 1e-12);
+        assert_eq!(at(2), None, "31 m/s is past the base's last row");
     }
 }

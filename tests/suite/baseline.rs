@@ -7,7 +7,7 @@ use crate::common;
 use std::path::Path;
 use std::process::Command;
 
-use common::tui::{builtin_app, go_to, key, screen, screen_with, show, snapshot};
+use common::tui::{builtin_app, go_to, key, screen, screen_with, show, snapshot, typed};
 use common::{setup_path, stderr, trackside};
 use crossterm::event::KeyCode;
 use serde_json::Value;
@@ -144,12 +144,16 @@ fn no_header_line_is_cut_with_a_baseline() {
 
 /// `report --json` of the built-in setup at `mass`, kg.
 fn report_at_mass(mass: &str) -> Value {
-    let o = trackside(&[
-        "report",
-        "--json",
-        "--set",
-        &format!("vehicle.mass_kg={mass}"),
-    ]);
+    report_with(&[&format!("vehicle.mass_kg={mass}")])
+}
+
+/// `report --json` of the built-in setup with each `KEY=VALUE` of `set`.
+fn report_with(set: &[&str]) -> Value {
+    let mut args = vec!["report", "--json"];
+    for s in set {
+        args.extend(["--set", s]);
+    }
+    let o = trackside(&args);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     serde_json::from_slice(&o.stdout).unwrap()
 }
@@ -469,4 +473,217 @@ fn the_handling_stability_table_has_the_setup_cars_delta() {
         o - b
     );
     assert_ne!(o, b, "the mass moves the static margin");
+}
+
+/// The rows of the panel titled `title`, as drawn: each line's text between the panel's
+/// borders, from the line under the title to the panel's foot.
+fn panel_rows(text: &str, title: &str) -> Vec<String> {
+    let lines: Vec<Vec<char>> = text.lines().map(|l| l.chars().collect()).collect();
+    let top = lines
+        .iter()
+        .position(|l| l.iter().collect::<String>().contains(title))
+        .unwrap_or_else(|| panic!("no panel {title:?} in\n{text}"));
+    let title_at = lines[top]
+        .windows(title.chars().count())
+        .position(|w| w.iter().collect::<String>() == title)
+        .unwrap();
+    let left = lines[top][..title_at]
+        .iter()
+        .rposition(|c| *c == '╭')
+        .unwrap();
+    lines[top + 1..]
+        .iter()
+        .take_while(|l| l.get(left) == Some(&'│'))
+        .map(|l| l[left + 1..].iter().take_while(|c| **c != '│').collect())
+        .collect()
+}
+
+/// The number a `report --json` table holds at row `row`, column `key`.
+fn table_number(report: &Value, table: &str, row: usize, key: &str) -> f64 {
+    let t = &report["tables"][table];
+    let column = t["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|c| c["key"] == key)
+        .unwrap_or_else(|| panic!("{table} has no column {key}"));
+    t["rows"][row][column].as_f64().unwrap()
+}
+
+#[test]
+fn the_limits_at_each_speed_have_the_baselines_at_the_same_speed() {
+    // Pinned at the built-in final drive, then a longer one: the top speed, so every speed of
+    // the g-g-V but the first, moves; the baseline's limits are read between its speeds.
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "powertrain.final_drive_ratio");
+    key(&mut app, KeyCode::Enter);
+    for _ in 0..8 {
+        key(&mut app, KeyCode::Backspace);
+    }
+    typed(&mut app, "4");
+    key(&mut app, KeyCode::Enter);
+    assert_eq!(app.setup.powertrain.final_drive_ratio, 4.0);
+    show::<trackside::tui::screens::limits::LimitsScreen>(&mut app);
+    key(&mut app, KeyCode::Char('d'));
+    let text = screen(&app, 120, 40);
+    let rows = panel_rows(&text, "limits per speed");
+    let (before, after) = (
+        report_with(&[]),
+        report_with(&["powertrain.final_drive_ratio=4"]),
+    );
+    let speeds = |r: &Value| -> Vec<f64> {
+        (0..r["tables"]["limits_speed"]["rows"]
+            .as_array()
+            .unwrap()
+            .len())
+            .map(|i| table_number(r, "limits_speed", i, "speed_mps"))
+            .collect()
+    };
+    let (base_v, other_v) = (speeds(&before), speeds(&after));
+    assert!(other_v.last() > base_v.last(), "the top speed moves up");
+    let mut compared = (0, 0);
+    for (k, row) in rows.iter().skip(1).enumerate().take(other_v.len()) {
+        // The mark and v in 7 columns, then each limit in 10 (its number and the letter of
+        // what limits it) and its Δ in 7.
+        let chars: Vec<char> = row.chars().collect();
+        let at = |from: usize, n: usize| chars[from..from + n].iter().collect::<String>();
+        let v = other_v[k];
+        let drawn_v: f64 = at(1, 6).trim().parse().unwrap();
+        assert!((drawn_v - v).abs() <= 0.005 * v, "{row}");
+        for (i, key) in ["lateral_max_g", "drive_max_g", "brake_max_g"]
+            .iter()
+            .enumerate()
+        {
+            let drawn = at(7 + 17 * i + 10, 7);
+            let drawn = drawn.trim();
+            if v > base_v[base_v.len() - 1] {
+                assert_eq!(drawn, "(none)", "past the baseline's top speed: {row}");
+                compared.1 += 1;
+                continue;
+            }
+            // The baseline's limit at v, straight between its speeds either side.
+            let j = base_v.iter().rposition(|b| *b <= v).unwrap();
+            let at = |r: usize| table_number(&before, "limits_speed", r, key);
+            let base_at_v = if j + 1 < base_v.len() {
+                let t = (v - base_v[j]) / (base_v[j + 1] - base_v[j]);
+                at(j) + t * (at(j + 1) - at(j))
+            } else {
+                at(j)
+            };
+            let expected = table_number(&after, "limits_speed", k, key) - base_at_v;
+            let drawn: f64 = drawn
+                .parse()
+                .unwrap_or_else(|_| panic!("{drawn:?} in {row}"));
+            assert!(
+                (drawn - expected).abs() <= 0.0051,
+                "{key} at {v} m/s: drawn {drawn}, expected {expected}\n{row}"
+            );
+            compared.0 += 1;
+        }
+    }
+    assert!(
+        compared.0 >= 30 && compared.1 >= 3,
+        "{compared:?}\n{}",
+        rows.join("\n")
+    );
+}
+
+#[test]
+fn the_lap_sectors_have_the_baselines_times_beside_them() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    show::<LapScreen>(&mut app);
+    for _ in 0..3 {
+        key(&mut app, KeyCode::Char('d'));
+    }
+    let text = screen(&app, 120, 40);
+    let rows = panel_rows(&text, "sectors and corners");
+    assert!(rows[0].trim_end().ends_with("Δ s"), "{}", rows[0]);
+    let (base, other) = (report_at_mass("285"), report_at_mass("290"));
+    let sectors = other["tables"]["lap_sectors"]["rows"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert!(sectors >= 2, "{sectors} sectors");
+    for k in 0..sectors {
+        let expected = table_number(&other, "lap_sectors", k, "time_s")
+            - table_number(&base, "lap_sectors", k, "time_s");
+        let drawn: f64 = rows[1 + k]
+            .split_whitespace()
+            .last()
+            .and_then(|w| w.parse().ok())
+            .unwrap_or_else(|| panic!("no Δ in {:?}", rows[1 + k]));
+        assert!(
+            (drawn - expected).abs() <= 0.0051,
+            "sector {}: drawn {drawn}, expected {expected}",
+            k + 1
+        );
+        assert!(expected > 0.0, "5 kg more is slower in every sector");
+    }
+}
+
+/// The `tyre_comparison` row of `report` for the front axle at its static load and `model`.
+fn front_static(report: &Value, model: &str, key: &str) -> f64 {
+    let rows = report["tables"]["tyre_comparison"]["rows"]
+        .as_array()
+        .unwrap();
+    let k = rows
+        .iter()
+        .position(|r| r[0] == "front" && r[1] == 1.0 && r[3] == model)
+        .unwrap_or_else(|| panic!("no front static row of {model}"));
+    table_number(report, "tyre_comparison", k, key)
+}
+
+#[test]
+fn the_tyres_screen_compares_the_load_it_shows_with_the_baselines() {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    show::<trackside::tui::screens::tyres::TyresScreen>(&mut app);
+    let text = screen(&app, 120, 40);
+    let (base, other) = (report_at_mass("285"), report_at_mass("290"));
+    let effect =
+        |model: &str, key: &str| front_static(&other, model, key) - front_static(&base, model, key);
+    // The header's line: the wheel load and the reference model's peak, to four figures.
+    let fz = effect("Magic Formula 6.1", "fz_n");
+    assert!(
+        (drawn_delta(&text, "Fz") - fz).abs() <= 0.05,
+        "{fz}\n{text}"
+    );
+    let fy = effect("Magic Formula 6.1", "peak_fy_n");
+    assert!(
+        (drawn_delta(&text, "|Fy|max") - fy).abs() <= 0.5,
+        "{fy}\n{text}"
+    );
+    assert!(fz > 0.0 && fy > 0.0, "5 kg more loads the front tyre more");
+    // The table: each model's peak |Fy| against the baseline's same model.
+    let rows = panel_rows(&text, "Comparison at this load");
+    assert!(rows[0].contains("Δ|Fy|"), "{}", rows[0]);
+    for model in ["Magic Formula 6.1", "Simple MF", "Fiala", "Brush"] {
+        let row = rows
+            .iter()
+            .find(|r| r.starts_with(model))
+            .unwrap_or_else(|| panic!("no {model} row"));
+        // ΔFx, Δ|Fy|, ΔCα are the last three numbers.
+        let deltas: Vec<f64> = row
+            .split_whitespace()
+            .rev()
+            .take(3)
+            .map(|w| w.parse().unwrap())
+            .collect();
+        let expected = effect(model, "peak_fy_n");
+        assert!(
+            (deltas[1] - expected).abs() <= 0.5,
+            "{model}: drawn {}, expected {expected}\n{row}",
+            deltas[1]
+        );
+    }
 }

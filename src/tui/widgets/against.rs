@@ -8,7 +8,7 @@
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
-use crate::compare::{Figure, row_delta};
+use crate::compare::{Figure, delta_along, row_delta};
 use crate::table::{Cell, Table, format_significant};
 use crate::tui::app::{App, Baseline};
 use crate::tui::ascii::spelling;
@@ -100,25 +100,35 @@ pub fn line(
     width: u16,
 ) -> Option<Line<'static>> {
     let baseline = app.baseline()?;
+    let figures: Vec<(Shown, Figure)> = shown
+        .iter()
+        .filter_map(|s| Some((*s, app.against(s.path)?.clone())))
+        .collect();
+    Some(compared(baseline, theme, &figures, note, width))
+}
+
+/// The baseline line of figures a screen compares itself (the Tyres screen's, of the load it
+/// shows), each with how it is shown, in priority order.
+pub fn compared(
+    baseline: &Baseline,
+    theme: &Theme,
+    figures: &[(Shown, Figure)],
+    note: Option<&str>,
+    width: u16,
+) -> Line<'static> {
     let width = usize::from(width);
     if baseline.is_solving() {
-        return Some(Line::styled(
-            format!(" base {}: solving…", baseline.label),
-            theme.dim(),
-        ));
+        return Line::styled(format!(" base {}: solving…", baseline.label), theme.dim());
     }
-    let figures: Vec<(&Shown, &Figure)> = shown
-        .iter()
-        .filter_map(|s| Some((s, app.against(s.path)?)))
-        .collect();
+    let figures: Vec<(&Shown, &Figure)> = figures.iter().map(|(s, f)| (s, f)).collect();
     if figures.is_empty() {
-        return Some(Line::styled(
+        return Line::styled(
             format!(
                 " base {}: nothing to compare until the setup is solved",
                 baseline.label
             ),
             theme.dim(),
-        ));
+        );
     }
     // Without colour, better and worse are said in words or not at all.
     let details: Vec<Detail> = Detail::ALL
@@ -136,11 +146,11 @@ pub fn line(
     for (detail, n) in tries {
         let spans = spans(baseline, note, &figures[..n], detail, theme);
         if Line::from(spans.clone()).width() <= width {
-            return Some(Line::from(spans));
+            return Line::from(spans);
         }
     }
     let one = &figures[..figures.len().min(1)];
-    Some(Line::from(spans(baseline, note, one, last, theme)))
+    Line::from(spans(baseline, note, one, last, theme))
 }
 
 /// The line's spans, each spelt in ASCII under `--ascii` before it is measured: the frame's
@@ -248,6 +258,34 @@ pub fn table_delta(
     (by, column): (&[&str], &str),
     digits: Digits,
 ) -> Option<String> {
+    delta_text(app, table, (row, column), digits, |base| {
+        row_delta(base, table, row, by, column)
+    })
+}
+
+/// [`table_delta`] for a table whose rows are at values that move with the setup (the
+/// limits at each speed): column `column` against the baseline's at `row`'s value of
+/// `along`, read between the baseline's rows; `(none)` outside them.
+pub fn table_delta_along(
+    app: &App,
+    table: &Table,
+    row: &[Cell],
+    (along, column): (&str, &str),
+    digits: Digits,
+) -> Option<String> {
+    delta_text(app, table, (row, column), digits, |base| {
+        delta_along(base, table, row, along, column)
+    })
+}
+
+/// The text of a difference `delta` finds against the baseline's table of the same id.
+fn delta_text(
+    app: &App,
+    table: &Table,
+    (row, column): (&[Cell], &str),
+    digits: Digits,
+    delta: impl Fn(&Table) -> Option<f64>,
+) -> Option<String> {
     let baseline = app.baseline()?;
     let Some(base) = baseline.table(&table.id) else {
         return Some(
@@ -264,7 +302,7 @@ pub fn table_delta(
         .iter()
         .position(|c| c.key == column)
         .and_then(|i| row.get(i));
-    Some(match (row_delta(base, table, row, by, column), value) {
+    Some(match (delta(base), value) {
         // Written with the decimals of the larger of the two values.
         (Some(d), Some(Cell::Number(v))) => signed(d, v.abs().max((v - d).abs()), digits),
         (Some(d), Some(Cell::Count(_))) => signed(d, 1.0, Digits::Decimals(0)),

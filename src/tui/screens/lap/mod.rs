@@ -24,7 +24,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use crate::events::EventsSensitivity;
 use crate::lap::{Lap, LapLimit};
 use crate::solve::{Part, Results};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, Rows, Table};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
@@ -95,50 +95,9 @@ fn legend_lines(items: &[(String, Style)], width: usize, theme: &Theme) -> Vec<L
     }
 }
 
-/// One of the analyses' tables, its cells read by column key.
-#[derive(Clone, Copy)]
-struct Rows<'a> {
-    table: Option<&'a Table>,
-}
-
-impl<'a> Rows<'a> {
-    fn of(tables: &'a [Table], id: &str) -> Rows<'a> {
-        Rows {
-            table: tables.iter().find(|t| t.id == id),
-        }
-    }
-
-    fn all(self) -> &'a [Vec<Cell>] {
-        self.table.map_or(&[], |t| t.rows.as_slice())
-    }
-
-    /// The cell of `row` in column `key`.
-    fn cell(self, row: &[Cell], key: &str) -> Cell {
-        self.table.map_or(
-            Cell::Missing {
-                missing: NOT_IN_TABLE.into(),
-            },
-            |t| t.cell(row, key),
-        )
-    }
-
-    /// The first row whose columns hold these texts.
-    fn find(self, keys: &[(&str, &str)]) -> Option<&'a Vec<Cell>> {
-        self.all().iter().find(|row| {
-            keys.iter()
-                .all(|(key, value)| self.cell(row, key) == Cell::from(*value))
-        })
-    }
-
-    /// The cell in column `key` of the row [`Rows::find`] finds, or why there is none.
-    fn lookup(self, keys: &[(&str, &str)], key: &str) -> Cell {
-        self.find(keys).map_or(
-            Cell::Missing {
-                missing: NOT_IN_TABLE.into(),
-            },
-            |row| self.cell(row, key),
-        )
-    }
+/// One of the events' or the laps' tables, its cells read by column key.
+fn reader<'a>(tables: &'a [Table], id: &str) -> Rows<'a> {
+    Rows::of(tables, id, NOT_IN_TABLE)
 }
 
 impl Widget for Page<'_> {
@@ -183,7 +142,7 @@ impl Widget for Page<'_> {
             0 => tables::events_and_points(app, results, wide, theme),
             1 => tables::sensitivity_time(sensitivity, inner, theme),
             2 => tables::sensitivity_points(sensitivity, inner, wide, theme),
-            _ => tables::sectors_and_corners(results, table, theme),
+            _ => tables::sectors_and_corners(app, results, table, theme),
         };
         let names = LapScreen::TABLES;
         Paragraph::new(lines)
@@ -246,7 +205,7 @@ impl Page<'_> {
                         ),
                     ),
                 ];
-                let energy = Rows::of(&results.events.tables, "events_energy");
+                let energy = reader(&results.events.tables, "events_energy");
                 if let Ok(run) = &results.events.times.endurance {
                     let net = energy.lookup(&[("part", "endurance")], "net_kwh");
                     let net = match net {

@@ -6,12 +6,13 @@
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
-use super::Rows;
+use super::reader;
 use super::screen::EDITOR;
 use crate::events::EventsSensitivity;
 use crate::events::sensitivity::EVENTS;
 use crate::solve::Results;
 use crate::table::Cell;
+use crate::table::Rows;
 use crate::text::short_number;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
@@ -109,7 +110,7 @@ pub(super) fn events_and_points(
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let events = &results.events;
-    let rows = Rows::of(&events.tables, "events");
+    let rows = reader(&events.tables, "events");
     let against = app.baseline().is_some();
     // (heading, column key, width, whether the column is the difference from the baseline)
     let columns: &[(&str, &str, usize, bool)] = match (wide, against) {
@@ -189,7 +190,7 @@ pub(super) fn events_and_points(
             theme.dim(),
         ));
     }
-    let energy = Rows::of(&events.tables, "events_energy");
+    let energy = reader(&events.tables, "events_energy");
     let of = |key: &str| energy.lookup(&[("part", "endurance")], key);
     let drawn = if events.settings.is_electric() {
         format!("{} kWh net", grid.text(&of("net_kwh"), 3))
@@ -276,7 +277,7 @@ pub(super) fn sensitivity_time(
     let Some(sensitivity) = sensitivity else {
         return solving(theme);
     };
-    let rows = Rows::of(&sensitivity.tables, "events_sensitivity");
+    let rows = reader(&sensitivity.tables, "events_sensitivity");
     let value = 6;
     let step = 11;
     let label = (width as usize)
@@ -322,7 +323,7 @@ pub(super) fn sensitivity_points(
     let Some(sensitivity) = sensitivity else {
         return solving(theme);
     };
-    let rows = Rows::of(&sensitivity.tables, "events_sensitivity");
+    let rows = reader(&sensitivity.tables, "events_sensitivity");
     let mut columns: Vec<(&str, &str)> = TIMED.to_vec();
     if wide {
         columns.push(("effic", "efficiency"));
@@ -359,43 +360,125 @@ pub(super) fn sensitivity_points(
     lines
 }
 
+/// A column of a table drawn from its rows: its heading, its column key, its width and
+/// whether it is the difference from the baseline's row.
+type Column = (&'static str, &'static str, usize, bool);
+
+/// The texts of `row`'s `columns`, a difference read against the baseline's row with the same
+/// cells in the `by` columns.
+fn texts(
+    app: &App,
+    grid: &mut Grid,
+    rows: Rows,
+    row: &[Cell],
+    (columns, by): (&[Column], &[&str]),
+    digits: usize,
+) -> Vec<String> {
+    columns
+        .iter()
+        .map(|&(_, key, _, delta)| match (delta, rows.table) {
+            (true, Some(table)) => {
+                table_delta(app, table, row, (by, key), Digits::Significant(digits))
+                    .unwrap_or_default()
+            }
+            (true, None) => "(none)".into(),
+            (false, _) => grid.text(&rows.cell(row, key), digits),
+        })
+        .collect()
+}
+
 /// The sectors' times, then the corners that fit (direction, slowest point, tightest radius,
-/// slowest speed, time) and how many more the CSV holds.
+/// slowest speed, time) and how many more the CSV holds. With a baseline, each sector's and
+/// each corner's time and each corner's slowest speed have their difference from the
+/// baseline's same sector or corner beside them (the tightest radius, the track's, makes room).
 pub(super) fn sectors_and_corners(
+    app: &App,
     results: &Results,
     area: Rect,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
+    let against = app.baseline().is_some();
     let tables = &results.laps.tables;
-    let sectors = Rows::of(tables, "lap_sectors");
     let width = area.width.saturating_sub(2) as usize;
-    let mut grid = Grid::new(&[width.saturating_sub(24).max(6), 8, 8, 8], theme);
-    let mut lines = vec![grid.header(&["sector", "from m", "to m", "time s"])];
+    let sector_columns: &[Column] = if against {
+        &[
+            ("sector", "sector", 0, false),
+            ("from m", "start_m", 8, false),
+            ("to m", "end_m", 8, false),
+            ("time s", "time_s", 8, false),
+            ("Δ s", "time_s", 8, true),
+        ]
+    } else {
+        &[
+            ("sector", "sector", 0, false),
+            ("from m", "start_m", 8, false),
+            ("to m", "end_m", 8, false),
+            ("time s", "time_s", 8, false),
+        ]
+    };
+    let corner_columns: &[Column] = if against {
+        &[
+            ("corner", "corner", 0, false),
+            ("turn", "direction", 6, false),
+            ("apex m", "apex_m", 7, false),
+            ("v m/s", "min_speed_mps", 7, false),
+            ("Δ v", "min_speed_mps", 7, true),
+            ("time s", "time_s", 7, false),
+            ("Δ s", "time_s", 7, true),
+        ]
+    } else {
+        &[
+            ("corner", "corner", 0, false),
+            ("turn", "direction", 6, false),
+            ("apex m", "apex_m", 8, false),
+            ("R min m", "min_radius_m", 8, false),
+            ("v m/s", "min_speed_mps", 8, false),
+            ("time s", "time_s", 8, false),
+        ]
+    };
+    // The first column takes what the others leave, and at least six.
+    let widths = |columns: &[Column]| -> Vec<usize> {
+        let rest: usize = columns[1..].iter().map(|c| c.2).sum();
+        std::iter::once(width.saturating_sub(rest).max(6))
+            .chain(columns[1..].iter().map(|c| c.2))
+            .collect()
+    };
+    let headings =
+        |columns: &[Column]| -> Vec<String> { columns.iter().map(|c| plain(c.0, theme)).collect() };
+    let sectors = reader(tables, "lap_sectors");
+    let mut grid = Grid::new(&widths(sector_columns), theme);
+    let mut lines = vec![Line::styled(
+        grid.line(&headings(sector_columns)),
+        theme.section(),
+    )];
     for row in sectors.all() {
-        let texts = ["sector", "start_m", "end_m", "time_s"]
-            .iter()
-            .map(|key| grid.text(&sectors.cell(row, key), DIGITS))
-            .collect::<Vec<_>>();
+        let texts = texts(
+            app,
+            &mut grid,
+            sectors,
+            row,
+            (sector_columns, &["sector"]),
+            DIGITS,
+        );
         lines.push(grid.row(&texts));
     }
-    let corners = Rows::of(tables, "lap_corners");
-    let columns = [
-        ("corner", "corner"),
-        ("turn", "direction"),
-        ("apex m", "apex_m"),
-        ("R min m", "min_radius_m"),
-        ("v m/s", "min_speed_mps"),
-        ("time s", "time_s"),
-    ];
-    let mut corner_grid = Grid::new(&[width.saturating_sub(38).max(6), 6, 8, 8, 8, 8], theme);
-    lines.push(corner_grid.header(&columns.map(|c| c.0)));
+    let corners = reader(tables, "lap_corners");
+    let mut corner_grid = Grid::new(&widths(corner_columns), theme);
+    lines.push(Line::styled(
+        corner_grid.line(&headings(corner_columns)),
+        theme.section(),
+    ));
     let room = (area.height.saturating_sub(2) as usize).saturating_sub(lines.len() + 1);
     let all = corners.all();
     for row in all.iter().take(room) {
-        let texts = columns
-            .iter()
-            .map(|(_, key)| corner_grid.text(&corners.cell(row, key), 3))
-            .collect::<Vec<_>>();
+        let texts = texts(
+            app,
+            &mut corner_grid,
+            corners,
+            row,
+            (corner_columns, &["corner"]),
+            3,
+        );
         lines.push(corner_grid.row(&texts));
     }
     if all.len() > room {

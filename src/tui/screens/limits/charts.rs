@@ -6,7 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::widgets::Widget;
 
-use super::{DIGITS, Rows, speeds};
+use super::{DIGITS, reader, speeds};
 use crate::car::Limits;
 use crate::table::Cell;
 use crate::tui::theme::Theme;
@@ -79,7 +79,7 @@ fn speed_of(limits: &Limits, speed: Option<usize>) -> Option<f64> {
 /// limits it changes (front, rear, powertrain), each part in that limiter's glyph and colour.
 pub(super) fn gg<'t>(limits: &Limits, speed: Option<usize>, theme: &'t Theme) -> Chart<'t> {
     let v = speed_of(limits, speed);
-    let rows = Rows::of(limits, "limits_ggv");
+    let rows = reader(limits, "limits_ggv");
     let points: Vec<(f64, f64, String)> = rows
         .all()
         .iter()
@@ -145,7 +145,7 @@ pub(super) fn against_speed<'t>(
     speed: Option<usize>,
     theme: &'t Theme,
 ) -> Chart<'t> {
-    let rows = Rows::of(limits, "limits_speed");
+    let rows = reader(limits, "limits_speed");
     let series = |key: &str| -> Vec<(f64, f64)> {
         rows.all()
             .iter()
@@ -179,9 +179,9 @@ pub(super) fn against_speed<'t>(
         })
         .collect();
     let mut marks = Vec::new();
-    let skidpad = Rows::of(limits, "limits_skidpad");
+    let skidpad = reader(limits, "limits_skidpad");
     if let Some(v) = skidpad
-        .find("lap", "mean")
+        .find(&[("lap", "mean")])
         .and_then(|row| skidpad.number(row, "speed_mps"))
     {
         marks.push((v, "skid".to_string()));

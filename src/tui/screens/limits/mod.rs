@@ -20,7 +20,7 @@ use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use crate::car::Limits;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, Rows};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
@@ -44,51 +44,13 @@ fn is_wide(area: Rect) -> bool {
 }
 
 /// One of the limits tables, its cells read by column key.
-#[derive(Clone, Copy)]
-struct Rows<'a> {
-    table: Option<&'a Table>,
-}
-
-impl<'a> Rows<'a> {
-    fn of(limits: &'a Limits, id: &str) -> Rows<'a> {
-        Rows {
-            table: limits.tables.iter().find(|t| t.id == id),
-        }
-    }
-
-    fn all(self) -> &'a [Vec<Cell>] {
-        self.table.map_or(&[], |t| t.rows.as_slice())
-    }
-
-    /// The cell of `row` in column `key`.
-    fn cell(self, row: &[Cell], key: &str) -> Cell {
-        self.table.map_or(
-            Cell::Missing {
-                missing: NOT_IN_TABLE.into(),
-            },
-            |t| t.cell(row, key),
-        )
-    }
-
-    /// The number in `row`'s column `key`, if it is one.
-    fn number(self, row: &[Cell], key: &str) -> Option<f64> {
-        match self.cell(row, key) {
-            Cell::Number(v) => Some(v),
-            _ => None,
-        }
-    }
-
-    /// The first row whose column `key` holds the text `value`.
-    fn find(self, key: &str, value: &str) -> Option<&'a Vec<Cell>> {
-        self.all()
-            .iter()
-            .find(|row| self.cell(row, key) == Cell::from(value))
-    }
+fn reader<'a>(limits: &'a Limits, id: &str) -> Rows<'a> {
+    Rows::of(&limits.tables, id, NOT_IN_TABLE)
 }
 
 /// The g-g-V's speeds, m/s, from `limits_speed` (none when it has no solution).
 fn speeds(limits: &Limits) -> Vec<f64> {
-    let rows = Rows::of(limits, "limits_speed");
+    let rows = reader(limits, "limits_speed");
     rows.all()
         .iter()
         .filter_map(|row| rows.number(row, "speed_mps"))
@@ -139,7 +101,7 @@ impl Widget for Page<'_> {
         let which = self.view.table % LimitsScreen::TABLES.len();
         let lines = match which {
             0 => tables::skidpad_and_car(app, limits, table.width, theme),
-            _ => tables::at_each_speed(limits, speed, table, wide, theme),
+            _ => tables::at_each_speed(app, limits, speed, table, wide, theme),
         };
         let names = LimitsScreen::TABLES;
         Paragraph::new(lines)
@@ -161,7 +123,7 @@ impl Page<'_> {
     /// The selected speed and its lateral, driving and braking limits with what limits each,
     /// and the top speed; the less important parts left out when the line is too long.
     fn header(&self, limits: &Limits, speed: Option<usize>, width: u16) -> Line<'static> {
-        let rows = Rows::of(limits, "limits_speed");
+        let rows = reader(limits, "limits_speed");
         let row = speed.and_then(|i| {
             rows.all()
                 .iter()
@@ -177,9 +139,9 @@ impl Page<'_> {
                     };
                     format!("{name} {value} {}", shown(&rows.cell(row, by), DIGITS))
                 };
-                let car = Rows::of(limits, "limits_car");
+                let car = reader(limits, "limits_car");
                 let top = car
-                    .find("key", "top_speed_mps")
+                    .find(&[("key", "top_speed_mps")])
                     .map(|r| shown(&car.cell(r, "value"), DIGITS))
                     .unwrap_or_default();
                 vec![

@@ -4,12 +4,12 @@
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
-use super::{DIGITS, Rows, shown};
+use super::{DIGITS, reader, shown};
 use crate::car::Limits;
 use crate::table::Cell;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::widgets::against::{Digits, table_delta};
+use crate::tui::widgets::against::{Digits, table_delta, table_delta_along};
 use crate::tui::widgets::text::fit;
 
 /// The skidpad's figures differ in the fourth figure between setups worth comparing.
@@ -47,7 +47,7 @@ pub(super) fn skidpad_and_car(
     let inner = width.saturating_sub(2) as usize;
     let value = 8;
     let label = inner.saturating_sub(3 * value);
-    let skidpad = Rows::of(limits, "limits_skidpad");
+    let skidpad = reader(limits, "limits_skidpad");
     let against = app.baseline().is_some();
     let shown_laps: &[&str] = if against {
         &["left", "mean"]
@@ -56,7 +56,7 @@ pub(super) fn skidpad_and_car(
     };
     let laps: Vec<&Vec<Cell>> = shown_laps
         .iter()
-        .filter_map(|lap| skidpad.find("lap", lap))
+        .filter_map(|lap| skidpad.find(&[("lap", lap)]))
         .collect();
     let mut heads: Vec<String> = shown_laps.iter().map(|l| (*l).to_string()).collect();
     if against {
@@ -118,12 +118,12 @@ pub(super) fn skidpad_and_car(
             )));
         }
     }
-    let car = Rows::of(limits, "limits_car");
+    let car = reader(limits, "limits_car");
     let pair = |front: &str, rear: &str| -> Vec<String> {
         [front, rear]
             .iter()
             .map(|key| {
-                car.find("key", key)
+                car.find(&[("key", key)])
                     .map_or_else(String::new, |row| shown(&car.cell(row, "value"), DIGITS))
             })
             .collect()
@@ -160,7 +160,7 @@ pub(super) fn skidpad_and_car(
         )));
     }
     let share = car
-        .find("key", "front_roll_stiffness_share")
+        .find(&[("key", "front_roll_stiffness_share")])
         .map_or_else(String::new, |row| shown(&car.cell(row, "value"), DIGITS));
     lines.push(Line::raw(line(
         "front share of roll stiffness",
@@ -174,15 +174,18 @@ pub(super) fn skidpad_and_car(
 
 /// The lateral, driving and braking limits at the speeds around the selected one (marked),
 /// each with what limits it: a letter on a narrow panel (the key under the rows), the word on
-/// a wide one.
+/// a wide one. With a baseline, each limit has its difference from the baseline's at the same
+/// speed beside it (read between the baseline's speeds, which move with its top speed); a
+/// narrow panel then makes room by leaving out what limits each.
 pub(super) fn at_each_speed(
+    app: &App,
     limits: &Limits,
     speed: Option<usize>,
     area: Rect,
     wide: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let rows = Rows::of(limits, "limits_speed");
+    let rows = reader(limits, "limits_speed");
     let all: Vec<&Vec<Cell>> = rows
         .all()
         .iter()
@@ -195,14 +198,29 @@ pub(super) fn at_each_speed(
         };
         return vec![Line::styled(format!("n/a ({why})"), theme.error())];
     };
-    let value = if wide { 17 } else { 10 };
-    let mut lines = vec![Line::styled(
-        format!(
-            " {:>6}{:>value$}{:>value$}{:>value$}",
-            "v m/s", "lateral g", "drive g", "brake g"
-        ),
-        theme.section(),
-    )];
+    let against = app.baseline().is_some();
+    // The width of a limit, with what limits it where it is shown, and of its difference.
+    let (value, delta) = match (wide, against) {
+        (true, false) => (17, 0),
+        (false, false) => (10, 0),
+        (true, true) => (10, 7),
+        (false, true) => (5, 6),
+    };
+    let by_shown = !against || wide;
+    // Narrow with a baseline, the headings are short and the legend says the unit.
+    let heads = if value > 5 {
+        ["lateral g", "drive g", "brake g"]
+    } else {
+        ["lat", "drv", "brk"]
+    };
+    let mut head = format!(" {:>6}", "v m/s");
+    for name in heads {
+        head += &format!("{name:>value$}");
+        if against {
+            head += &format!("{:>delta$}", "Δ");
+        }
+    }
+    let mut lines = vec![Line::styled(head, theme.section())];
     let legend = usize::from(!wide);
     let room = (area.height.saturating_sub(2) as usize)
         .saturating_sub(1 + legend)
@@ -213,15 +231,35 @@ pub(super) fn at_each_speed(
     for (k, row) in all.iter().enumerate().skip(first).take(room) {
         let limit = |key: &str, by: &str| {
             let by = match rows.cell(row, by) {
-                Cell::Text(t) if wide => t,
-                Cell::Text(t) => t.chars().take(1).collect(),
+                Cell::Text(_) if !by_shown => String::new(),
+                Cell::Text(t) if wide && !against => format!(" {t}"),
+                Cell::Text(t) => format!(" {}", t.chars().next().unwrap_or(' ')),
                 _ => String::new(),
             };
             let v = match rows.cell(row, key) {
                 Cell::Number(g) => Cell::Number(g).display(DIGITS),
                 _ => "n/a".into(),
             };
-            fit(&format!("{v} {by}"), value - 1, theme.ellipsis())
+            let mut text = format!(
+                "{:>value$}",
+                fit(&format!("{v}{by}"), value - 1, theme.ellipsis())
+            );
+            if against {
+                let d = rows
+                    .table
+                    .and_then(|t| {
+                        table_delta_along(
+                            app,
+                            t,
+                            row,
+                            ("speed_mps", key),
+                            Digits::Significant(DIGITS),
+                        )
+                    })
+                    .unwrap_or_default();
+                text += &format!("{:>delta$}", fit(&d, delta - 1, theme.ellipsis()));
+            }
+            text
         };
         let mark = match (k == selected, theme.ascii) {
             (false, _) => " ",
@@ -229,7 +267,7 @@ pub(super) fn at_each_speed(
             (true, true) => ">",
         };
         let text = format!(
-            "{mark}{:>6}{:>value$}{:>value$}{:>value$}",
+            "{mark}{:>6}{}{}{}",
             shown(&rows.cell(row, "speed_mps"), DIGITS),
             limit("lateral_max_g", "lateral_limited_by"),
             limit("drive_max_g", "drive_limited_by"),
@@ -242,10 +280,12 @@ pub(super) fn at_each_speed(
         });
     }
     if !wide {
-        lines.push(Line::styled(
-            "f front, r rear, p powertrain".to_string(),
-            theme.dim(),
-        ));
+        let legend = if by_shown {
+            "f front, r rear, p powertrain"
+        } else {
+            "g; Δ: the baseline's at the same speed"
+        };
+        lines.push(Line::styled(legend.to_string(), theme.dim()));
     }
     lines
 }

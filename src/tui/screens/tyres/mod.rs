@@ -3,6 +3,7 @@
 //! the MF-Swift-style tyre's transient views (`t`): the step responses and the cleat run, over
 //! the comparison or the rigid ring's parameters (`d`).
 
+mod against;
 mod screen;
 
 pub use screen::{TyreTransient, TyresScreen};
@@ -23,6 +24,7 @@ use crate::solve::Part;
 use crate::table::Cell;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::compared;
 use crate::tui::widgets::editor::{message, solving};
 use crate::tui::widgets::text::fit;
 use crate::tyre::analysis::{LoadCase, TyreAnalysis};
@@ -117,16 +119,27 @@ impl Widget for Page<'_> {
         };
         // A chart squeezed under the details would be a line or two of curve: the details
         // take the whole screen instead (`d` brings the chart back).
-        let chart_rows = area.height.saturating_sub(1 + panel_height);
+        let chart_rows = area
+            .height
+            .saturating_sub(1 + u16::from(app.baseline().is_some()) + panel_height);
         if view.details && chart_rows < MIN_CHART_ROWS {
-            panel_height = area.height.saturating_sub(1);
+            panel_height = area
+                .height
+                .saturating_sub(1 + u16::from(app.baseline().is_some()));
         }
-        let [header, charts, panel] = Layout::vertical([
+        let against = app
+            .baseline()
+            .map(|b| compared(b, theme, &against::figures_at(app, case), None, area.width));
+        let [header, base, charts, panel] = Layout::vertical([
             Constraint::Length(1),
+            Constraint::Length(u16::from(against.is_some())),
             Constraint::Min(0),
             Constraint::Length(panel_height),
         ])
         .areas(area);
+        if let Some(line) = against {
+            line.render(base, buf);
+        }
         let one_chart = match view.transient {
             TyreTransient::Off => !wide,
             TyreTransient::StepResponses => false,
@@ -150,7 +163,7 @@ impl Widget for Page<'_> {
             }
         }
         match (view.details, transient) {
-            (false, _) => tables::comparison(theme, case, wide).render(panel, buf),
+            (false, _) => tables::comparison(app, theme, case, wide).render(panel, buf),
             (true, false) => tables::derivation(theme, axle, panel.width).render(panel, buf),
             (true, true) => ring::panel(theme, case, area, panel.width).render(panel, buf),
         }

@@ -5,10 +5,14 @@ use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
+use super::against::base_summary;
 use super::number;
+use crate::tui::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::widgets::against::Digits::Significant;
+use crate::tui::widgets::against::signed;
 use crate::tui::widgets::text::fit_words;
-use crate::tyre::analysis::LoadCase;
+use crate::tyre::analysis::{LoadCase, Summary};
 use crate::tyre::axle::AxleTyres;
 
 /// Rows of the comparison: its border, the heading and one row a model.
@@ -25,18 +29,30 @@ pub(super) fn derivation_height(axle: &AxleTyres, area: Rect) -> u16 {
     (rows as u16).min(area.height.saturating_sub(7))
 }
 
-/// Peaks, stiffnesses and (when `wide`) friction and capabilities of every model.
-pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragraph<'static> {
+/// Peaks, stiffnesses and (when `wide`) friction and capabilities of every model. With a
+/// baseline, the difference of each model's peak |Fy| from the baseline's same model at its
+/// load of this axle and factor (wide: of the peak Fx and the cornering stiffness too, in
+/// the capabilities' place: they are the model's, the same on both sides).
+pub(super) fn comparison(
+    app: &App,
+    theme: &Theme,
+    case: &LoadCase,
+    wide: bool,
+) -> Paragraph<'static> {
     let n = |v: f64| number(v, 4);
+    let against = app.baseline().is_some();
     let mut head = format!(
         "{:<18}{:>8}{:>7}{:>8}{:>6}{:>8}{:>8}{:>7}",
         "model", "Fx max", "κ", "|Fy|max", "α°", "Cα N/rd", "Cκ N", "|Mz|"
     );
     if wide {
-        head.push_str(&format!(
-            "{:>6}{:>5} {:<15}{}",
-            "μx", "μy", "combined slip", "camber"
-        ));
+        head.push_str(&format!("{:>6}{:>5}", "μx", "μy"));
+    }
+    match (wide, against) {
+        (true, false) => head.push_str(&format!(" {:<15}{}", "combined slip", "camber")),
+        (true, true) => head.push_str(&format!("{:>8}{:>8}{:>8}", "ΔFx", "Δ|Fy|", "ΔCα")),
+        (false, true) => head.push_str(&format!("{:>8}", "Δ|Fy|")),
+        (false, false) => {}
     }
     let mut lines = vec![Line::styled(head, theme.section())];
     for s in &case.summaries {
@@ -55,15 +71,32 @@ pub(super) fn comparison(theme: &Theme, case: &LoadCase, wide: bool) -> Paragrap
             mz,
         );
         if wide {
-            let t = crate::tyre::tables::traits(s.model);
             let [mu_x, mu_y] = case.friction(s);
-            row.push_str(&format!(
-                "{:>6}{:>5} {:<15}{}",
-                number(mu_x, 3),
-                number(mu_y, 3),
-                t.combined,
-                t.camber,
-            ));
+            row.push_str(&format!("{:>6}{:>5}", number(mu_x, 3), number(mu_y, 3)));
+        }
+        let base = base_summary(app, case, s.model);
+        let delta = |read: fn(&Summary) -> f64| match base {
+            Some(b) => signed(
+                read(s) - read(b),
+                read(s).abs().max(read(b).abs()),
+                Significant(4),
+            ),
+            None if app.baseline().is_some_and(|b| b.is_partial()) => "…".into(),
+            None => "(none)".into(),
+        };
+        match (wide, against) {
+            (true, false) => {
+                let t = crate::tyre::tables::traits(s.model);
+                row.push_str(&format!(" {:<15}{}", t.combined, t.camber));
+            }
+            (true, true) => row.push_str(&format!(
+                "{:>8}{:>8}{:>8}",
+                delta(|s| s.peak_fx_n),
+                delta(|s| s.peak_fy_n),
+                delta(|s| s.cornering_stiffness_n_per_rad)
+            )),
+            (false, true) => row.push_str(&format!("{:>8}", delta(|s| s.peak_fy_n))),
+            (false, false) => {}
         }
         lines.push(Line::raw(row));
     }

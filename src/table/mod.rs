@@ -3,6 +3,9 @@
 
 use serde::Serialize;
 
+mod rows;
+pub use rows::Rows;
+
 /// A column: its machine key (the CSV header and JSON name, with the unit in it) and label.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Column {
