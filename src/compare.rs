@@ -114,13 +114,14 @@ pub fn row_delta(
 
 /// Other − base of column `column` at `row`'s value in column `along` (a speed, say): the
 /// base's column read linearly between its rows either side of that value (increasing in
-/// `along`), for tables whose rows are at values that move with the setup. `None` outside
-/// the base's rows (nothing is extrapolated) or where a cell is not a number.
+/// `along`) among the rows with `row`'s cells in the `by` columns (a layout), for tables
+/// whose rows are at values that move with the setup. `None` outside the base's rows
+/// (nothing is extrapolated) or where a cell is not a number.
 pub fn delta_along(
     base: &Table,
     other: &Table,
     row: &[Cell],
-    along: &str,
+    (by, along): (&[&str], &str),
     column: &str,
 ) -> Option<f64> {
     let number = |t: &Table, r: &[Cell], key: &str| match t.cell(r, key) {
@@ -128,9 +129,14 @@ pub fn delta_along(
         _ => None,
     };
     let (x, y) = (number(other, row, along)?, number(other, row, column)?);
+    let alike = |r: &[Cell]| {
+        by.iter()
+            .all(|key| base.cell(r, key) == other.cell(row, key))
+    };
     let (xs, ys): (Vec<f64>, Vec<f64>) = base
         .rows
         .iter()
+        .filter(|r| alike(r))
         .filter_map(|r| Some((number(base, r, along)?, number(base, r, column)?)))
         .unzip();
     let (first, last) = (*xs.first()?, *xs.last()?);
@@ -233,10 +239,56 @@ mod tests {
     fn a_difference_along_a_column_reads_the_base_between_its_rows() {
         let base = speeds(&[(10.0, 1.5), (20.0, 1.7), (30.0, 1.8)]);
         let other = speeds(&[(15.0, 1.65), (20.0, 1.6), (31.0, 1.9)]);
-        let at =
-            |i: usize| delta_along(&base, &other, &other.rows[i], "speed_mps", "lateral_max_g");
+        let at = |i: usize| {
+            delta_along(
+                &base,
+                &other,
+                &other.rows[i],
+                (&[], "speed_mps"),
+                "lateral_max_g",
+            )
+        };
         assert!((at(0).unwrap() - 0.05).abs() < 1e-12);
         assert!((at(1).unwrap() + 0.1).abs() < 1e-12);
         assert_eq!(at(2), None, "31 m/s is past the base's last row");
+    }
+
+    /// Among the base's rows of the same layout only: AWD's line through (0.2, 3.4) and
+    /// (0.3, 3.5) is 3.45 at 0.25 m, whatever RWD's rows say.
+    #[test]
+    fn a_difference_along_a_column_keeps_to_the_rows_alike_in_by() {
+        let study = |rows: &[(&str, f64, f64)]| {
+            Table::of(
+                "accel_cg_study",
+                "CG",
+                &[
+                    ("layout", "layout", ""),
+                    ("cg_height_m", "CG", "m"),
+                    ("t_75m_event_s", "event", "s"),
+                ],
+                rows.iter()
+                    .map(|&(l, h, t)| vec![Cell::from(l), Cell::Number(h), Cell::Number(t)])
+                    .collect(),
+            )
+        };
+        let base = study(&[
+            ("awd", 0.2, 3.4),
+            ("awd", 0.3, 3.5),
+            ("rwd", 0.2, 3.6),
+            ("rwd", 0.3, 3.9),
+        ]);
+        let other = study(&[("awd", 0.25, 3.46), ("rwd", 0.25, 3.70)]);
+        let at = |i: usize| {
+            delta_along(
+                &base,
+                &other,
+                &other.rows[i],
+                (&["layout"], "cg_height_m"),
+                "t_75m_event_s",
+            )
+            .unwrap()
+        };
+        assert!((at(0) - 0.01).abs() < 1e-12);
+        assert!((at(1) + 0.05).abs() < 1e-12);
     }
 }

@@ -687,3 +687,120 @@ fn the_tyres_screen_compares_the_load_it_shows_with_the_baselines() {
         );
     }
 }
+
+/// The first row of a report table whose column `by` holds `value`, its number in `key`.
+fn row_number(report: &Value, table: &str, (by, value): (&str, &str), key: &str) -> f64 {
+    let t = &report["tables"][table];
+    let column = |k: &str| {
+        t["columns"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|c| c["key"] == k)
+            .unwrap_or_else(|| panic!("{table} has no column {k}"))
+    };
+    let row = t["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r[column(by)] == value)
+        .unwrap_or_else(|| panic!("{table} has no {by} {value}"));
+    row[column(key)].as_f64().unwrap()
+}
+
+/// The last number of the panel row that starts with `label`.
+fn last_number(rows: &[String], label: &str) -> f64 {
+    let row = rows
+        .iter()
+        .find(|r| r.trim_start().starts_with(label))
+        .unwrap_or_else(|| panic!("no {label:?} row in\n{}", rows.join("\n")));
+    row.split_whitespace()
+        .rev()
+        .find_map(|w| w.parse().ok())
+        .unwrap_or_else(|| panic!("no number in {row:?}"))
+}
+
+#[test]
+fn the_ride_modes_the_tangent_speeds_and_the_cg_study_have_their_deltas() {
+    // Pinned, then 5 kg heavier: the same cases, modes and CG heights on both sides.
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    let (base, other) = (report_at_mass("285"), report_at_mass("290"));
+    let effect = |table: &str, by: (&str, &str), key: &str| {
+        row_number(&other, table, by, key) - row_number(&base, table, by, key)
+    };
+
+    show::<RideScreen>(&mut app);
+    for _ in 0..3 {
+        key(&mut app, KeyCode::Char('d'));
+    }
+    let rows = panel_rows(&screen(&app, 120, 40), "modes");
+    assert!(
+        rows[1].contains("Δ f") && rows[1].contains("Δ ζ"),
+        "{}",
+        rows[1]
+    );
+    for mode in ["body heave", "body pitch"] {
+        let row = rows.iter().find(|r| r.starts_with(mode)).unwrap();
+        let numbers: Vec<f64> = row[mode.len()..]
+            .split_whitespace()
+            .map(|w| w.parse().unwrap())
+            .collect();
+        let (df, dzeta) = (
+            effect("ride_modes", ("mode", mode), "f_hz"),
+            effect("ride_modes", ("mode", mode), "zeta"),
+        );
+        // f to four figures (three decimals), ζ to three decimals.
+        assert!((numbers[1] - df).abs() <= 5.1e-4, "{mode}: Δ f {df}\n{row}");
+        assert!(
+            (numbers[3] - dzeta).abs() <= 5.1e-4,
+            "{mode}: Δ ζ {dzeta}\n{row}"
+        );
+        // The springs follow the ride frequency, which the mass does not move, but the same
+        // dampers on a heavier car damp it less: the modes move.
+        assert!(dzeta < 0.0 && df != 0.0, "{mode}: Δ f {df}, Δ ζ {dzeta}");
+    }
+
+    show::<trackside::tui::screens::handling::HandlingScreen>(&mut app);
+    key(&mut app, KeyCode::Char('d'));
+    key(&mut app, KeyCode::Char('d'));
+    let rows = panel_rows(&screen(&app, 120, 40), "tangent speed");
+    assert!(rows[0].contains("Δ setup"), "{}", rows[0]);
+    let dv = effect("handling_tangent_speed", ("case", "setup"), "v_formula_mps");
+    let drawn = last_number(&rows, "formula");
+    assert!((drawn - dv).abs() <= 0.0051, "formula: drawn {drawn}, {dv}");
+
+    show::<AccelScreen>(&mut app);
+    key(&mut app, KeyCode::Char('d'));
+    let text = screen(&app, 120, 40);
+    let rows = panel_rows(&text, "CG height study");
+    // The setup's own height, marked; its event time against the baseline's at that height.
+    let own = rows
+        .iter()
+        .find(|r| r.trim_start().starts_with('▸'))
+        .unwrap_or_else(|| panic!("no marked row in\n{text}"));
+    let words: Vec<&str> = own.split_whitespace().collect();
+    let height: f64 = words[1].parse::<f64>().unwrap() / 1e3;
+    let at = |r: &Value| {
+        let t = &r["tables"]["accel_cg_study"];
+        t["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|row| row[0] == "awd" && (row[1].as_f64().unwrap() - height).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no AWD row at {height} m"))[2]
+            .as_f64()
+            .unwrap()
+    };
+    let expected = at(&other) - at(&base);
+    let drawn: f64 = words[4].parse().unwrap();
+    assert!(
+        (drawn - expected).abs() <= 5.1e-4,
+        "event at {height} m: drawn {drawn}, {expected}\n{own}"
+    );
+    assert!(expected > 0.0, "more mass, a slower run");
+}

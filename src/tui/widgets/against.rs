@@ -264,17 +264,18 @@ pub fn table_delta(
 }
 
 /// [`table_delta`] for a table whose rows are at values that move with the setup (the
-/// limits at each speed): column `column` against the baseline's at `row`'s value of
-/// `along`, read between the baseline's rows; `(none)` outside them.
+/// limits at each speed, the CG heights of a study): column `column` against the baseline's
+/// at `row`'s value of `along`, read between the baseline's rows with the same cells in the
+/// `by` columns; `(none)` outside them.
 pub fn table_delta_along(
     app: &App,
     table: &Table,
     row: &[Cell],
-    (along, column): (&str, &str),
+    (by, along, column): (&[&str], &str, &str),
     digits: Digits,
 ) -> Option<String> {
     delta_text(app, table, (row, column), digits, |base| {
-        delta_along(base, table, row, along, column)
+        delta_along(base, table, row, (by, along), column)
     })
 }
 

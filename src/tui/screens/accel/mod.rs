@@ -19,7 +19,7 @@ use crate::solve::Part;
 use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE, format_significant};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::widgets::against::{Digits, table_delta};
+use crate::tui::widgets::against::{Digits, table_delta, table_delta_along};
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
 use crate::tui::widgets::plot::{Plot, Series};
 use crate::tui::widgets::text::fit;
@@ -238,7 +238,10 @@ impl Page<'_> {
     }
 
     /// The verdict (its reason only when wide) and the event times against CG height,
-    /// every other height when the panel is short; the setup's own height is marked.
+    /// every other height when the panel is short; the setup's own height is marked. With a
+    /// baseline, the setup's layout's time has its difference from the baseline's same layout
+    /// at the same height beside it (read between the baseline's heights, which follow its
+    /// CG), and the other layouts follow where they fit.
     fn cg_study(&self, studies: &AccelStudies, area: Rect, wide: bool) -> Paragraph<'static> {
         let cg = &studies.cg;
         let name = |l: choice::Layout| l.word().to_uppercase();
@@ -251,9 +254,21 @@ impl Page<'_> {
         }
         let width = area.width.saturating_sub(2).max(1) as usize;
         let verdict_rows = text.chars().count().div_ceil(width) + 1;
+        let against = self.app.baseline().is_some();
+        // The layouts whose columns fit beside the CG height (and the Δ of the first).
+        let delta_width = if against { 8 } else { 0 };
+        let fit_layouts = if against {
+            (width.saturating_sub(8 + delta_width) / 11).max(1)
+        } else {
+            cg.layouts.len()
+        };
+        let layouts = &cg.layouts[..cg.layouts.len().min(fit_layouts)];
         let mut head = format!("{:>8}", "CG mm");
-        for l in &cg.layouts {
+        for (i, l) in layouts.iter().enumerate() {
             head += &format!("{:>11}", format!("{} event", name(*l)));
+            if i == 0 && against {
+                head += &format!("{:>delta_width$}", "Δ s");
+            }
         }
         let mut lines = vec![Line::raw(text), Line::styled(head, self.theme.section())];
         let own: Vec<_> = cg.series(cg.layouts[0]).collect();
@@ -263,6 +278,27 @@ impl Page<'_> {
             .iter()
             .position(|p| (p.cg_height_m - cg.cg_height_m).abs() < 1e-9)
             .unwrap_or(0);
+        let table = studies.tables.iter().find(|t| t.id == "accel_cg_study");
+        let delta = |height: f64| {
+            let layout = Cell::from(cg.layouts[0].word());
+            let row = table.and_then(|t| {
+                let row = t.rows.iter().find(|r| {
+                    t.cell(r, "layout") == layout
+                        && t.cell(r, "cg_height_m") == Cell::Number(height)
+                })?;
+                Some((t, row))
+            });
+            row.and_then(|(t, row)| {
+                table_delta_along(
+                    self.app,
+                    t,
+                    row,
+                    (&["layout"], "cg_height_m", "t_75m_event_s"),
+                    Digits::Decimals(3),
+                )
+            })
+            .unwrap_or_else(|| "(none)".into())
+        };
         for (k, p) in own.iter().enumerate() {
             if k.abs_diff(middle) % step != 0 {
                 continue;
@@ -273,13 +309,16 @@ impl Page<'_> {
                 (true, true) => ">",
             };
             let mut row = format!("{mark}{:>7.0}", p.cg_height_m * 1e3);
-            for l in &cg.layouts {
+            for (i, l) in layouts.iter().enumerate() {
                 let t = cg
                     .series(*l)
                     .nth(k)
                     .and_then(|q| q.splits.t_75m_event_s)
                     .map_or("n/a".to_string(), |t| format!("{t:.3} s"));
                 row += &format!("{t:>11}");
+                if i == 0 && against {
+                    row += &format!("{:>delta_width$}", delta(p.cg_height_m));
+                }
             }
             lines.push(Line::raw(row));
         }

@@ -94,7 +94,7 @@ impl Widget for Page<'_> {
                 format!("{}: solving…", Part::TangentSpeeds.name()),
                 theme.dim(),
             )],
-            2 => tangent_table(h, layout, theme),
+            2 => tangent_table(app, h, layout, theme),
             _ => roll::roll_table(&results.handling_roll, v, table.width, wide, theme),
         };
         Paragraph::new(lines)

@@ -206,24 +206,37 @@ impl<'h> CaseRows<'h> {
 
     /// The setup car's difference in column `key` from the baseline's setup car at the same
     /// speed.
-    fn delta(&self, app: &App, key: &str) -> String {
+    fn delta(&self, app: &App, key: &str, digits: usize) -> String {
         let setup = self.rows.first().and_then(|(_, row)| *row);
         match self.table.zip(setup) {
             Some((table, row)) => table_delta(
                 app,
                 table,
                 row,
-                (&["case", "v_mps"], key),
-                Digits::Significant(DIGITS),
+                (self.by(), key),
+                Digits::Significant(digits),
             )
             .unwrap_or_default(),
             None => "(none)".into(),
         }
     }
 
+    /// The columns that find the baseline's row of a case: the case, and the speed where the
+    /// table has one.
+    fn by(&self) -> &'static [&'static str] {
+        let has_speeds = self
+            .table
+            .is_some_and(|t| t.columns.iter().any(|c| c.key == "v_mps"));
+        if has_speeds {
+            &["case", "v_mps"]
+        } else {
+            &["case"]
+        }
+    }
+
     /// Each case's cell of column `key`; with a baseline, the first two cars' and the setup
     /// car's difference from the baseline's in place of the third (none for a word).
-    fn cells_against(&self, app: &App, key: &str) -> Vec<(&'static str, Cell)> {
+    fn cells_against(&self, app: &App, key: &str, digits: usize) -> Vec<(&'static str, Cell)> {
         let mut cells = self.cells(key);
         if app.baseline().is_some() {
             let setup_is_text = matches!(cells.first(), Some((_, Cell::Text(_))));
@@ -231,7 +244,7 @@ impl<'h> CaseRows<'h> {
             let delta = if setup_is_text {
                 String::new()
             } else {
-                self.delta(app, key)
+                self.delta(app, key, digits)
             };
             cells.push((AGAINST, Cell::Text(delta)));
         }
@@ -242,7 +255,7 @@ impl<'h> CaseRows<'h> {
     fn rows_against(&self, app: &App, out: &mut CaseTable, keys: &[(&str, &str)], digits: usize) {
         for (key, short) in keys {
             let label = self.label(key, short, out.columns);
-            out.row(&label, &self.cells_against(app, key), digits);
+            out.row(&label, &self.cells_against(app, key, digits), digits);
         }
     }
 
@@ -263,9 +276,7 @@ impl<'h> CaseRows<'h> {
             .baseline()
             .and_then(|b| b.table(self.table?.id.as_str()));
         match (self.table, setup, base) {
-            (Some(table), Some(row), Some(base)) => {
-                same_row(base, table, row, &["case", "v_mps"]).is_some()
-            }
+            (Some(table), Some(row), Some(base)) => same_row(base, table, row, self.by()).is_some(),
             _ => app.baseline().is_some_and(|b| b.is_solving()),
         }
     }
@@ -281,17 +292,6 @@ impl<'h> CaseRows<'h> {
                 unit => format!("{}, {unit}", c.label),
             },
             _ => short.to_string(),
-        }
-    }
-
-    /// A row per `(key, short label)`.
-    fn rows(&self, out: &mut CaseTable, keys: &[(&str, &str)], digits: usize) {
-        for (key, short) in keys {
-            out.row(
-                &self.label(key, short, out.columns),
-                &self.cells(key),
-                digits,
-            );
         }
     }
 }
@@ -335,7 +335,7 @@ pub(super) fn derivatives_table(
     let rows = CaseRows::of(h, "handling_derivatives", v);
     let mut out = case_table(app, h, theme, columns, &speed_head(v));
     for d in &DESCRIBE {
-        let cells = rows.cells_against(app, d.key);
+        let cells = rows.cells_against(app, d.key, DIGITS);
         out.row(&format!("{} {}", d.symbol, d.unit), &cells, DIGITS);
         out.note(&format!("{}; {}", d.name, d.sign));
     }
@@ -345,7 +345,7 @@ pub(super) fn derivatives_table(
         ("cr_n_per_rad", "C_r N/rad"),
         ("a_m", "a m"),
     ] {
-        out.row(label, &rows.cells_against(app, key), DIGITS);
+        out.row(label, &rows.cells_against(app, key, DIGITS), DIGITS);
     }
     rows.note_missing(app, &mut out, v);
     out.finish()
@@ -390,10 +390,10 @@ pub(super) fn stability_table(
             "v_crit_mps"
         };
         let either: Vec<_> = rows
-            .cells_against(app, "v_char_mps")
+            .cells_against(app, "v_char_mps", DIGITS)
             .into_iter()
-            .zip(rows.cells_against(app, "v_crit_mps"))
-            .zip(rows.cells_against(app, against))
+            .zip(rows.cells_against(app, "v_crit_mps", DIGITS))
+            .zip(rows.cells_against(app, against, DIGITS))
             .map(|(((case, v_char), (_, v_crit)), (_, delta))| match case {
                 AGAINST => (case, delta),
                 _ => (case, either(v_char, v_crit)),
@@ -465,12 +465,19 @@ pub(super) fn either(v_char: Cell, v_crit: Cell) -> Cell {
 }
 
 /// Tangent speed per case: the formula, the simulated linear and tyre-curve cars and their
-/// differences from the formula (portfolio §3.5, Table 1).
-pub(super) fn tangent_table(h: &Handling, columns: Columns, theme: &Theme) -> Vec<Line<'static>> {
+/// differences from the formula (portfolio §3.5, Table 1). With a baseline, the setup car's
+/// difference from the baseline's takes the place of the opposite car.
+pub(super) fn tangent_table(
+    app: &App,
+    h: &Handling,
+    columns: Columns,
+    theme: &Theme,
+) -> Vec<Line<'static>> {
     let rows = CaseRows::of(h, "handling_tangent_speed", None);
-    let mut out = CaseTable::new(theme, columns, "case", &h.trio);
-    rows.rows(&mut out, &[("a_m", "a m")], DIGITS);
-    rows.rows(
+    let mut out = case_table(app, h, theme, columns, "case");
+    rows.rows_against(app, &mut out, &[("a_m", "a m")], DIGITS);
+    rows.rows_against(
+        app,
         &mut out,
         &[
             ("v_formula_mps", "formula m/s"),
@@ -478,13 +485,20 @@ pub(super) fn tangent_table(h: &Handling, columns: Columns, theme: &Theme) -> Ve
         ],
         TANGENT_DIGITS,
     );
-    rows.rows(&mut out, &[("linear_difference_pct", "Δ linear %")], DIGITS);
-    rows.rows(
+    rows.rows_against(
+        app,
+        &mut out,
+        &[("linear_difference_pct", "Δ linear %")],
+        DIGITS,
+    );
+    rows.rows_against(
+        app,
         &mut out,
         &[("v_sim_nonlinear_mps", "tyre m/s")],
         TANGENT_DIGITS,
     );
-    rows.rows(
+    rows.rows_against(
+        app,
         &mut out,
         &[
             ("nonlinear_difference_pct", "Δ tyre %"),

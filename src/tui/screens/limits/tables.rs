@@ -252,7 +252,7 @@ pub(super) fn at_each_speed(
                             app,
                             t,
                             row,
-                            ("speed_mps", key),
+                            (&[], "speed_mps", key),
                             Digits::Significant(DIGITS),
                         )
                     })

@@ -12,6 +12,7 @@ use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
 use crate::ride::{OUTPUT_UNITS, Solution};
 use crate::setup::fields::format_number;
+use crate::table::Cell;
 use crate::tui::widgets::against::{Digits, table_delta};
 use crate::tui::widgets::text::fit;
 
@@ -317,26 +318,71 @@ impl Page<'_> {
         lines
     }
 
-    /// Modal f and ζ beside the nominal ζ (c/Cc), at the setup's and the winner's dampers;
-    /// then the setup's, the theoretical and the winner's dampers with their cost J.
+    /// Modal f and ζ beside the nominal ζ (c/Cc), at the setup's and the winner's dampers
+    /// (with a baseline: the setup's, each with its difference from the baseline's same mode,
+    /// in the winner's and the nominal ζ's place); then the setup's, the theoretical and the winner's dampers with
+    /// their cost J.
     fn modes(&self, s: &Solution) -> Vec<Line<'static>> {
+        // With a baseline: each difference has a column as wide as its value and a space.
+        const AGAINST_WIDTHS: [usize; 5] = [15, 6, 7, 6, 7];
         let e = self.theme.ellipsis();
         let widths = [15, 6, 6, 7, 6, 6];
-        let mut lines = vec![
-            self.heading(&["", "setup dampers", "best"], &[15, 19, 12]),
-            self.heading(&["mode", "f Hz", "ζ", "ζ nom", "f Hz", "ζ"], &widths),
-        ];
+        let against = self.app.baseline().is_some();
+        let mut lines = if against {
+            vec![
+                self.heading(&["", "setup dampers, Δ from base"], &[15, 27]),
+                self.heading(&["mode", "f Hz", "Δ f", "ζ", "Δ ζ"], &AGAINST_WIDTHS),
+            ]
+        } else {
+            vec![
+                self.heading(&["", "setup dampers", "best"], &[15, 19, 12]),
+                self.heading(&["mode", "f Hz", "ζ", "ζ nom", "f Hz", "ζ"], &widths),
+            ]
+        };
+        let table = self
+            .app
+            .results
+            .as_ref()
+            .and_then(|r| r.ride.tables.iter().find(|t| t.id == "ride_modes"));
+        let delta = |mode: &str, key: &str, digits: Digits| {
+            let row = table.and_then(|t| {
+                let row = t
+                    .rows
+                    .iter()
+                    .find(|r| t.cell(r, "mode") == Cell::from(mode))?;
+                Some((t, row))
+            });
+            match row {
+                Some((t, row)) => {
+                    table_delta(self.app, t, row, (&["mode"], key), digits).unwrap_or_default()
+                }
+                None => "(none)".into(),
+            }
+        };
         for m in &s.modes {
-            let best = s.best_modes.iter().find(|b| b.name == m.name);
-            let cells = [
-                m.name.to_string(),
-                sig(m.f_hz, 4),
-                fixed(m.zeta, 3),
-                fixed(m.nominal_zeta, 3),
-                best.map_or("n/a".into(), |b| sig(b.f_hz, 4)),
-                best.map_or("n/a".into(), |b| fixed(b.zeta, 3)),
-            ];
-            lines.push(Line::raw(row(&cells, &widths, e)));
+            let cells = if against {
+                [
+                    m.name.to_string(),
+                    sig(m.f_hz, 4),
+                    delta(m.name, "f_hz", Digits::Significant(4)),
+                    fixed(m.zeta, 3),
+                    delta(m.name, "zeta", Digits::Decimals(3)),
+                ]
+                .to_vec()
+            } else {
+                let best = s.best_modes.iter().find(|b| b.name == m.name);
+                [
+                    m.name.to_string(),
+                    sig(m.f_hz, 4),
+                    fixed(m.zeta, 3),
+                    fixed(m.nominal_zeta, 3),
+                    best.map_or("n/a".into(), |b| sig(b.f_hz, 4)),
+                    best.map_or("n/a".into(), |b| fixed(b.zeta, 3)),
+                ]
+                .to_vec()
+            };
+            let widths: &[usize] = if against { &AGAINST_WIDTHS } else { &widths };
+            lines.push(Line::raw(row(&cells, widths, e)));
         }
         lines.push(Line::raw(""));
         let widths = [10, 8, 8, 8, 12];
