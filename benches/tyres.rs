@@ -66,8 +66,8 @@ fn bench_tyres(c: &mut Criterion) {
     let models = [
         Tyre::Mf(Arc::clone(&mf)),
         Tyre::Simple(axle.simple),
-        Tyre::Fiala(axle.matched.fiala),
-        Tyre::Brush(axle.matched.brush),
+        Tyre::Fiala(axle.matched().fiala),
+        Tyre::Brush(axle.matched().brush),
     ];
     c.bench_function("all four models over a 10 000-point grid", |b| {
         b.iter(|| {

@@ -225,8 +225,8 @@ pub fn evaluator(source: &Source, model: Option<TyreModel>) -> Result<Evaluator,
                     }
                 },
                 TyreModel::Simple => Tyre::Simple(tyres.simple),
-                TyreModel::Fiala => Tyre::Fiala(tyres.matched.fiala),
-                TyreModel::Brush => Tyre::Brush(tyres.matched.brush),
+                TyreModel::Fiala => Tyre::Fiala(tyres.matched().fiala),
+                TyreModel::Brush => Tyre::Brush(tyres.matched().brush),
             };
             Ok(Evaluator {
                 tyre,

@@ -3,7 +3,7 @@
 //! wheel load (see [`super::matched`]), or as the setup gives them (`tyres.<axle>.fiala_*`,
 //! `brush_*`: then those are used for the comparison and as the setup's model).
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use super::brush::Brush;
 use super::fiala::Fiala;
@@ -37,7 +37,7 @@ impl Axle {
 }
 
 /// Every model of one axle's tyre.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct AxleTyres {
     pub axle: Axle,
     /// Static load on one wheel, N.
@@ -46,11 +46,40 @@ pub struct AxleTyres {
     pub pressure_pa: f64,
     pub mf: Option<Arc<MagicFormula>>,
     pub simple: SimpleMf,
-    /// The tyre Fiala and Brush were matched to, and what was measured on it.
-    pub reference: Reference,
-    pub matched: Matched,
     /// The setup's own tyre model (`tyres.model`).
     pub model: TyreModel,
+    /// What Fiala and Brush are matched from.
+    to_match: ToMatch,
+    /// The reference tyre measured and Fiala and Brush matched to it (peak searches), worked
+    /// out the first time they are read: an analysis on the Magic Formula or the simple MF
+    /// alone (a sweep of the acceleration run over the mass) never pays for them.
+    matching: OnceLock<(Reference, Matched)>,
+}
+
+/// What the matching of Fiala and Brush reads: the reference tyre, its carcass, what the
+/// setup gives of either model and the wheel's radius.
+#[derive(Debug, Clone)]
+struct ToMatch {
+    reference_tyre: Tyre,
+    carcass: Carcass,
+    source: &'static str,
+    fiala: FialaGiven,
+    brush: BrushGiven,
+    tyre_radius_m: f64,
+}
+
+impl PartialEq for AxleTyres {
+    /// Two axles' tyres are equal when every model is, the matched ones included.
+    fn eq(&self, other: &AxleTyres) -> bool {
+        self.axle == other.axle
+            && self.static_load_n == other.static_load_n
+            && self.pressure_pa == other.pressure_pa
+            && self.mf == other.mf
+            && self.simple == other.simple
+            && self.model == other.model
+            && self.reference() == other.reference()
+            && self.matched() == other.matched()
+    }
 }
 
 /// What the axle tyres read from a setup: the tyres, the wheel loads, and the sizes and
@@ -130,36 +159,60 @@ impl AxleTyres {
                 (Tyre::Simple(simple), carcass, "simple MF")
             }
         };
-        let reference = matched::reference(
-            &reference_tyre,
-            &Operating {
-                fz_n: static_load_n,
-                kappa: 0.0,
-                alpha_rad: 0.0,
-                gamma_rad: 0.0,
-                vx_mps: CURVE_SPEED_MPS,
-                pressure_pa: Some(pressure_pa),
-            },
-        );
-        let mut matched = matched::derive(&reference, &carcass, source);
-        if let Some(fiala) = given_fiala(&tyre.fiala, wheel.tyre_radius_m) {
-            matched.fiala = fiala;
-            list_given(&mut matched.steps, "Fiala", axle, &tyre.fiala.entries());
-        }
-        if let Some(brush) = given_brush(&tyre.brush) {
-            matched.brush = brush;
-            list_given(&mut matched.steps, "Brush", axle, &tyre.brush.entries());
-        }
         AxleTyres {
             axle,
             static_load_n,
             pressure_pa,
             mf: tyre.property.clone(),
             simple,
-            reference,
-            matched,
             model: inputs.tyres.model,
+            to_match: ToMatch {
+                reference_tyre,
+                carcass,
+                source,
+                fiala: tyre.fiala.clone(),
+                brush: tyre.brush.clone(),
+                tyre_radius_m: wheel.tyre_radius_m,
+            },
+            matching: OnceLock::new(),
         }
+    }
+
+    /// What Fiala and Brush were matched to: the reference tyre at the static load.
+    pub fn reference(&self) -> &Reference {
+        &self.matching().0
+    }
+
+    /// Fiala and Brush, matched or as the setup gives them, and how each parameter was found.
+    pub fn matched(&self) -> &Matched {
+        &self.matching().1
+    }
+
+    fn matching(&self) -> &(Reference, Matched) {
+        self.matching.get_or_init(|| {
+            let m = &self.to_match;
+            let reference = matched::reference(
+                &m.reference_tyre,
+                &Operating {
+                    fz_n: self.static_load_n,
+                    kappa: 0.0,
+                    alpha_rad: 0.0,
+                    gamma_rad: 0.0,
+                    vx_mps: CURVE_SPEED_MPS,
+                    pressure_pa: Some(self.pressure_pa),
+                },
+            );
+            let mut matched = matched::derive(&reference, &m.carcass, m.source);
+            if let Some(fiala) = given_fiala(&m.fiala, m.tyre_radius_m) {
+                matched.fiala = fiala;
+                list_given(&mut matched.steps, "Fiala", self.axle, &m.fiala.entries());
+            }
+            if let Some(brush) = given_brush(&m.brush) {
+                matched.brush = brush;
+                list_given(&mut matched.steps, "Brush", self.axle, &m.brush.entries());
+            }
+            (reference, matched)
+        })
     }
 
     /// Every model this axle has, the property file first.
@@ -169,8 +222,8 @@ impl AxleTyres {
             models.push(Tyre::Mf(Arc::clone(mf)));
         }
         models.push(Tyre::Simple(self.simple));
-        models.push(Tyre::Fiala(self.matched.fiala));
-        models.push(Tyre::Brush(self.matched.brush));
+        models.push(Tyre::Fiala(self.matched().fiala));
+        models.push(Tyre::Brush(self.matched().brush));
         models
     }
 
@@ -178,8 +231,8 @@ impl AxleTyres {
     pub fn chosen(&self) -> Tyre {
         match (self.model, &self.mf) {
             (TyreModel::Mf, Some(mf)) => Tyre::Mf(Arc::clone(mf)),
-            (TyreModel::Fiala, _) => Tyre::Fiala(self.matched.fiala),
-            (TyreModel::Brush, _) => Tyre::Brush(self.matched.brush),
+            (TyreModel::Fiala, _) => Tyre::Fiala(self.matched().fiala),
+            (TyreModel::Brush, _) => Tyre::Brush(self.matched().brush),
             _ => Tyre::Simple(self.simple),
         }
     }

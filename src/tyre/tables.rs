@@ -491,7 +491,7 @@ pub fn derivation(axles: &[AxleTyres]) -> Table {
     let rows = axles
         .iter()
         .flat_map(|axle| {
-            axle.matched.steps.iter().map(move |s| {
+            axle.matched().steps.iter().map(move |s| {
                 vec![
                     Cell::from(axle.axle.name()),
                     Cell::from(s.model),

@@ -780,7 +780,7 @@ proptest::proptest! {
 fn fiala_envelope_is_the_ellipse_of_its_pure_slip_peaks() {
     use trackside::car::envelope::WheelEnvelope;
     let setup = setup_with("fs-ev.toml", &[]);
-    let tyre = Tyre::Fiala(AxleTyres::new(&setup, Axle::Front).matched.fiala);
+    let tyre = Tyre::Fiala(AxleTyres::new(&setup, Axle::Front).matched().fiala);
     let pressure = 0.83e5;
     let envelope = WheelEnvelope::new(&tyre, 0.0, pressure, 1.0, 3000.0);
     let scaled = WheelEnvelope::new(&tyre, 0.0, pressure, 0.7, 3000.0);

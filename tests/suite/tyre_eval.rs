@@ -278,7 +278,7 @@ fn fiala_of_a_setup_has_my_but_no_mx_and_brush_neither() {
     }
     let expected: Vec<Forces> = points
         .iter()
-        .map(|op| tyres.matched.fiala.forces(op))
+        .map(|op| tyres.matched().fiala.forces(op))
         .collect();
     assert_rows_match(&fiala, &expected);
 
@@ -306,7 +306,7 @@ fn fiala_of_a_setup_has_my_but_no_mx_and_brush_neither() {
     }
     let expected: Vec<Forces> = points
         .iter()
-        .map(|op| rear.matched.brush.forces(op))
+        .map(|op| rear.matched().brush.forces(op))
         .collect();
     assert_rows_match(&brush, &expected);
 }

@@ -30,18 +30,21 @@ fn explicit_fiala_parameters_replace_the_matched_model_for_that_axle_only() {
     let file = setup::builtin(&overrides(&FIALA)).expect("a complete set is valid");
     let rear = AxleTyres::new(&file.setup, Axle::Rear);
     let front = AxleTyres::new(&file.setup, Axle::Front);
-    assert_eq!(rear.matched.fiala.cornering_stiffness_n_per_rad, 25_000.0);
-    assert_eq!(rear.matched.fiala.mu0, 1.8);
+    assert_eq!(rear.matched().fiala.cornering_stiffness_n_per_rad, 25_000.0);
+    assert_eq!(rear.matched().fiala.mu0, 1.8);
     // R1 is the wheel's tyre radius (setups/fs-ev.toml: 0.2032 m).
-    assert_eq!(rear.matched.fiala.unloaded_radius_m, 0.2032);
+    assert_eq!(rear.matched().fiala.unloaded_radius_m, 0.2032);
     assert!(
-        rear.matched
+        rear.matched()
             .steps
             .iter()
             .any(|s| s.from == "given: tyres.rear.fiala_mu0")
     );
     // The front axle still has the Fiala matched to its MF file.
-    assert_ne!(front.matched.fiala.cornering_stiffness_n_per_rad, 25_000.0);
+    assert_ne!(
+        front.matched().fiala.cornering_stiffness_n_per_rad,
+        25_000.0
+    );
 
     // With μ0 = μ1 = 1.8 the Fiala peak is μ·Fz exactly (portfolio §4.2: beyond α* the force is
     // μFz), so the comparison row of the rear Fiala at the static load shows 1.8.

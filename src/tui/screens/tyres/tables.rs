@@ -25,7 +25,7 @@ pub(super) fn comparison_height(case: &LoadCase) -> u16 {
 pub(super) fn derivation_height(axle: &AxleTyres, area: Rect) -> u16 {
     let width = area.width.saturating_sub(2).max(1) as usize;
     let defaulted = defaulted_text(axle).chars().count().div_ceil(width);
-    let rows = axle.matched.steps.len().div_ceil(2) + defaulted + 2;
+    let rows = axle.matched().steps.len().div_ceil(2) + defaulted + 2;
     (rows as u16).min(area.height.saturating_sub(7))
 }
 
@@ -110,7 +110,7 @@ pub(super) fn comparison(
 /// How Fiala and Brush were matched, in two columns of a panel `width` wide.
 pub(super) fn derivation(theme: &Theme, axle: &AxleTyres, width: u16) -> Paragraph<'static> {
     let mut lines = vec![Line::styled(defaulted_text(axle), theme.dim())];
-    let steps = &axle.matched.steps;
+    let steps = &axle.matched().steps;
     let half = steps.len().div_ceil(2);
     let column = (width as usize).saturating_sub(4) / 2;
     for i in 0..half {
