@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use trackside::setup;
 use trackside::solve::solve;
-use trackside::sweep::{Base, Method, Outputs, Sweep, Vary, points};
+use trackside::sweep::{Base, Method, Outputs, Solved, Sweep, Vary, points};
 
 const ACCEL: &str = "accel.t_75m_event_s,accel.t_100m_s,accel.t_0_100kmh_s,accel.v_75m_kmh";
 
@@ -64,7 +64,7 @@ fn main() {
     for (name, outputs, vary, budget) in cases {
         let vary = vec![Vary::parse(vary).expect("a good --vary")];
         let outputs = Outputs::choose(outputs, &base).expect("known outputs");
-        let sweep = Sweep::new(Base::of(&file), vary, outputs, &file.setup);
+        let sweep = Sweep::new(Base::of(&file), vary, outputs, Solved::of(&file.setup));
         let points = points(&sweep.vary, Method::Grid).expect("a grid");
         let start = Instant::now();
         let rows = sweep

@@ -7,8 +7,7 @@ use std::path::Path;
 use super::{INVALID, USAGE, complain, open, print_out, warn_tracks};
 use crate::export::table_csv;
 use crate::file_io::{atomic_write, write_target};
-use crate::solve::solve;
-use crate::sweep::{self, Base, Method, Outputs, Shard, Sweep, Vary};
+use crate::sweep::{self, Base, Method, Outputs, Shard, Solved, Sweep, Vary};
 use crate::text::printable;
 
 /// The seed of a Latin hypercube when `--seed` is not given.
@@ -60,8 +59,8 @@ pub fn run(request: &Request) -> u8 {
         return INVALID;
     };
     warn_tracks(&file);
-    let whole = solve(&file.setup);
-    let outputs = match Outputs::choose(request.outputs, &whole) {
+    let solved = Solved::of(&file.setup);
+    let outputs = match Outputs::choose(request.outputs, &solved.whole) {
         Ok(outputs) => outputs,
         Err(problems) => {
             problems.iter().for_each(complain);
@@ -72,7 +71,7 @@ pub fn run(request: &Request) -> u8 {
         complain(format!("{}: cannot write: {e}", request.out.display()));
         return INVALID;
     }
-    let sweep = Sweep::new(Base::of(&file), vary, outputs, &file.setup);
+    let sweep = Sweep::new(Base::of(&file), vary, outputs, solved);
     let mine: Vec<Vec<f64>> = points
         .into_iter()
         .enumerate()

@@ -12,12 +12,14 @@ mod outputs;
 mod points;
 mod progress;
 mod run;
+mod solved;
 mod vary;
 
 pub use outputs::Outputs;
 pub use points::{MAX_POINTS, Method, Shard, points};
 pub use progress::bar;
 pub use run::{Base, Row, Sweep, solve_point, written};
+pub use solved::Solved;
 pub use vary::Vary;
 
 use crate::table::{Cell, Column, Table};

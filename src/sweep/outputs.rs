@@ -5,11 +5,11 @@ use std::collections::BTreeSet;
 
 use serde_json::{Map, Value as Json};
 
+use super::Solved;
 use crate::headline::{HEADLINES, number_at};
 use crate::report::{SECTIONS, section_json};
-use crate::setup::Setup;
 use crate::setup::problem::did_you_mean;
-use crate::solve::{Part, Results, Solver};
+use crate::solve::{Part, Results};
 
 /// The outputs of a sweep, in column order.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,8 +68,11 @@ impl Outputs {
     /// gives it a value, found by solving the parts of `setup`'s second wave one by one after
     /// its first, with `solver` (which keeps the whole solve of `setup`). A sweep solves the
     /// first wave and these parts only.
-    pub fn parts_needed(&self, setup: &Setup, solver: &mut Solver) -> Vec<Part> {
-        let mut results = solver.solve_headline(setup);
+    pub fn parts_needed(&self, solved: &Solved) -> Vec<Part> {
+        // Each part solved again on a copy of the first wave, from the solver's current
+        // stages: cheap, and the outputs it moves are the ones it writes.
+        let mut solver = solved.solver.clone();
+        let mut results = solved.headline.clone();
         let mut needed = Vec::new();
         loop {
             let before = self.values(&results);
@@ -131,24 +134,24 @@ mod wave_tests {
     #[test]
     fn an_output_needs_the_parts_that_move_it_only() {
         let setup = crate::setup::builtin(&[]).unwrap().setup;
+        let solved = Solved::of(&setup);
         let whole = solve(&setup);
-        let of = |list: &str| Outputs::choose(Some(list), &whole).unwrap();
         assert_eq!(
-            of("accel.t_75m_event_s").parts_needed(&setup, &mut Solver::default()),
-            []
+            solved.whole.tables().len(),
+            whole.tables().len(),
+            "solved whole, every part's tables are there"
         );
+        let of = |list: &str| Outputs::choose(Some(list), &solved.whole).unwrap();
+        assert_eq!(of("accel.t_75m_event_s").parts_needed(&solved), []);
         assert_eq!(
-            of("events.points_total").parts_needed(&setup, &mut Solver::default()),
+            of("events.points_total").parts_needed(&solved),
             [Part::Laps]
         );
         assert_eq!(
-            of("accel.best_target_slip").parts_needed(&setup, &mut Solver::default()),
+            of("accel.best_target_slip").parts_needed(&solved),
             [Part::AccelStudies]
         );
         let headlines = Outputs::choose(None, &whole).unwrap();
-        assert_eq!(
-            headlines.parts_needed(&setup, &mut Solver::default()),
-            [Part::Laps]
-        );
+        assert_eq!(headlines.parts_needed(&solved), [Part::Laps]);
     }
 }

@@ -8,6 +8,7 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 
 use super::outputs::Outputs;
+use super::solved::Solved;
 use super::vary::Vary;
 use crate::setup::files::attach;
 use crate::setup::rules::broken_rules;
@@ -114,16 +115,16 @@ pub struct Sweep {
 }
 
 impl Sweep {
-    /// A sweep of `base` (whose setup is `setup`) over `vary`, solving what `outputs` read.
-    pub fn new(base: Base, vary: Vec<Vary>, outputs: Outputs, setup: &Setup) -> Sweep {
-        let mut warm = Solver::default();
+    /// A sweep of `base` (`solved`: its setup solved) over `vary`, solving what `outputs`
+    /// read.
+    pub fn new(base: Base, vary: Vec<Vary>, outputs: Outputs, solved: Solved) -> Sweep {
         Sweep {
             base,
             vary,
             needs: Needs::of_sections(&outputs.sections()),
-            parts: outputs.parts_needed(setup, &mut warm),
+            parts: outputs.parts_needed(&solved),
             outputs,
-            warm,
+            warm: solved.solver,
         }
     }
 
