@@ -23,7 +23,8 @@ pub struct Headline {
     pub better: Better,
 }
 
-const fn figure(
+/// A headline figure (or a screen's own figure compared like one).
+pub const fn figure(
     path: &'static str,
     name: &'static str,
     unit: &'static str,

@@ -142,6 +142,19 @@ fn no_header_line_is_cut_with_a_baseline() {
     }
 }
 
+/// The built-in setup pinned as the baseline (285 kg), then nudged 5 kg heavier: the same
+/// analysis speeds, cases, modes and CG heights on both sides.
+fn pinned_then_5_kg_heavier() -> App {
+    let mut app = builtin_app();
+    key(&mut app, KeyCode::Char('b'));
+    go_to(&mut app, "vehicle.mass_kg");
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Right);
+    }
+    assert_eq!(app.setup.vehicle.mass_kg, 290.0);
+    app
+}
+
 /// `report --json` of the built-in setup at `mass`, kg.
 fn report_at_mass(mass: &str) -> Value {
     report_with(&[&format!("vehicle.mass_kg={mass}")])
@@ -441,12 +454,7 @@ fn on_the_worker_the_laps_figures_are_compared_once_both_sides_laps_have_come() 
 #[test]
 fn the_handling_stability_table_has_the_setup_cars_delta() {
     // Pinned, then 5 kg heavier: the same analysis speeds on both sides.
-    let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('b'));
-    go_to(&mut app, "vehicle.mass_kg");
-    for _ in 0..5 {
-        key(&mut app, KeyCode::Right);
-    }
+    let mut app = pinned_then_5_kg_heavier();
     show::<trackside::tui::screens::handling::HandlingScreen>(&mut app);
     key(&mut app, KeyCode::Char('d'));
     let text = screen(&app, 80, 24);
@@ -591,12 +599,7 @@ fn the_limits_at_each_speed_have_the_baselines_at_the_same_speed() {
 
 #[test]
 fn the_lap_sectors_have_the_baselines_times_beside_them() {
-    let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('b'));
-    go_to(&mut app, "vehicle.mass_kg");
-    for _ in 0..5 {
-        key(&mut app, KeyCode::Right);
-    }
+    let mut app = pinned_then_5_kg_heavier();
     show::<LapScreen>(&mut app);
     for _ in 0..3 {
         key(&mut app, KeyCode::Char('d'));
@@ -641,12 +644,7 @@ fn front_static(report: &Value, model: &str, key: &str) -> f64 {
 
 #[test]
 fn the_tyres_screen_compares_the_load_it_shows_with_the_baselines() {
-    let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('b'));
-    go_to(&mut app, "vehicle.mass_kg");
-    for _ in 0..5 {
-        key(&mut app, KeyCode::Right);
-    }
+    let mut app = pinned_then_5_kg_heavier();
     show::<trackside::tui::screens::tyres::TyresScreen>(&mut app);
     let text = screen(&app, 120, 40);
     let (base, other) = (report_at_mass("285"), report_at_mass("290"));
@@ -723,12 +721,7 @@ fn last_number(rows: &[String], label: &str) -> f64 {
 #[test]
 fn the_ride_modes_the_tangent_speeds_and_the_cg_study_have_their_deltas() {
     // Pinned, then 5 kg heavier: the same cases, modes and CG heights on both sides.
-    let mut app = builtin_app();
-    key(&mut app, KeyCode::Char('b'));
-    go_to(&mut app, "vehicle.mass_kg");
-    for _ in 0..5 {
-        key(&mut app, KeyCode::Right);
-    }
+    let mut app = pinned_then_5_kg_heavier();
     let (base, other) = (report_at_mass("285"), report_at_mass("290"));
     let effect = |table: &str, by: (&str, &str), key: &str| {
         row_number(&other, table, by, key) - row_number(&base, table, by, key)

@@ -5,27 +5,13 @@
 //! baseline's same model, for the comparison table.
 
 use crate::compare::Figure;
-use crate::headline::{Better, Headline};
+use crate::headline::{Better, Headline, figure as headline};
 use crate::tui::app::App;
 use crate::tui::widgets::against::{Digits, Shown, also, shown};
 use crate::tyre::analysis::{LoadCase, Summary};
 
 /// A figure of one model at one load.
 type Read = fn(&LoadCase, &Summary) -> f64;
-
-fn headline(
-    path: &'static str,
-    name: &'static str,
-    unit: &'static str,
-    better: Better,
-) -> Headline {
-    Headline {
-        path,
-        name,
-        unit,
-        better,
-    }
-}
 
 /// The figures compared, in priority order: the wheel load, the lateral friction, the peaks
 /// and the cornering stiffness. Only the friction has a better side: a peak force follows the
