@@ -421,8 +421,8 @@ pub(super) fn sectors_and_corners(
             ("corner", "corner", 0, false),
             ("turn", "direction", 6, false),
             ("apex m", "apex_m", 7, false),
-            ("v m/s", "min_speed_mps", 7, false),
-            ("Δ v", "min_speed_mps", 7, true),
+            ("v m/s", "min_speed_mps", 6, false),
+            ("Δ v", "min_speed_mps", 6, true),
             ("time s", "time_s", 7, false),
             ("Δ s", "time_s", 7, true),
         ]
