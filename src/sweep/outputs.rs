@@ -65,9 +65,9 @@ impl Outputs {
     }
 
     /// The second-wave parts these outputs read: each part whose landing moves an output or
-    /// gives it a value, found by solving the parts of `setup`'s second wave one by one after
-    /// its first, with `solver` (which keeps the whole solve of `setup`). A sweep solves the
-    /// first wave and these parts only.
+    /// gives it a value, found by landing the parts of the base setup's second wave one by one
+    /// on a copy of its first wave (`solved.headline`), from a copy of its solver, whose
+    /// stages are all current. A sweep solves the first wave and these parts only.
     pub fn parts_needed(&self, solved: &Solved) -> Vec<Part> {
         // Each part solved again on a copy of the first wave, from the solver's current
         // stages: cheap, and the outputs it moves are the ones it writes.

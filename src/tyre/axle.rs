@@ -52,8 +52,10 @@ pub struct AxleTyres {
     to_match: ToMatch,
     /// The reference tyre measured and Fiala and Brush matched to it (peak searches), worked
     /// out the first time they are read: an analysis on the Magic Formula or the simple MF
-    /// alone (a sweep of the acceleration run over the mass) never pays for them.
-    matching: OnceLock<(Reference, Matched)>,
+    /// alone (a sweep of the acceleration run over the mass) never pays for them. Shared by
+    /// the clones (the tyre comparison's copy, a sweep thread's solver): whichever reads them
+    /// first works them out for all.
+    matching: Arc<OnceLock<(Reference, Matched)>>,
 }
 
 /// What the matching of Fiala and Brush reads: the reference tyre, its carcass, what the
@@ -174,7 +176,7 @@ impl AxleTyres {
                 brush: tyre.brush.clone(),
                 tyre_radius_m: wheel.tyre_radius_m,
             },
-            matching: OnceLock::new(),
+            matching: Arc::new(OnceLock::new()),
         }
     }
 

@@ -797,3 +797,35 @@ fn the_ride_modes_the_tangent_speeds_and_the_cg_study_have_their_deltas() {
     );
     assert!(expected > 0.0, "more mass, a slower run");
 }
+
+#[test]
+fn a_baseline_lap_on_another_track_has_no_sector_or_corner_deltas() {
+    let file = setup::builtin(&[]).unwrap();
+    let other = setup::builtin(&["events.autocross_track=fs-endurance".parse().unwrap()])
+        .unwrap()
+        .setup;
+    assert_ne!(
+        file.setup.events.autocross_track,
+        other.events.autocross_track
+    );
+    let base = baseline::Baseline {
+        label: "endurance as the autocross".into(),
+        setup: other,
+    };
+    let mut app = App::new(file).with_baseline(Some(base));
+    show::<LapScreen>(&mut app);
+    for _ in 0..3 {
+        key(&mut app, KeyCode::Char('d'));
+    }
+    let text = screen(&app, 120, 40);
+    let rows = panel_rows(&text, "sectors and corners");
+    assert!(
+        rows.iter()
+            .any(|r| r.contains("the baseline's lap is on another track")),
+        "{text}"
+    );
+    // The sectors' Δ column holds no number.
+    for row in &rows[1..4] {
+        assert!(row.trim_end().ends_with("(none)"), "{row}");
+    }
+}

@@ -12,7 +12,7 @@ use crate::events::EventsSensitivity;
 use crate::events::sensitivity::EVENTS;
 use crate::solve::Results;
 use crate::table::Cell;
-use crate::table::Rows;
+use crate::table::{Rows, Table};
 use crate::text::short_number;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
@@ -364,8 +364,17 @@ pub(super) fn sensitivity_points(
 /// whether it is the difference from the baseline's row.
 type Column = (&'static str, &'static str, usize, bool);
 
+/// The baseline's lap table of the same id is another track's (its title names the track):
+/// its rows are other sectors and corners.
+fn on_another_track(app: &App, table: &Table) -> bool {
+    app.baseline()
+        .and_then(|b| b.table(&table.id))
+        .is_some_and(|base| base.title != table.title)
+}
+
 /// The texts of `row`'s `columns`, a difference read against the baseline's row with the same
-/// cells in the `by` columns.
+/// cells in the `by` columns of its table of the same title (of the same track: `(none)`
+/// where the baseline's lap is on another).
 fn texts(
     app: &App,
     grid: &mut Grid,
@@ -374,15 +383,24 @@ fn texts(
     (columns, by): (&[Column], &[&str]),
     digits: usize,
 ) -> Vec<String> {
+    let same_lap = rows.table.is_some_and(|t| !on_another_track(app, t));
     columns
         .iter()
-        .map(|&(_, key, _, delta)| match (delta, rows.table) {
-            (true, Some(table)) => {
-                table_delta(app, table, row, (by, key), Digits::Significant(digits))
-                    .unwrap_or_default()
+        .map(|&(_, key, width, delta)| {
+            let text = match (delta, rows.table) {
+                (true, Some(_)) if !same_lap => "(none)".into(),
+                (true, Some(table)) => {
+                    table_delta(app, table, row, (by, key), Digits::Significant(digits))
+                        .unwrap_or_default()
+                }
+                (true, None) => "(none)".into(),
+                (false, _) => return grid.text(&rows.cell(row, key), digits),
+            };
+            // A narrow difference column says it in fewer letters.
+            match text.as_str() {
+                "(none)" if width < 7 => "none".into(),
+                _ => text,
             }
-            (true, None) => "(none)".into(),
-            (false, _) => grid.text(&rows.cell(row, key), digits),
         })
         .collect()
 }
@@ -468,7 +486,10 @@ pub(super) fn sectors_and_corners(
         corner_grid.line(&headings(corner_columns)),
         theme.section(),
     ));
-    let room = (area.height.saturating_sub(2) as usize).saturating_sub(lines.len() + 1);
+    let tables = [sectors.table, corners.table];
+    let other_track = tables.iter().flatten().any(|t| on_another_track(app, t));
+    let notes = 1 + usize::from(other_track);
+    let room = (area.height.saturating_sub(2) as usize).saturating_sub(lines.len() + notes);
     let all = corners.all();
     for row in all.iter().take(room) {
         let texts = texts(
@@ -484,6 +505,12 @@ pub(super) fn sectors_and_corners(
     if all.len() > room {
         lines.push(Line::styled(
             format!("{} more in lap_corners.csv (e: export)", all.len() - room),
+            theme.dim(),
+        ));
+    }
+    if other_track {
+        lines.push(Line::styled(
+            "Δ (none): the baseline's lap is on another track".to_string(),
             theme.dim(),
         ));
     }

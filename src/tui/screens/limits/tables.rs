@@ -199,7 +199,8 @@ pub(super) fn at_each_speed(
         return vec![Line::styled(format!("n/a ({why})"), theme.error())];
     };
     let against = app.baseline().is_some();
-    // The width of a limit, with what limits it where it is shown, and of its difference.
+    // The width of a limit, with what limits it where it is shown, and of its difference
+    // (narrow with a baseline: 39 columns in all).
     let (value, delta) = match (wide, against) {
         (true, false) => (17, 0),
         (false, false) => (10, 0),
@@ -207,13 +208,17 @@ pub(super) fn at_each_speed(
         (false, true) => (5, 6),
     };
     let by_shown = !against || wide;
+    // Narrow with a baseline, the speeds and the limits are written to four characters at
+    // most (the limits to 0.01 g), so each keeps a space before it.
+    let compact = against && !wide;
+    let speed_width = if compact { 5 } else { 6 };
     // Narrow with a baseline, the headings are short and the legend says the unit.
-    let heads = if value > 5 {
-        ["lateral g", "drive g", "brake g"]
-    } else {
+    let heads = if compact {
         ["lat", "drv", "brk"]
+    } else {
+        ["lateral g", "drive g", "brake g"]
     };
-    let mut head = format!(" {:>6}", "v m/s");
+    let mut head = format!(" {:>speed_width$}", "v m/s");
     for name in heads {
         head += &format!("{name:>value$}");
         if against {
@@ -237,6 +242,7 @@ pub(super) fn at_each_speed(
                 _ => String::new(),
             };
             let v = match rows.cell(row, key) {
+                Cell::Number(g) if compact => format!("{g:.2}"),
                 Cell::Number(g) => Cell::Number(g).display(DIGITS),
                 _ => "n/a".into(),
             };
@@ -245,18 +251,20 @@ pub(super) fn at_each_speed(
                 fit(&format!("{v}{by}"), value - 1, theme.ellipsis())
             );
             if against {
+                // Narrow, to 0.01 g as the limits are.
+                let digits = if wide {
+                    Digits::Significant(DIGITS)
+                } else {
+                    Digits::Decimals(2)
+                };
                 let d = rows
                     .table
-                    .and_then(|t| {
-                        table_delta_along(
-                            app,
-                            t,
-                            row,
-                            (&[], "speed_mps", key),
-                            Digits::Significant(DIGITS),
-                        )
-                    })
+                    .and_then(|t| table_delta_along(app, t, row, (&[], "speed_mps", key), digits))
                     .unwrap_or_default();
+                let d = match d.as_str() {
+                    "(none)" if !wide => "none".to_string(),
+                    _ => d,
+                };
                 text += &format!("{:>delta$}", fit(&d, delta - 1, theme.ellipsis()));
             }
             text
@@ -267,7 +275,7 @@ pub(super) fn at_each_speed(
             (true, true) => ">",
         };
         let text = format!(
-            "{mark}{:>6}{}{}{}",
+            "{mark}{:>speed_width$}{}{}{}",
             shown(&rows.cell(row, "speed_mps"), DIGITS),
             limit("lateral_max_g", "lateral_limited_by"),
             limit("drive_max_g", "drive_limited_by"),

@@ -76,11 +76,12 @@ pub(super) fn comparison(
         }
         let base = base_summary(app, case, s.model);
         let delta = |read: fn(&Summary) -> f64| match base {
-            Some(b) => signed(
+            Some(b) if (read(s) - read(b)).is_finite() => signed(
                 read(s) - read(b),
                 read(s).abs().max(read(b).abs()),
                 Significant(4),
             ),
+            Some(_) => "(none)".into(),
             None if app.baseline().is_some_and(|b| b.is_partial()) => "…".into(),
             None => "(none)".into(),
         };
