@@ -3,7 +3,7 @@
 
 use serde_json::{Value as Json, json};
 
-use crate::headline::{Better, Headline, headlines};
+use crate::headline::{Better, Headline, headlines, value_at};
 use crate::numeric::interpolate;
 use crate::setup::{Setup, fields};
 use crate::table::{Cell, Table, format_significant};
@@ -22,11 +22,17 @@ pub struct Figure {
     pub headline: Headline,
     pub base: Option<f64>,
     pub other: Option<f64>,
+    /// Both are of the same thing ([`Headline::of`]: the lap times of one track); when not,
+    /// there is no difference.
+    pub comparable: bool,
 }
 
 impl Figure {
-    /// Other − base, where both exist.
+    /// Other − base, where both exist and are of the same thing.
     pub fn delta(&self) -> Option<f64> {
+        if !self.comparable {
+            return None;
+        }
         Some(self.other? - self.base?)
     }
 
@@ -167,10 +173,13 @@ pub fn figures(base: &Json, other: &Json) -> Vec<Figure> {
     headlines(base)
         .into_iter()
         .zip(headlines(other))
-        .map(|((headline, base), (_, other))| Figure {
+        .map(|((headline, b), (_, o))| Figure {
             headline,
-            base,
-            other,
+            base: b,
+            other: o,
+            comparable: headline
+                .of
+                .is_none_or(|of| value_at(base, of) == value_at(other, of)),
         })
         .collect()
 }
@@ -206,9 +215,11 @@ mod tests {
                 name: "b",
                 unit: "s",
                 better,
+                of: None,
             },
             base: Some(base),
             other: Some(other),
+            comparable: true,
         }
     }
 
@@ -290,5 +301,23 @@ mod tests {
         };
         assert!((at(0) - 0.01).abs() < 1e-12);
         assert!((at(1) + 0.05).abs() < 1e-12);
+    }
+
+    /// The lap times of two tracks have no difference; of one track they have.
+    #[test]
+    fn figures_of_different_things_have_no_difference() {
+        let report = |track: &str, t: f64| json!({ "lap": { "track": track, "time_s": t } });
+        let lap = |base: &Json, other: &Json| {
+            figures(base, other)
+                .into_iter()
+                .find(|f| f.headline.path == "lap.time_s")
+                .unwrap()
+        };
+        let across = lap(&report("fs-autocross", 52.4), &report("fs-endurance", 51.7));
+        assert_eq!((across.base, across.other), (Some(52.4), Some(51.7)));
+        assert_eq!((across.delta(), across.better()), (None, None));
+        let same = lap(&report("fs-autocross", 52.4), &report("fs-autocross", 52.0));
+        assert!((same.delta().unwrap() + 0.4).abs() < 1e-12);
+        assert_eq!(same.better(), Some("other"));
     }
 }

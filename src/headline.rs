@@ -21,6 +21,10 @@ pub struct Headline {
     pub name: &'static str,
     pub unit: &'static str,
     pub better: Better,
+    /// The path of what the figure is of, where that can differ between setups (the lap
+    /// time: of the selected track): two setups' figures of different things have no
+    /// difference.
+    pub of: Option<&'static str>,
 }
 
 /// A headline figure (or a screen's own figure compared like one).
@@ -35,6 +39,21 @@ pub const fn figure(
         name,
         unit,
         better,
+        of: None,
+    }
+}
+
+/// A headline figure of what the report says at `of` ([`Headline::of`]).
+const fn figure_of(
+    path: &'static str,
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    of: &'static str,
+) -> Headline {
+    Headline {
+        of: Some(of),
+        ..figure(path, name, unit, better)
     }
 }
 
@@ -122,7 +141,13 @@ pub const HEADLINES: &[Headline] = &[
         Better::Higher,
     ),
     figure("limits.top_speed_mps", "top speed", "m/s", Better::Higher),
-    figure("lap.time_s", "lap time, selected track", "s", Better::Lower),
+    figure_of(
+        "lap.time_s",
+        "lap time, selected track",
+        "s",
+        Better::Lower,
+        "lap.track",
+    ),
     figure(
         "events.points_total",
         "dynamic events, points",
@@ -137,14 +162,17 @@ pub const HEADLINES: &[Headline] = &[
     ),
 ];
 
-/// The value at a dotted path (object keys and array indices), if it is a number.
+/// The value at a dotted path (object keys and array indices).
+pub fn value_at<'j>(json: &'j Json, path: &str) -> Option<&'j Json> {
+    path.split('.').try_fold(json, |node, step| match node {
+        Json::Array(items) => items.get(step.parse::<usize>().ok()?),
+        _ => node.get(step),
+    })
+}
+
+/// The value at a dotted path, if it is a number.
 pub fn number_at(json: &Json, path: &str) -> Option<f64> {
-    path.split('.')
-        .try_fold(json, |node, step| match node {
-            Json::Array(items) => items.get(step.parse::<usize>().ok()?),
-            _ => node.get(step),
-        })
-        .and_then(Json::as_f64)
+    value_at(json, path).and_then(Json::as_f64)
 }
 
 /// Every headline figure of a report, with its value where the report has one.

@@ -818,6 +818,10 @@ fn a_baseline_lap_on_another_track_has_no_sector_or_corner_deltas() {
         key(&mut app, KeyCode::Char('d'));
     }
     let text = screen(&app, 120, 40);
+    // The header's lap time: two tracks' times, side by side, with no difference.
+    let line = text.lines().find(|l| l.starts_with(" base")).unwrap();
+    let after = line.split(" lap ").nth(1).unwrap_or_default();
+    assert_eq!(after.split_whitespace().nth(1), Some("Δ(none)"), "{line}");
     let rows = panel_rows(&text, "sectors and corners");
     assert!(
         rows.iter()

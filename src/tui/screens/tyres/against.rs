@@ -89,6 +89,7 @@ pub(super) fn figures_at(app: &App, case: &LoadCase) -> Vec<(Shown, Figure)> {
                 headline,
                 base: base.map(|(c, s)| read(c, s)).filter(|v| v.is_finite()),
                 other: Some(read(case, own)).filter(|v| v.is_finite()),
+                comparable: true,
             };
             (shown, figure)
         })
