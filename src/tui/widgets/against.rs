@@ -279,6 +279,15 @@ pub fn table_delta_along(
     })
 }
 
+/// A Δ cell's text for a column too narrow for `(none)`: `none`.
+pub fn in_few_letters(delta: String) -> String {
+    if delta == "(none)" {
+        "none".into()
+    } else {
+        delta
+    }
+}
+
 /// The text of a difference `delta` finds against the baseline's table of the same id.
 fn delta_text(
     app: &App,

@@ -16,7 +16,7 @@ use crate::table::{Rows, Table};
 use crate::text::short_number;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::widgets::against::{self, Digits, table_delta};
+use crate::tui::widgets::against::{self, Digits, in_few_letters, table_delta};
 use crate::tui::widgets::text::fit;
 
 /// Significant figures of times and points.
@@ -397,9 +397,10 @@ fn texts(
                 (false, _) => return grid.text(&rows.cell(row, key), digits),
             };
             // A narrow difference column says it in fewer letters.
-            match text.as_str() {
-                "(none)" if width < 7 => "none".into(),
-                _ => text,
+            if width < 7 {
+                in_few_letters(text)
+            } else {
+                text
             }
         })
         .collect()

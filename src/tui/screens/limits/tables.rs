@@ -9,7 +9,7 @@ use crate::car::Limits;
 use crate::table::Cell;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::widgets::against::{Digits, table_delta, table_delta_along};
+use crate::tui::widgets::against::{Digits, in_few_letters, table_delta, table_delta_along};
 use crate::tui::widgets::text::fit;
 
 /// The skidpad's figures differ in the fourth figure between setups worth comparing.
@@ -207,9 +207,9 @@ pub(super) fn at_each_speed(
         (true, true) => (10, 7),
         (false, true) => (5, 6),
     };
-    let by_shown = !against || wide;
-    // Narrow with a baseline, the speeds and the limits are written to four characters at
-    // most (the limits to 0.01 g), so each keeps a space before it.
+    // Narrow with a baseline, what limits each is left out and the speeds and the limits are
+    // written to four characters at most (the limits to 0.01 g), so each keeps a space
+    // before it.
     let compact = against && !wide;
     let speed_width = if compact { 5 } else { 6 };
     // Narrow with a baseline, the headings are short and the legend says the unit.
@@ -236,7 +236,7 @@ pub(super) fn at_each_speed(
     for (k, row) in all.iter().enumerate().skip(first).take(room) {
         let limit = |key: &str, by: &str| {
             let by = match rows.cell(row, by) {
-                Cell::Text(_) if !by_shown => String::new(),
+                Cell::Text(_) if compact => String::new(),
                 Cell::Text(t) if wide && !against => format!(" {t}"),
                 Cell::Text(t) => format!(" {}", t.chars().next().unwrap_or(' ')),
                 _ => String::new(),
@@ -251,20 +251,17 @@ pub(super) fn at_each_speed(
                 fit(&format!("{v}{by}"), value - 1, theme.ellipsis())
             );
             if against {
-                // Narrow, to 0.01 g as the limits are.
-                let digits = if wide {
-                    Digits::Significant(DIGITS)
-                } else {
+                // Compact, to 0.01 g as the limits are.
+                let digits = if compact {
                     Digits::Decimals(2)
+                } else {
+                    Digits::Significant(DIGITS)
                 };
                 let d = rows
                     .table
                     .and_then(|t| table_delta_along(app, t, row, (&[], "speed_mps", key), digits))
                     .unwrap_or_default();
-                let d = match d.as_str() {
-                    "(none)" if !wide => "none".to_string(),
-                    _ => d,
-                };
+                let d = if compact { in_few_letters(d) } else { d };
                 text += &format!("{:>delta$}", fit(&d, delta - 1, theme.ellipsis()));
             }
             text
@@ -288,10 +285,10 @@ pub(super) fn at_each_speed(
         });
     }
     if !wide {
-        let legend = if by_shown {
-            "f front, r rear, p powertrain"
-        } else {
+        let legend = if compact {
             "g; Δ: the baseline's at the same speed"
+        } else {
+            "f front, r rear, p powertrain"
         };
         lines.push(Line::styled(legend.to_string(), theme.dim()));
     }
