@@ -8,6 +8,11 @@
 //! re-runs), the p99 of the first wave alone and of the whole answer, against the budgets, and
 //! each setup's cold solve. With 30 samples p99 is the second-largest time. Budgets are
 //! reported, not asserted.
+//!
+//! Last, an edit made while a costly part runs on the workbench's worker (the acceleration
+//! studies, the events sensitivity): the mass nudged, and nudged back once that part has run
+//! for 10 ms; the time from the second nudge to its first answer, which the part's stop
+//! between its re-solves keeps short.
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -15,6 +20,7 @@ use std::time::{Duration, Instant};
 use trackside::setup::fields::{Field, Kind, Value, fields};
 use trackside::setup::{self, Setup, files, rules};
 use trackside::solve::{Part, Solver};
+use trackside::tui::worker::Worker;
 
 /// Nudges per field; `LATENCY_NUDGES` takes fewer (or more) on a busy machine.
 fn nudges() -> usize {
@@ -125,6 +131,54 @@ fn budget(group: &str) -> f64 {
 
 fn verdict(p99: f64, budget: f64) -> &'static str {
     if p99 <= budget { "met" } else { "NOT MET" }
+}
+
+/// Until the worker's latest answer to `id` passes `wanted`; `None` when it went past.
+fn poll(worker: &Worker, id: u64, wanted: impl Fn(&[Part]) -> bool) -> Option<Instant> {
+    loop {
+        if let Some(answer) = worker.answer(id) {
+            if wanted(&answer.results.solving) {
+                return Some(Instant::now());
+            }
+            if answer.is_whole() {
+                return None;
+            }
+        }
+        std::thread::sleep(Duration::from_micros(200));
+    }
+}
+
+/// An edit while `part` runs on a worker: the time from the edit to its first answer.
+fn edit_during(setup: &Setup, part: Part) -> Vec<Duration> {
+    let worker = Worker::start(Box::default());
+    let mut id = 1;
+    worker.request(id, setup.clone());
+    worker.wait(id);
+    let mut times = Vec::new();
+    let mut heavier = false;
+    while times.len() < nudges() {
+        heavier = !heavier;
+        let mut edited = setup.clone();
+        if heavier {
+            edited.vehicle.mass_kg += 1.0;
+        }
+        id += 1;
+        worker.request(id, edited.clone());
+        // The part has just begun (every part before it is in).
+        if poll(&worker, id, |solving| solving.first() == Some(&part)).is_none() {
+            continue;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+        id += 1;
+        let start = Instant::now();
+        edited.vehicle.mass_kg -= if heavier { 1.0 } else { -1.0 };
+        worker.request(id, edited);
+        if let Some(answered) = poll(&worker, id, |_| true) {
+            times.push(answered - start);
+        }
+        worker.wait(id);
+    }
+    times
 }
 
 fn main() {
@@ -271,4 +325,17 @@ fn main() {
         verdict(p99, HEADLINE_MS),
         verdict(whole, ANYTHING_MS)
     );
+    println!(
+        "\nan edit while a costly part runs on the worker (the mass nudged back 10 ms into it; {} edits), to its first answer, ms:",
+        nudges()
+    );
+    for (name, file) in &setups {
+        for part in [Part::AccelStudies, Part::EventsSensitivity] {
+            let [p50, p99, max] = percentiles(&mut edit_during(&file.setup, part));
+            println!(
+                "  {name:<18} during the {:<22} p50 {p50:6.2} p99 {p99:6.2} max {max:6.2}",
+                part.name()
+            );
+        }
+    }
 }

@@ -24,6 +24,7 @@ pub mod resources;
 pub mod ride;
 pub mod setup;
 pub mod solve;
+pub mod stop;
 pub mod sweep;
 pub mod table;
 pub mod text;

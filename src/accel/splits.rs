@@ -29,8 +29,9 @@ pub const SPLITS_TABLE: &str = "accel_splits";
 /// Acceleration screen's header shows them.
 pub const TIME_KEYS: [&str; 4] = ["t_75m_event_s", "t_75m_s", "t_100m_s", "t_0_100kmh_s"];
 
-/// The splits of one run; `None` where the run never got there.
-#[derive(Debug, Clone, PartialEq)]
+/// The splits of one run; `None` where the run never got there (all of them in the default,
+/// which stands in for a run a stopped study skipped).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Splits {
     pub t_75m_event_s: Option<f64>,
     pub t_75m_s: Option<f64>,

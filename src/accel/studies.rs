@@ -8,6 +8,7 @@ use super::sensitivity::{Sensitivity, sensitivities_with};
 use super::slip_study::SlipStudy;
 use super::study_inputs::{Runs, StudyInputs};
 use crate::setup::choice::Choice;
+use crate::stop::Stop;
 use crate::table::{Cell, Column, Table};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -21,11 +22,21 @@ pub struct AccelStudies {
 
 impl AccelStudies {
     pub fn of(inputs: &StudyInputs) -> AccelStudies {
-        let runs = Runs::new(&inputs.run);
+        AccelStudies::with_runs(inputs, &Runs::new(&inputs.run))
+    }
+
+    /// The studies, or `None` when `stop` said stop before they were done.
+    pub fn unless_stopped(inputs: &StudyInputs, stop: Stop) -> Option<AccelStudies> {
+        let runs = Runs::until(&inputs.run, stop);
+        let studies = AccelStudies::with_runs(inputs, &runs);
+        (!runs.stopped()).then_some(studies)
+    }
+
+    fn with_runs(inputs: &StudyInputs, runs: &Runs) -> AccelStudies {
         let (cg, slip, sensitivity) = std::thread::scope(|scope| {
-            let cg = scope.spawn(|| CgStudy::with_runs(inputs, &runs));
-            let slip = scope.spawn(|| SlipStudy::with_runs(&inputs.run, &runs));
-            let sensitivity = sensitivities_with(inputs, &runs);
+            let cg = scope.spawn(|| CgStudy::with_runs(inputs, runs));
+            let slip = scope.spawn(|| SlipStudy::with_runs(&inputs.run, runs));
+            let sensitivity = sensitivities_with(inputs, runs);
             (cg.join(), slip.join(), sensitivity)
         });
         // A panic inside a study is a bug; surface it rather than hide it.

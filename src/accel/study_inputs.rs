@@ -9,6 +9,7 @@ use super::{AccelInputs, DT_S, Sample, Splits, simulate};
 use crate::derived::air_density_kg_m3;
 use crate::setup::Setup;
 use crate::setup::choice::Layout;
+use crate::stop::{Stop, never};
 use crate::tyre::Tyre;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -73,14 +74,28 @@ pub fn splits_of(inputs: &AccelInputs) -> Outcome {
 pub struct Runs<'a> {
     own_inputs: &'a AccelInputs,
     own: OnceLock<Outcome>,
+    /// Once it says stop, the other runs are skipped (their outcome reached nothing) and the
+    /// studies made of them are dropped ([`crate::stop`]).
+    stop: Stop<'a>,
 }
 
 impl<'a> Runs<'a> {
     pub fn new(own_inputs: &'a AccelInputs) -> Runs<'a> {
+        Runs::until(own_inputs, &never)
+    }
+
+    /// Runs whose work ends when `stop` says so.
+    pub fn until(own_inputs: &'a AccelInputs, stop: Stop<'a>) -> Runs<'a> {
         Runs {
             own_inputs,
             own: OnceLock::new(),
+            stop,
         }
+    }
+
+    /// Whether the runs were told to stop: what they gave since is not to be used.
+    pub fn stopped(&self) -> bool {
+        (self.stop)()
     }
 
     /// The outcome of the setup's own run.
@@ -92,6 +107,8 @@ impl<'a> Runs<'a> {
     pub fn of(&self, inputs: &AccelInputs) -> Outcome {
         if inputs == self.own_inputs {
             self.own().clone()
+        } else if self.stopped() {
+            Outcome::default()
         } else {
             splits_of(inputs)
         }

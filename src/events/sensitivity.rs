@@ -26,6 +26,7 @@ use crate::car::{Car, CarInputs};
 use crate::lap::{GgvTable, LapInputs, Laps};
 use crate::setup::fields::{Kind, Value, field};
 use crate::setup::{Setup, rules};
+use crate::stop::{Stop, never};
 use crate::tyre::axle::{AxleSet, TyreInputs};
 
 /// What the re-solves read: the setup less what no event time or energy depends on (its
@@ -120,6 +121,18 @@ pub struct SensitivityRuns {
 
 impl SensitivityRuns {
     pub fn of(inputs: &SensitivityInputs) -> SensitivityRuns {
+        SensitivityRuns::until(inputs, &never)
+    }
+
+    /// The re-solves, or `None` when `stop` said stop before they were done (the keys not
+    /// yet begun are not solved).
+    pub fn unless_stopped(inputs: &SensitivityInputs, stop: Stop) -> Option<SensitivityRuns> {
+        let runs = SensitivityRuns::until(inputs, stop);
+        (!stop()).then_some(runs)
+    }
+
+    /// The re-solves, a key begun only while `stop` says go on.
+    fn until(inputs: &SensitivityInputs, stop: Stop) -> SensitivityRuns {
         let setup = &inputs.setup;
         let moved: Vec<Option<(f64, f64)>> = PARAMETERS
             .iter()
@@ -130,6 +143,9 @@ impl SensitivityRuns {
             .zip(&moved)
             .map(|((key, _), m)| {
                 let (v, _) = (*m)?;
+                if stop() {
+                    return None;
+                }
                 let mut edited = setup.clone();
                 field(key)?.apply(&mut edited, Value::Real(v));
                 Some(match rules::check(&edited).first() {

@@ -35,7 +35,23 @@ impl<I: PartialEq, O> Cached<I, O> {
         if let Some(out) = self.current(&inputs) {
             return out;
         }
-        let out = Arc::new(analysis(&inputs));
+        let out = analysis(&inputs);
+        self.keep(inputs, out)
+    }
+
+    /// As [`Cached::get`], for an analysis that may be stopped ([`crate::stop`]): when it
+    /// gives nothing, so does this, and the cache keeps what it had.
+    pub fn try_get(&mut self, inputs: I, analysis: impl FnOnce(&I) -> Option<O>) -> Option<Arc<O>> {
+        if let Some(out) = self.current(&inputs) {
+            return Some(out);
+        }
+        let out = analysis(&inputs)?;
+        Some(self.keep(inputs, out))
+    }
+
+    /// Keeps `out` as the output for `inputs`.
+    fn keep(&mut self, inputs: I, out: O) -> Arc<O> {
+        let out = Arc::new(out);
         self.runs += 1;
         self.last = Some((inputs, Arc::clone(&out)));
         out

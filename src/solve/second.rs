@@ -19,6 +19,7 @@ use crate::events::{Events, EventsSensitivity, SensitivityInputs, SensitivityRun
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs};
 use crate::lap::{GgvTable, Laps};
+use crate::stop::{Stop, never};
 use crate::tyre::analysis::TyreAnalysis;
 use crate::tyre::axle::AxleSet;
 use crate::tyre::cleat_runs::{CleatInputs, CleatRuns};
@@ -216,8 +217,11 @@ impl Solver {
             });
             let cleats = wanted(Part::CleatRuns)
                 .then(|| fork(s, true, || cleat_part(tyre_cleat, tyres, second)));
-            let studies = wanted(Part::AccelStudies)
-                .then(|| fork(s, true, || studies_part(accel_studies, second)));
+            let studies = wanted(Part::AccelStudies).then(|| {
+                fork(s, true, || {
+                    Landed::AccelStudies(accel_studies.get(second.study.clone(), AccelStudies::of))
+                })
+            });
             let runs = wanted(Part::EventsSensitivity).then(|| {
                 fork(s, true, || {
                     sensitivity_runs.get(second.sensitivity.clone(), SensitivityRuns::of)
@@ -247,8 +251,15 @@ impl Solver {
     /// `None` when nothing is left (or `results` are not this solver's last: a newer solve
     /// has superseded them).
     pub fn solve_next(&mut self, results: &mut Results) -> Option<Part> {
+        self.solve_next_until(results, &never)
+    }
+
+    /// [`Solver::solve_next`], given up when `stop` says so during the part's re-solves
+    /// (the events sensitivity, the acceleration studies): then `None`, the part still in
+    /// [`Results::solving`] and nothing of it kept.
+    pub fn solve_next_until(&mut self, results: &mut Results, stop: Stop) -> Option<Part> {
         let part = *results.solving.first()?;
-        self.solve_part(results, part).then_some(part)
+        self.solve_part(results, part, stop).then_some(part)
     }
 
     /// Solves the `parts` of the second wave `results` are still waiting for, one after
@@ -259,14 +270,15 @@ impl Solver {
             parts.contains(&p) || p == Part::Laps && parts.contains(&Part::EventsSensitivity)
         };
         for part in Part::ALL.into_iter().filter(|p| asked(*p)) {
-            if results.is_solving(part) && !self.solve_part(results, part) {
+            if results.is_solving(part) && !self.solve_part(results, part, &never) {
                 return;
             }
         }
     }
 
-    /// Solves `part` into `results`; false when `results` are not this solver's last.
-    fn solve_part(&mut self, results: &mut Results, part: Part) -> bool {
+    /// Solves `part` into `results`; false when `results` are not this solver's last or
+    /// `stop` said stop.
+    fn solve_part(&mut self, results: &mut Results, part: Part, stop: Stop) -> bool {
         let generation = results.generation;
         let (mut slots, Some((last, second))) = self.slots() else {
             return false;
@@ -275,7 +287,10 @@ impl Solver {
             return false;
         }
         let events = Arc::clone(&results.events);
-        results.land(slots.solve(part, second, &events));
+        let Some(landed) = slots.solve(part, second, &events, stop) else {
+            return false;
+        };
+        results.land(landed);
         true
     }
 }
@@ -291,20 +306,37 @@ impl Slots<'_> {
             Part::EventsSensitivity => self.sensitivity_runs.current(&w.sensitivity).is_some(),
         };
         // Current stages answer at once (and what puts them together is cached too).
-        current.then(|| self.solve(part, w, events))
+        if current {
+            self.solve(part, w, events, &never)
+        } else {
+            None
+        }
     }
 
-    /// `part` solved; the events sensitivity compares against the setup's `events`.
-    fn solve(&mut self, part: Part, w: &SecondWave, events: &Arc<Events>) -> Landed {
-        match part {
+    /// `part` solved, or `None` when `stop` stopped its re-solves; the events sensitivity
+    /// compares against the setup's `events`.
+    fn solve(
+        &mut self,
+        part: Part,
+        w: &SecondWave,
+        events: &Arc<Events>,
+        stop: Stop,
+    ) -> Option<Landed> {
+        Some(match part {
             Part::Laps => laps_part(self.lap_envelope, self.laps, self.events, &w.laps),
             Part::TangentSpeeds => tangent_part(self.tangent_speeds, self.handling_whole, w),
             Part::CleatRuns => cleat_part(self.tyre_cleat, self.tyres, w),
-            Part::AccelStudies => studies_part(self.accel_studies, w),
+            Part::AccelStudies => Landed::AccelStudies(
+                self.accel_studies
+                    .try_get(w.study.clone(), |i| AccelStudies::unless_stopped(i, stop))?,
+            ),
             Part::EventsSensitivity => {
-                sensitivity_part(self.sensitivity_runs, self.events_sensitivity, w, events)
+                let runs = self.sensitivity_runs.try_get(w.sensitivity.clone(), |i| {
+                    SensitivityRuns::unless_stopped(i, stop)
+                })?;
+                sensitivity_table(self.events_sensitivity, runs, Arc::clone(events))
             }
-        }
+        })
     }
 }
 
@@ -328,10 +360,6 @@ fn cleat_part(
 ) -> Landed {
     let runs = cleat.get(w.cleat.clone(), CleatRuns::of);
     Landed::CleatRuns(assemble_tyres(tyres, w, Some(runs), true))
-}
-
-fn studies_part(studies: &mut Cached<StudyInputs, AccelStudies>, w: &SecondWave) -> Landed {
-    Landed::AccelStudies(studies.get(w.study.clone(), AccelStudies::of))
 }
 
 /// The laps of `w` when the lap envelope and the laps are kept.
@@ -364,16 +392,6 @@ fn laps_part(
     let laps = laps.get(parts, |p| Laps::of(&p.limits.0.car, &p.table.0, &p.inputs));
     let events = score_events(events, w, &laps, true);
     Landed::Laps(laps, events)
-}
-
-fn sensitivity_part(
-    runs: &mut Cached<SensitivityInputs, SensitivityRuns>,
-    table: &mut Cached<SensitivityParts, EventsSensitivity>,
-    w: &SecondWave,
-    events: &Arc<Events>,
-) -> Landed {
-    let runs = runs.get(w.sensitivity.clone(), SensitivityRuns::of);
-    sensitivity_table(table, runs, Arc::clone(events))
 }
 
 /// The sensitivity table: the re-solves scored against the setup's `events`.

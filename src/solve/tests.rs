@@ -306,3 +306,31 @@ fn a_solve_of_some_sections_makes_them_current_and_re_runs_no_other_analysis() {
         }
     }
 }
+
+#[test]
+fn a_part_stopped_during_its_re_solves_is_left_to_solve_and_nothing_of_it_is_kept() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let setup = crate::setup::builtin(&[]).unwrap().setup;
+    let mut solver = Solver::default();
+    let mut results = solver.solve_headline(&setup);
+    for part in [Part::Laps, Part::TangentSpeeds, Part::CleatRuns] {
+        assert_eq!(solver.solve_next(&mut results), Some(part));
+    }
+    for part in [Part::AccelStudies, Part::EventsSensitivity] {
+        let runs = |s: &Solver| (s.accel_studies.runs, s.sensitivity_runs.runs);
+        let before = runs(&solver);
+        // Go on for the first look, stop from the second: the part is cut short mid-way.
+        let looks = AtomicUsize::new(0);
+        let stop = || looks.fetch_add(1, Ordering::Relaxed) >= 1;
+        assert_eq!(solver.solve_next_until(&mut results, &stop), None);
+        assert!(looks.load(Ordering::Relaxed) >= 2, "{part:?} looked once");
+        assert_eq!(results.solving.first(), Some(&part));
+        assert_eq!(runs(&solver), before, "{part:?} kept a cut-short run");
+        assert_eq!(solver.solve_next(&mut results), Some(part));
+    }
+    let report = |r: &Results| {
+        let file = crate::setup::builtin(&[]).unwrap();
+        crate::report::json(&file, r).to_string()
+    };
+    assert_eq!(report(&results), report(&solve(&setup)));
+}

@@ -2,8 +2,13 @@
 //! edits (a held arrow key) is solved once, for the latest setup, and the results come in
 //! waves: the headline figures first, then each costly view as it lands. A newer request
 //! supersedes the rest of an older one's second wave: the worker looks for one before each
-//! part and, when there is one, leaves the old results and solves the new setup.
+//! part and, when there is one, leaves the old results and solves the new setup. The parts
+//! made of many re-solves (the events sensitivity, the acceleration studies) also look
+//! between their re-solves and give up at once ([`crate::stop`]), so a newer edit waits
+//! for at most one re-solve, not the whole table.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -29,6 +34,8 @@ impl Answer {
 
 pub struct Worker {
     requests: Sender<(u64, Setup)>,
+    /// The number of the newest request sent: a part being solved for another one stops.
+    newest: Arc<AtomicU64>,
     answers: Receiver<Answer>,
     _thread: JoinHandle<()>,
 }
@@ -38,6 +45,8 @@ impl Worker {
     pub fn start(mut solver: Box<Solver>) -> Worker {
         let (requests, inbox) = channel::<(u64, Setup)>();
         let (outbox, answers) = channel();
+        let newest = Arc::new(AtomicU64::new(0));
+        let newest_seen = Arc::clone(&newest);
         let thread = std::thread::spawn(move || {
             let mut newer = None;
             while let Some(mut request) = newer.take().or_else(|| inbox.recv().ok()) {
@@ -46,6 +55,7 @@ impl Worker {
                     request = later;
                 }
                 let start = Instant::now();
+                let superseded = || newest_seen.load(Ordering::Relaxed) != request.0;
                 let mut results = solver.solve_headline(&request.1);
                 loop {
                     let answer = Answer {
@@ -60,7 +70,7 @@ impl Worker {
                         newer = Some(later);
                         break;
                     }
-                    if solver.solve_next(&mut results).is_none() {
+                    if solver.solve_next_until(&mut results, &superseded).is_none() {
                         break;
                     }
                 }
@@ -68,6 +78,7 @@ impl Worker {
         });
         Worker {
             requests,
+            newest,
             answers,
             _thread: thread,
         }
@@ -75,6 +86,7 @@ impl Worker {
 
     /// Asks for `setup` to be solved; false when the worker has stopped.
     pub fn request(&self, id: u64, setup: Setup) -> bool {
+        self.newest.store(id, Ordering::Relaxed);
         self.requests.send((id, setup)).is_ok()
     }
 
