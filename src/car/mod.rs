@@ -6,6 +6,7 @@
 pub mod envelope;
 pub mod ggv;
 pub mod inputs;
+pub mod keys;
 pub mod limits;
 pub mod loads;
 pub mod powertrain;

@@ -5,11 +5,12 @@ use serde_json::{Value as Json, json};
 
 use super::Limits;
 use super::ggv::{Ggv, SpeedLimits};
+use super::keys as k;
 use super::roll::front_roll_stiffness_share;
 use super::search::Limit;
 use super::skidpad::{Lap, Skidpad};
 use crate::derived::G;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE};
 
 const WHY: &str = "not finite for this setup";
 
@@ -36,28 +37,28 @@ fn limit_cells(limit: &Result<Limit, String>) -> [Cell; 2] {
 }
 
 const SPEED_COLUMNS: [(&str, &str, &str); 7] = [
-    ("speed_mps", "speed", "m/s"),
-    ("lateral_max_g", "lateral limit, ax = 0", "g"),
-    ("lateral_limited_by", "lateral limited by", ""),
-    ("drive_max_g", "driving limit, ay = 0", "g"),
-    ("drive_limited_by", "driving limited by", ""),
-    ("brake_max_g", "braking limit, ay = 0", "g"),
-    ("brake_limited_by", "braking limited by", ""),
+    (k::SPEED_MPS, "speed", "m/s"),
+    (k::LATERAL_MAX_G, "lateral limit, ax = 0", "g"),
+    (k::LATERAL_LIMITED_BY, "lateral limited by", ""),
+    (k::DRIVE_MAX_G, "driving limit, ay = 0", "g"),
+    (k::DRIVE_LIMITED_BY, "driving limited by", ""),
+    (k::BRAKE_MAX_G, "braking limit, ay = 0", "g"),
+    (k::BRAKE_LIMITED_BY, "braking limited by", ""),
 ];
 const GGV_COLUMNS: [(&str, &str, &str); 5] = [
-    ("speed_mps", "speed", "m/s"),
-    ("direction_deg", "direction from +ax to +ay", "deg"),
-    ("ax_g", "ax at the limit", "g"),
-    ("ay_g", "ay at the limit", "g"),
-    ("limited_by", "limited by", ""),
+    (k::SPEED_MPS, "speed", "m/s"),
+    (k::DIRECTION_DEG, "direction from +ax to +ay", "deg"),
+    (k::AX_G, "ax at the limit", "g"),
+    (k::AY_G, "ay at the limit", "g"),
+    (k::LIMITED_BY, "limited by", ""),
 ];
 const SKIDPAD_COLUMNS: [(&str, &str, &str); 6] = [
-    ("lap", "lap", ""),
-    ("time_s", "lap time", "s"),
-    ("speed_mps", "speed", "m/s"),
-    ("lateral_g", "lateral acceleration", "g"),
-    ("radius_m", "radius", "m"),
-    ("limited_by", "limited by", ""),
+    (k::LAP, "lap", ""),
+    (k::TIME_S, "lap time", "s"),
+    (k::SPEED_MPS, "speed", "m/s"),
+    (k::LATERAL_G, "lateral acceleration", "g"),
+    (k::RADIUS_M, "radius", "m"),
+    (k::LIMITED_BY, "limited by", ""),
 ];
 
 fn speed_rows(ggv: &Ggv) -> Vec<Vec<Cell>> {
@@ -107,19 +108,23 @@ fn mean_lap(s: &Skidpad) -> Lap {
 }
 
 fn skidpad_rows(s: &Skidpad) -> Vec<Vec<Cell>> {
-    [("left", s.left), ("right", s.right), ("mean", mean_lap(s))]
-        .into_iter()
-        .map(|(name, lap)| {
-            vec![
-                Cell::from(name),
-                num(lap.time_s),
-                num(lap.speed_mps),
-                num(lap.lateral_mps2 / G),
-                num(s.radius_m),
-                Cell::from(lap.limited_by.name()),
-            ]
-        })
-        .collect()
+    [
+        (k::LEFT, s.left),
+        (k::RIGHT, s.right),
+        (k::MEAN, mean_lap(s)),
+    ]
+    .into_iter()
+    .map(|(name, lap)| {
+        vec![
+            Cell::from(name),
+            num(lap.time_s),
+            num(lap.speed_mps),
+            num(lap.lateral_mps2 / G),
+            num(s.radius_m),
+            Cell::from(lap.limited_by.name()),
+        ]
+    })
+    .collect()
 }
 
 impl Limits {
@@ -138,19 +143,19 @@ impl Limits {
         };
         vec![
             Table::of(
-                "limits_speed",
+                k::SPEED_TABLE,
                 "Limits at each speed",
                 &SPEED_COLUMNS,
                 speed,
             ),
             Table::of(
-                "limits_ggv",
+                k::GGV_TABLE,
                 "g-g-V envelope: the largest acceleration in each direction",
                 &GGV_COLUMNS,
                 ggv,
             ),
             Table::of(
-                "limits_skidpad",
+                k::SKIDPAD_TABLE,
                 "Skidpad: steady-state limit on the circle",
                 &SKIDPAD_COLUMNS,
                 skidpad,
@@ -172,42 +177,42 @@ impl Limits {
             ]
         };
         Table::of(
-            "limits_car",
+            k::CAR_TABLE,
             "The quasi-steady car",
             &[
-                ("key", "key", ""),
-                ("quantity", "quantity", ""),
-                ("value", "value", ""),
-                ("unit", "unit", ""),
+                (KEY, "key", ""),
+                (QUANTITY, "quantity", ""),
+                (VALUE, "value", ""),
+                (UNIT, "unit", ""),
             ],
             vec![
-                row("top_speed_mps", "top speed", car.top_speed_mps(), "m/s"),
+                row(k::TOP_SPEED_MPS, "top speed", car.top_speed_mps(), "m/s"),
                 row(
-                    "front_roll_stiffness_nm_per_rad",
+                    k::FRONT_ROLL_STIFFNESS_NM_PER_RAD,
                     "front roll stiffness",
                     roll[0],
                     "N·m/rad",
                 ),
                 row(
-                    "rear_roll_stiffness_nm_per_rad",
+                    k::REAR_ROLL_STIFFNESS_NM_PER_RAD,
                     "rear roll stiffness",
                     roll[1],
                     "N·m/rad",
                 ),
                 row(
-                    "front_roll_stiffness_share",
+                    k::FRONT_ROLL_STIFFNESS_SHARE,
                     "front share of roll stiffness",
                     front_roll_stiffness_share(roll),
                     "-",
                 ),
                 row(
-                    "front_lateral_transfer_n_per_g",
+                    k::FRONT_LATERAL_TRANSFER_N_PER_G,
                     "front lateral load transfer per g",
                     transfer[0],
                     "N",
                 ),
                 row(
-                    "rear_lateral_transfer_n_per_g",
+                    k::REAR_LATERAL_TRANSFER_N_PER_G,
                     "rear lateral load transfer per g",
                     transfer[1],
                     "N",

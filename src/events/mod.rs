@@ -5,6 +5,7 @@
 
 pub mod analysis;
 pub mod energy;
+pub mod keys;
 pub mod points;
 pub mod reason;
 pub mod sensitivity;

@@ -18,6 +18,7 @@
 use rayon::prelude::*;
 
 use super::analysis::{EventTimes, Events, Scores};
+use super::keys;
 use super::settings::{EventsSettings, kwh};
 use crate::accel::{AccelInputs, splits_of};
 use crate::car::roll::{front_roll_stiffness_share, roll_stiffness_nm_per_rad};
@@ -90,11 +91,11 @@ const PARAMETERS: [(&str, &str); 9] = [
 
 /// The events of a row, in table order.
 pub const EVENTS: [&str; 5] = [
-    "acceleration",
-    "skidpad",
-    "autocross",
-    "endurance",
-    "efficiency",
+    keys::ACCELERATION,
+    keys::SKIDPAD,
+    keys::AUTOCROSS,
+    keys::ENDURANCE,
+    keys::EFFICIENCY,
 ];
 
 /// One key moved by one step and re-solved.

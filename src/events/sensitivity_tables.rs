@@ -3,20 +3,21 @@
 
 use serde_json::{Value as Json, json};
 
+use super::keys as k;
 use super::reason;
 use super::sensitivity::{EVENTS, EventsSensitivity, Row};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, QUANTITY, Table, UNIT, VALUE};
 
 const COLUMNS: [(&str, &str, &str); 9] = [
-    ("parameter", "key", ""),
-    ("quantity", "quantity", ""),
-    ("value", "value", ""),
-    ("unit", "unit", ""),
-    ("step", "step", ""),
-    ("event", "event", ""),
-    ("dt_s_per_step", "Δt per step", "s"),
-    ("dpoints_per_step", "Δpoints per step", "-"),
-    ("denergy_kwh_per_step", "Δenergy per step", "kWh"),
+    (k::PARAMETER, "key", ""),
+    (QUANTITY, "quantity", ""),
+    (VALUE, "value", ""),
+    (UNIT, "unit", ""),
+    (k::STEP, "step", ""),
+    (k::EVENT, "event", ""),
+    (k::DT_S_PER_STEP, "Δt per step", "s"),
+    (k::DPOINTS_PER_STEP, "Δpoints per step", "-"),
+    (k::DENERGY_KWH_PER_STEP, "Δenergy per step", "kWh"),
 ];
 
 fn cell(v: Option<f64>, why: &str) -> Cell {
@@ -43,7 +44,7 @@ fn rows_of(r: &Row) -> Vec<Vec<Cell>> {
         .zip(&r.events)
         .map(|(event, change)| {
             let mut row = head();
-            let dt_why = if *event == "efficiency" {
+            let dt_why = if *event == k::EFFICIENCY {
                 reason::SCORED_ON_CO2
             } else {
                 unsolved
@@ -52,7 +53,7 @@ fn rows_of(r: &Row) -> Vec<Vec<Cell>> {
                 Cell::from(*event),
                 cell(change.dt_s, dt_why),
                 cell(change.dpoints, unsolved),
-                if *event == "endurance" {
+                if *event == k::ENDURANCE {
                     cell(r.denergy_kwh, unsolved)
                 } else {
                     cell(None, reason::ONLY_ENDURANCE)
@@ -63,7 +64,7 @@ fn rows_of(r: &Row) -> Vec<Vec<Cell>> {
         .collect();
     let mut total = head();
     total.extend([
-        Cell::from("total"),
+        Cell::from(k::TOTAL),
         cell(None, reason::A_SUM),
         cell(r.dpoints_total, unsolved),
         cell(None, reason::ONLY_ENDURANCE),
@@ -75,7 +76,7 @@ fn rows_of(r: &Row) -> Vec<Vec<Cell>> {
 impl EventsSensitivity {
     pub(super) fn table(&self) -> Table {
         Table::of(
-            "events_sensitivity",
+            k::SENSITIVITY_TABLE,
             "What each setup change is worth in event time and points",
             &COLUMNS,
             self.rows.iter().flat_map(rows_of).collect(),

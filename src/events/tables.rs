@@ -5,6 +5,7 @@ use serde_json::{Value as Json, json};
 
 use super::analysis::{EnduranceRun, Events};
 use super::energy::Energy;
+use super::keys as k;
 use super::points::{EfficiencyScore, Score};
 use super::reason;
 use super::settings::kwh;
@@ -23,27 +24,31 @@ fn missing(why: &str) -> Cell {
 }
 
 const EVENT_COLUMNS: [(&str, &str, &str); 7] = [
-    ("event", "event", ""),
-    ("time_s", "time", "s"),
-    ("t_min_s", "T_min (reference)", "s"),
-    ("t_max_s", "T_max (base points)", "s"),
-    ("points", "points", "-"),
-    ("max_points", "of", "-"),
-    ("points_lost", "lost to T_min", "-"),
+    (k::EVENT, "event", ""),
+    (k::TIME_S, "time", "s"),
+    (k::T_MIN_S, "T_min (reference)", "s"),
+    (k::T_MAX_S, "T_max (base points)", "s"),
+    (k::POINTS, "points", "-"),
+    (k::MAX_POINTS, "of", "-"),
+    (k::POINTS_LOST, "lost to T_min", "-"),
 ];
 
 const ENERGY_COLUMNS: [(&str, &str, &str); 11] = [
-    ("part", "part", ""),
-    ("time_s", "time", "s"),
-    ("distance_m", "distance", "m"),
-    ("wheel_propulsive_kwh", "work at the wheels, driving", "kWh"),
-    ("wheel_braking_kwh", "work at the wheels, braking", "kWh"),
-    ("drawn_kwh", "drawn (accumulator or fuel)", "kWh"),
-    ("regenerated_kwh", "regenerated", "kWh"),
-    ("net_kwh", "used, net", "kWh"),
-    ("fuel_l", "fuel", "l"),
-    ("co2_kg", "CO2 (D.13.4.1)", "kg"),
-    ("laps", "laps", "-"),
+    (k::PART, "part", ""),
+    (k::TIME_S, "time", "s"),
+    (k::DISTANCE_M, "distance", "m"),
+    (
+        k::WHEEL_PROPULSIVE_KWH,
+        "work at the wheels, driving",
+        "kWh",
+    ),
+    (k::WHEEL_BRAKING_KWH, "work at the wheels, braking", "kWh"),
+    (k::DRAWN_KWH, "drawn (accumulator or fuel)", "kWh"),
+    (k::REGENERATED_KWH, "regenerated", "kWh"),
+    (k::NET_KWH, "used, net", "kWh"),
+    (k::FUEL_L, "fuel", "l"),
+    (k::CO2_KG, "CO2 (D.13.4.1)", "kg"),
+    (k::LAPS, "laps", "-"),
 ];
 
 fn score_row(name: &str, score: &Result<Score, String>) -> Vec<Cell> {
@@ -68,7 +73,7 @@ fn efficiency_row(efficiency: &Result<EfficiencyScore, String>) -> Vec<Cell> {
     let not_timed = || missing(reason::SCORED_ON_CO2);
     match efficiency {
         Ok(e) => vec![
-            Cell::from("efficiency"),
+            Cell::from(k::EFFICIENCY),
             not_timed(),
             not_timed(),
             not_timed(),
@@ -77,7 +82,7 @@ fn efficiency_row(efficiency: &Result<EfficiencyScore, String>) -> Vec<Cell> {
             num(100.0 - e.points),
         ],
         Err(why) => vec![
-            Cell::from("efficiency"),
+            Cell::from(k::EFFICIENCY),
             not_timed(),
             not_timed(),
             not_timed(),
@@ -97,13 +102,13 @@ impl Events {
     /// kind of figure, so its sum is not a row of it.
     fn total_table(&self) -> Table {
         let row = vec![
-            Cell::from("points_total"),
+            Cell::from(k::POINTS_TOTAL),
             Cell::from("points of the dynamic events scored"),
             num(self.scores.points_total()),
             Cell::from("-"),
         ];
         Table::of(
-            "events_total",
+            k::TOTAL_TABLE,
             "FS dynamic events: the points total",
             &[
                 (KEY, "key", ""),
@@ -118,16 +123,16 @@ impl Events {
     fn events_table(&self) -> Table {
         let s = &self.scores;
         let rows = vec![
-            score_row("acceleration", &s.acceleration),
-            score_row("skidpad", &s.skidpad),
-            score_row("autocross", &s.autocross),
-            score_row("endurance", &s.endurance),
+            score_row(k::ACCELERATION, &s.acceleration),
+            score_row(k::SKIDPAD, &s.skidpad),
+            score_row(k::AUTOCROSS, &s.autocross),
+            score_row(k::ENDURANCE, &s.endurance),
             efficiency_row(&s.efficiency),
         ];
         // No total row (a numeric column holds one kind of figure): the sum is JSON
         // `events.points_total`, the headline figure.
         Table::of(
-            "events",
+            k::EVENTS_TABLE,
             "FS dynamic events: time and points (FSAE Rules 2024 D.9-D.13); their sum is JSON events.points_total",
             &EVENT_COLUMNS,
             rows,
@@ -154,7 +159,7 @@ impl Events {
                         laps(1.0),
                     ),
                     self.energy_row(
-                        "endurance",
+                        k::ENDURANCE,
                         run.time_s,
                         run.distance_m,
                         &run.total,
@@ -163,7 +168,7 @@ impl Events {
                 ]
             }
             Err(e) => vec![
-                [Cell::from("endurance"), missing(e)]
+                [Cell::from(k::ENDURANCE), missing(e)]
                     .into_iter()
                     .chain((2..ENERGY_COLUMNS.len()).map(|_| missing(reason::NO_ENDURANCE)))
                     .collect(),
@@ -174,7 +179,7 @@ impl Events {
         } else {
             "Endurance energy (fuel: the heating value of the fuel burnt)"
         };
-        Table::of("events_energy", title, &ENERGY_COLUMNS, rows)
+        Table::of(k::ENERGY_TABLE, title, &ENERGY_COLUMNS, rows)
     }
 
     fn energy_row(

@@ -33,6 +33,7 @@ mod analysis;
 pub mod axle;
 pub mod derivatives;
 mod inputs;
+pub mod keys;
 pub mod loaded;
 pub mod nonlinear;
 pub mod responses;

@@ -3,6 +3,7 @@
 
 use serde_json::{Value as Json, json};
 
+use super::keys as k;
 use super::roll_study::{BELOW_1G, RollPoint, RollStudy};
 use crate::derived::G;
 use crate::table::{Cell, Table};
@@ -10,18 +11,18 @@ use crate::table::{Cell, Table};
 const WHY: &str = "not finite for this setup";
 
 const COLUMNS: [(&str, &str, &str); 11] = [
-    ("v_mps", "V", "m/s"),
-    ("point", "point", ""),
-    ("front_share", "front share of roll stiffness", "-"),
-    ("lateral_limit_mps2", "lateral limit", "m/s²"),
-    ("lateral_limit_g", "lateral limit", "g"),
-    ("limited_by", "limiting axle", ""),
-    ("front_limit_mps2", "front axle's own limit", "m/s²"),
-    ("front_limit_g", "front axle's own limit", "g"),
-    ("rear_limit_mps2", "rear axle's own limit", "m/s²"),
-    ("rear_limit_g", "rear axle's own limit", "g"),
+    (k::V_MPS, "V", "m/s"),
+    (k::POINT, "point", ""),
+    (k::FRONT_SHARE, "front share of roll stiffness", "-"),
+    (k::LATERAL_LIMIT_MPS2, "lateral limit", "m/s²"),
+    (k::LATERAL_LIMIT_G, "lateral limit", "g"),
+    (k::LIMITED_BY, "limiting axle", ""),
+    (k::FRONT_LIMIT_MPS2, "front axle's own limit", "m/s²"),
+    (k::FRONT_LIMIT_G, "front axle's own limit", "g"),
+    (k::REAR_LIMIT_MPS2, "rear axle's own limit", "m/s²"),
+    (k::REAR_LIMIT_G, "rear axle's own limit", "g"),
     (
-        "understeer_gradient_1g_deg_per_g",
+        k::UNDERSTEER_GRADIENT_1G_DEG_PER_G,
         "understeer gradient at 1 g",
         "deg/g",
     ),
@@ -65,8 +66,8 @@ impl RollStudy {
             .flat_map(|s| {
                 s.points
                     .iter()
-                    .map(|p| row(s.v_mps, "study", p))
-                    .chain(std::iter::once(row(s.v_mps, "setup", &s.setup)))
+                    .map(|p| row(s.v_mps, k::STUDY_POINT, p))
+                    .chain(std::iter::once(row(s.v_mps, k::SETUP_POINT, &s.setup)))
             })
             .collect();
         if let Some(why) = &self.unavailable {
@@ -78,7 +79,7 @@ impl RollStudy {
             ]);
         }
         Table::of(
-            "handling_roll_study",
+            k::ROLL_STUDY_TABLE,
             "Handling: lateral limit and understeer gradient against the front share of roll \
              stiffness",
             &COLUMNS,

@@ -3,6 +3,7 @@
 
 use super::analysis::{Case, Handling};
 use super::derivatives::DESCRIBE;
+use super::keys as k;
 use crate::derived::G;
 use crate::table::{Cell, Column, Table};
 
@@ -60,9 +61,9 @@ fn table(id: &str, title: &str, columns: Vec<Column>, rows: Vec<Vec<Cell>>) -> T
 /// steer's figures (linear and nonlinear), and the nonlinear limit.
 fn derivatives(h: &Handling) -> Table {
     let mut columns = vec![
-        Column::new("case", "case", ""),
-        Column::new("balance", "balance", ""),
-        Column::new("v_mps", "V", "m/s"),
+        Column::new(k::CASE, "case", ""),
+        Column::new(k::BALANCE, "balance", ""),
+        Column::new(k::V_MPS, "V", "m/s"),
     ];
     columns.extend(DESCRIBE.iter().map(|d| {
         Column::new(
@@ -72,37 +73,37 @@ fn derivatives(h: &Handling) -> Table {
         )
     }));
     columns.extend([
-        Column::new("cf_n_per_rad", "C_f front axle", "N/rad"),
-        Column::new("cr_n_per_rad", "C_r rear axle", "N/rad"),
-        Column::new("a_m", "a, CG to front axle", "m"),
-        Column::new("k_s2_per_m2", "K stability factor", "s²/m²"),
+        Column::new(k::CF_N_PER_RAD, "C_f front axle", "N/rad"),
+        Column::new(k::CR_N_PER_RAD, "C_r rear axle", "N/rad"),
+        Column::new(k::A_M, "a, CG to front axle", "m"),
+        Column::new(k::K_S2_PER_M2, "K stability factor", "s²/m²"),
         Column::new(
-            "understeer_gradient_deg_per_g",
+            k::UNDERSTEER_GRADIENT_DEG_PER_G,
             "understeer gradient",
             "deg/g",
         ),
-        Column::new("v_char_mps", "V_char", "m/s"),
-        Column::new("v_crit_mps", "V_crit", "m/s"),
-        Column::new("nsp_fraction", "NSP aft of front axle / l", "-"),
-        Column::new("static_margin", "static margin", "-"),
-        Column::new("form", "step response", ""),
-        Column::new("wn_rad_per_s", "ω_n", "rad/s"),
-        Column::new("zeta", "ζ", "-"),
-        Column::new("r_ss_rad_per_s", "r_ss", "rad/s"),
-        Column::new("overshoot_fraction", "overshoot", "-"),
-        Column::new("rise_time_s", "rise 10-90 %", "s"),
-        Column::new("settling_time_s", "settling 2 %", "s"),
-        Column::new("nonlinear_r_ss_rad_per_s", "r_ss, tyre curves", "rad/s"),
+        Column::new(k::V_CHAR_MPS, "V_char", "m/s"),
+        Column::new(k::V_CRIT_MPS, "V_crit", "m/s"),
+        Column::new(k::NSP_FRACTION, "NSP aft of front axle / l", "-"),
+        Column::new(k::STATIC_MARGIN, "static margin", "-"),
+        Column::new(k::FORM, "step response", ""),
+        Column::new(k::WN_RAD_PER_S, "ω_n", "rad/s"),
+        Column::new(k::ZETA, "ζ", "-"),
+        Column::new(k::R_SS_RAD_PER_S, "r_ss", "rad/s"),
+        Column::new(k::OVERSHOOT_FRACTION, "overshoot", "-"),
+        Column::new(k::RISE_TIME_S, "rise 10-90 %", "s"),
+        Column::new(k::SETTLING_TIME_S, "settling 2 %", "s"),
+        Column::new(k::NONLINEAR_R_SS_RAD_PER_S, "r_ss, tyre curves", "rad/s"),
         Column::new(
-            "nonlinear_overshoot_fraction",
+            k::NONLINEAR_OVERSHOOT_FRACTION,
             "overshoot, tyre curves",
             "-",
         ),
-        Column::new("nonlinear_rise_time_s", "rise, tyre curves", "s"),
-        Column::new("nonlinear_settling_time_s", "settling, tyre curves", "s"),
-        Column::new("ay_limit_mps2", "lateral limit", "m/s²"),
-        Column::new("limited_by", "limiting axle", ""),
-        Column::new("stability_lost_mps2", "trim unstable from", "m/s²"),
+        Column::new(k::NONLINEAR_RISE_TIME_S, "rise, tyre curves", "s"),
+        Column::new(k::NONLINEAR_SETTLING_TIME_S, "settling, tyre curves", "s"),
+        Column::new(k::AY_LIMIT_MPS2, "lateral limit", "m/s²"),
+        Column::new(k::LIMITED_BY, "limiting axle", ""),
+        Column::new(k::STABILITY_LOST_MPS2, "trim unstable from", "m/s²"),
     ]);
     let mut rows = Vec::new();
     for case in &h.trio {
@@ -131,7 +132,7 @@ fn derivatives(h: &Handling) -> Table {
         }
     }
     table(
-        "handling_derivatives",
+        k::DERIVATIVES_TABLE,
         "Handling: derivatives and stability",
         columns,
         rows,
@@ -213,12 +214,12 @@ fn limit_figures(h: &Handling, case: &Case, v_mps: f64) -> Vec<Cell> {
 /// Steady-state gains against speed.
 fn responses(h: &Handling) -> Table {
     let columns = vec![
-        Column::new("case", "case", ""),
-        Column::new("v_mps", "V", "m/s"),
-        Column::new("curvature_gain_per_m_per_rad", "(1/R)/δ", "1/(m·rad)"),
-        Column::new("yaw_rate_gain_per_s", "r/δ", "1/s"),
-        Column::new("lateral_accel_gain_mps2_per_rad", "a_y/δ", "m/s²/rad"),
-        Column::new("sideslip_gain_rad_per_rad", "β/δ", "rad/rad"),
+        Column::new(k::CASE, "case", ""),
+        Column::new(k::V_MPS, "V", "m/s"),
+        Column::new(k::CURVATURE_GAIN_PER_M_PER_RAD, "(1/R)/δ", "1/(m·rad)"),
+        Column::new(k::YAW_RATE_GAIN_PER_S, "r/δ", "1/s"),
+        Column::new(k::LATERAL_ACCEL_GAIN_MPS2_PER_RAD, "a_y/δ", "m/s²/rad"),
+        Column::new(k::SIDESLIP_GAIN_RAD_PER_RAD, "β/δ", "rad/rad"),
     ];
     let rows = h
         .trio
@@ -237,7 +238,7 @@ fn responses(h: &Handling) -> Table {
         })
         .collect();
     table(
-        "handling_responses",
+        k::RESPONSES_TABLE,
         "Handling: steady-state gains",
         columns,
         rows,
@@ -247,16 +248,16 @@ fn responses(h: &Handling) -> Table {
 /// Yaw rate against time after the step steer: closed form, RK4, and on the tyre curves.
 fn step_steer(h: &Handling) -> Table {
     let columns = vec![
-        Column::new("case", "case", ""),
-        Column::new("v_mps", "V", "m/s"),
-        Column::new("t_s", "t", "s"),
-        Column::new("r_closed_form_rad_per_s", "r closed form", "rad/s"),
-        Column::new("r_rk4_rad_per_s", "r RK4", "rad/s"),
-        Column::new("r_over_r_ss", "r/r_ss", "-"),
-        Column::new("beta_rk4_rad", "β RK4", "rad"),
-        Column::new("r_nonlinear_rad_per_s", "r tyre curves", "rad/s"),
-        Column::new("r_nonlinear_over_r_ss", "r tyre curves / linear r_ss", "-"),
-        Column::new("beta_nonlinear_rad", "β tyre curves", "rad"),
+        Column::new(k::CASE, "case", ""),
+        Column::new(k::V_MPS, "V", "m/s"),
+        Column::new(k::T_S, "t", "s"),
+        Column::new(k::R_CLOSED_FORM_RAD_PER_S, "r closed form", "rad/s"),
+        Column::new(k::R_RK4_RAD_PER_S, "r RK4", "rad/s"),
+        Column::new(k::R_OVER_R_SS, "r/r_ss", "-"),
+        Column::new(k::BETA_RK4_RAD, "β RK4", "rad"),
+        Column::new(k::R_NONLINEAR_RAD_PER_S, "r tyre curves", "rad/s"),
+        Column::new(k::R_NONLINEAR_OVER_R_SS, "r tyre curves / linear r_ss", "-"),
+        Column::new(k::BETA_NONLINEAR_RAD, "β tyre curves", "rad"),
     ];
     let mut rows = Vec::new();
     for case in &h.trio {
@@ -292,7 +293,7 @@ fn step_steer(h: &Handling) -> Table {
         }
     }
     table(
-        "handling_step_steer",
+        k::STEP_STEER_TABLE,
         "Handling: step-steer yaw rate",
         columns,
         rows,
@@ -302,15 +303,15 @@ fn step_steer(h: &Handling) -> Table {
 /// Tangent speed per case: formula and the two simulations, with the differences (Table 1).
 fn tangent_speed(h: &Handling) -> Table {
     let columns = vec![
-        Column::new("case", "case", ""),
-        Column::new("a_m", "a, CG to front axle", "m"),
-        Column::new("v_formula_mps", "formula", "m/s"),
-        Column::new("v_sim_linear_mps", "simulated, linear", "m/s"),
-        Column::new("v_sim_nonlinear_mps", "simulated, tyre curves", "m/s"),
-        Column::new("linear_difference_pct", "linear vs formula", "%"),
-        Column::new("nonlinear_difference_pct", "tyre curves vs formula", "%"),
-        Column::new("radius_m", "radius", "m"),
-        Column::new("ramp_mps2", "speed ramp", "m/s²"),
+        Column::new(k::CASE, "case", ""),
+        Column::new(k::A_M, "a, CG to front axle", "m"),
+        Column::new(k::V_FORMULA_MPS, "formula", "m/s"),
+        Column::new(k::V_SIM_LINEAR_MPS, "simulated, linear", "m/s"),
+        Column::new(k::V_SIM_NONLINEAR_MPS, "simulated, tyre curves", "m/s"),
+        Column::new(k::LINEAR_DIFFERENCE_PCT, "linear vs formula", "%"),
+        Column::new(k::NONLINEAR_DIFFERENCE_PCT, "tyre curves vs formula", "%"),
+        Column::new(k::RADIUS_M, "radius", "m"),
+        Column::new(k::RAMP_MPS2, "speed ramp", "m/s²"),
     ];
     let rows = h
         .trio
@@ -340,7 +341,7 @@ fn tangent_speed(h: &Handling) -> Table {
         })
         .collect();
     table(
-        "handling_tangent_speed",
+        k::TANGENT_SPEED_TABLE,
         "Handling: tangent speed",
         columns,
         rows,
@@ -350,26 +351,26 @@ fn tangent_speed(h: &Handling) -> Table {
 /// The nonlinear trim against lateral acceleration, per case and speed.
 fn trim(h: &Handling) -> Table {
     let columns = vec![
-        Column::new("case", "case", ""),
-        Column::new("v_mps", "V", "m/s"),
-        Column::new("ay_mps2", "a_y", "m/s²"),
-        Column::new("ay_g", "a_y", "g"),
-        Column::new("alpha_front_rad", "α_f", "rad"),
-        Column::new("alpha_rear_rad", "α_r", "rad"),
-        Column::new("understeer_angle_rad", "α_f − α_r", "rad"),
-        Column::new("steer_rad", "δ", "rad"),
-        Column::new("sideslip_rad", "β", "rad"),
-        Column::new("cf_local_n_per_rad", "local C_f", "N/rad"),
-        Column::new("cr_local_n_per_rad", "local C_r", "N/rad"),
-        Column::new("y_beta_local_n_per_rad", "local Y_β", "N/rad"),
-        Column::new("n_beta_local_nm_per_rad", "local N_β", "N·m/rad"),
-        Column::new("n_r_local_nms_per_rad", "local N_r", "N·m·s/rad"),
+        Column::new(k::CASE, "case", ""),
+        Column::new(k::V_MPS, "V", "m/s"),
+        Column::new(k::AY_MPS2, "a_y", "m/s²"),
+        Column::new(k::AY_G, "a_y", "g"),
+        Column::new(k::ALPHA_FRONT_RAD, "α_f", "rad"),
+        Column::new(k::ALPHA_REAR_RAD, "α_r", "rad"),
+        Column::new(k::UNDERSTEER_ANGLE_RAD, "α_f − α_r", "rad"),
+        Column::new(k::STEER_RAD, "δ", "rad"),
+        Column::new(k::SIDESLIP_RAD, "β", "rad"),
+        Column::new(k::CF_LOCAL_N_PER_RAD, "local C_f", "N/rad"),
+        Column::new(k::CR_LOCAL_N_PER_RAD, "local C_r", "N/rad"),
+        Column::new(k::Y_BETA_LOCAL_N_PER_RAD, "local Y_β", "N/rad"),
+        Column::new(k::N_BETA_LOCAL_NM_PER_RAD, "local N_β", "N·m/rad"),
+        Column::new(k::N_R_LOCAL_NMS_PER_RAD, "local N_r", "N·m·s/rad"),
         Column::new(
-            "understeer_gradient_local_deg_per_g",
+            k::UNDERSTEER_GRADIENT_LOCAL_DEG_PER_G,
             "local understeer gradient",
             "deg/g",
         ),
-        Column::new("stable", "stable", ""),
+        Column::new(k::STABLE, "stable", ""),
     ];
     let mut rows = Vec::new();
     for case in &h.trio {
@@ -399,7 +400,7 @@ fn trim(h: &Handling) -> Table {
         }
     }
     table(
-        "handling_trim",
+        k::TRIM_TABLE,
         "Handling: trim on the tyre curves",
         columns,
         rows,

@@ -23,6 +23,7 @@
 
 pub mod analysis;
 pub mod envelope;
+pub mod keys;
 pub mod passes;
 pub mod search;
 pub mod tables;

@@ -4,6 +4,7 @@
 use serde_json::{Value as Json, json};
 
 use super::analysis::{Endurance, Laps};
+use super::keys as k;
 use super::{Lap, LapLimit};
 use crate::table::{Cell, Table};
 
@@ -14,37 +15,37 @@ fn num(v: f64) -> Cell {
 }
 
 const TRACE_COLUMNS: [(&str, &str, &str); 15] = [
-    ("s_m", "distance", "m"),
-    ("x_m", "x", "m"),
-    ("y_m", "y", "m"),
-    ("curvature_per_m", "curvature, left +", "1/m"),
-    ("v_mps", "speed", "m/s"),
-    ("ax_mps2", "longitudinal acceleration (step)", "m/s²"),
-    ("ay_mps2", "lateral acceleration", "m/s²"),
-    ("gear", "gear", "-"),
-    ("rpm", "engine speed", "rpm"),
-    ("wheel_force_n", "force at the wheels (step)", "N"),
-    ("wheel_power_w", "power at the wheels (step)", "W"),
-    ("dt_s", "step time", "s"),
-    ("t_s", "time", "s"),
-    ("limited_by", "limited by", ""),
-    ("lap", "lap", ""),
+    (k::S_M, "distance", "m"),
+    (k::X_M, "x", "m"),
+    (k::Y_M, "y", "m"),
+    (k::CURVATURE_PER_M, "curvature, left +", "1/m"),
+    (k::V_MPS, "speed", "m/s"),
+    (k::AX_MPS2, "longitudinal acceleration (step)", "m/s²"),
+    (k::AY_MPS2, "lateral acceleration", "m/s²"),
+    (k::GEAR, "gear", "-"),
+    (k::RPM, "engine speed", "rpm"),
+    (k::WHEEL_FORCE_N, "force at the wheels (step)", "N"),
+    (k::WHEEL_POWER_W, "power at the wheels (step)", "W"),
+    (k::DT_S, "step time", "s"),
+    (k::T_S, "time", "s"),
+    (k::LIMITED_BY, "limited by", ""),
+    (k::LAP, "lap", ""),
 ];
 const SECTOR_COLUMNS: [(&str, &str, &str); 4] = [
-    ("sector", "sector", "-"),
-    ("start_m", "from", "m"),
-    ("end_m", "to", "m"),
-    ("time_s", "time", "s"),
+    (k::SECTOR, "sector", "-"),
+    (k::START_M, "from", "m"),
+    (k::END_M, "to", "m"),
+    (k::TIME_S, "time", "s"),
 ];
 const CORNER_COLUMNS: [(&str, &str, &str); 8] = [
-    ("corner", "corner", "-"),
-    ("direction", "direction", ""),
-    ("start_m", "from", "m"),
-    ("end_m", "to", "m"),
-    ("apex_m", "slowest at", "m"),
-    ("min_radius_m", "tightest radius", "m"),
-    ("min_speed_mps", "slowest speed", "m/s"),
-    ("time_s", "time", "s"),
+    (k::CORNER, "corner", "-"),
+    (k::DIRECTION, "direction", ""),
+    (k::START_M, "from", "m"),
+    (k::END_M, "to", "m"),
+    (k::APEX_M, "slowest at", "m"),
+    (k::MIN_RADIUS_M, "tightest radius", "m"),
+    (k::MIN_SPEED_MPS, "slowest speed", "m/s"),
+    (k::TIME_S, "time", "s"),
 ];
 
 /// One row of missing cells saying why.
@@ -145,19 +146,19 @@ impl Laps {
             .map_or_else(|_| "(no track)".to_string(), |l| l.track.clone());
         vec![
             Table::of(
-                "lap_trace",
+                k::TRACE_TABLE,
                 &format!("Lap trace, {name}: each point, the step from it to the next"),
                 &TRACE_COLUMNS,
                 trace,
             ),
             Table::of(
-                "lap_sectors",
+                k::SECTORS_TABLE,
                 &format!("Lap sectors, {name}"),
                 &SECTOR_COLUMNS,
                 sectors,
             ),
             Table::of(
-                "lap_corners",
+                k::CORNERS_TABLE,
                 &format!("Lap corners, {name} (radius at most 50 m)"),
                 &CORNER_COLUMNS,
                 corners,

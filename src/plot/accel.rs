@@ -3,6 +3,7 @@
 use super::columns::{Rows, label, table};
 use super::figure::{Figure, Panel, Series};
 use crate::solve::Results;
+use crate::table::{KEY, VALUE};
 
 pub fn figures(results: &Results, setup: &str) -> Vec<Figure> {
     vec![trace(results, setup), cg_study(results, setup)]
@@ -16,7 +17,7 @@ fn trace(results: &Results, setup: &str) -> Figure {
             [("t_75m_s", "75 m"), ("t_100m_s", "100 m")]
                 .into_iter()
                 .filter_map(|(key, name)| {
-                    let at = Rows::of(t).with("key", key).points("value", "value");
+                    let at = Rows::of(t).with(KEY, key).points(VALUE, VALUE);
                     Some((at.first()?.0, name.to_string()))
                 })
                 .collect()

@@ -3,6 +3,7 @@
 
 use super::columns::{Rows, label, table};
 use super::figure::{Figure, Look, Panel, Series};
+use crate::handling::keys as k;
 use crate::solve::Results;
 use crate::table::{Cell, Table};
 
@@ -19,7 +20,7 @@ fn per_speed(table: Option<&Table>, panel: impl Fn(&Table, Cell) -> Panel) -> Ve
     table
         .map(|t| {
             Rows::of(t)
-                .distinct("v_mps")
+                .distinct(k::V_MPS)
                 .into_iter()
                 .map(|v| panel(t, v))
                 .collect()
@@ -32,11 +33,11 @@ fn per_speed(table: Option<&Table>, panel: impl Fn(&Table, Cell) -> Panel) -> Ve
 /// close together; apart ones keep the full colour).
 fn cases(t: &Table, v: Option<&Cell>, x: &str, curves: &[(&str, &str)], pale: bool) -> Vec<Series> {
     let mut series = Vec::new();
-    for (i, case) in Rows::of(t).distinct("case").into_iter().enumerate() {
+    for (i, case) in Rows::of(t).distinct(k::CASE).into_iter().enumerate() {
         for (j, (suffix, y)) in curves.iter().enumerate() {
-            let mut rows = Rows::of(t).with("case", case.clone());
+            let mut rows = Rows::of(t).with(k::CASE, case.clone());
             if let Some(v) = v {
-                rows = rows.with("v_mps", v.clone());
+                rows = rows.with(k::V_MPS, v.clone());
             }
             let name = format!("{}, {suffix}", label(&case));
             let mut curve = Series::line(&name, i, rows.points(x, y));
@@ -53,16 +54,16 @@ fn cases(t: &Table, v: Option<&Cell>, x: &str, curves: &[(&str, &str)], pale: bo
 /// curves, a panel per analysis speed.
 fn step_steer(results: &Results, setup: &str) -> Figure {
     let curves = [
-        ("linear", "r_closed_form_rad_per_s"),
-        ("tyre curves", "r_nonlinear_rad_per_s"),
+        ("linear", k::R_CLOSED_FORM_RAD_PER_S),
+        ("tyre curves", k::R_NONLINEAR_RAD_PER_S),
     ];
-    let panels = per_speed(table(results, "handling_step_steer"), |t, v| {
+    let panels = per_speed(table(results, k::STEP_STEER_TABLE), |t, v| {
         let title = format!("yaw rate at {} m/s", label(&v));
         Panel::new(
             &title,
             "t, s",
             "r, rad/s",
-            cases(t, Some(&v), "t_s", &curves, true),
+            cases(t, Some(&v), k::T_S, &curves, true),
         )
     });
     Figure::new(
@@ -77,26 +78,30 @@ fn step_steer(results: &Results, setup: &str) -> Figure {
 /// `handling_responses.svg`: the four steady-state gains against speed.
 fn responses(results: &Results, setup: &str) -> Figure {
     let gains = [
-        ("yaw rate gain r/δ", "r/δ, 1/s", "yaw_rate_gain_per_s"),
+        ("yaw rate gain r/δ", "r/δ, 1/s", k::YAW_RATE_GAIN_PER_S),
         (
             "lateral acceleration gain",
             "a_y/δ, m/s² per rad",
-            "lateral_accel_gain_mps2_per_rad",
+            k::LATERAL_ACCEL_GAIN_MPS2_PER_RAD,
         ),
         (
             "curvature gain",
             "(1/R)/δ, 1/m per rad",
-            "curvature_gain_per_m_per_rad",
+            k::CURVATURE_GAIN_PER_M_PER_RAD,
         ),
-        ("sideslip gain", "β/δ, rad/rad", "sideslip_gain_rad_per_rad"),
+        (
+            "sideslip gain",
+            "β/δ, rad/rad",
+            k::SIDESLIP_GAIN_RAD_PER_RAD,
+        ),
     ];
     let speeds = characteristic_speeds(results);
-    let table = table(results, "handling_responses");
+    let table = table(results, k::RESPONSES_TABLE);
     let panels = gains
         .into_iter()
         .map(|(title, y_label, key)| {
             let series = table
-                .map(|t| cases(t, None, "v_mps", &[("steady", key)], false))
+                .map(|t| cases(t, None, k::V_MPS, &[("steady", key)], false))
                 .unwrap_or_default();
             Panel::new(title, "V, m/s", y_label, capped(series))
                 .marked(speeds.clone())
@@ -114,13 +119,13 @@ fn responses(results: &Results, setup: &str) -> Figure {
 
 /// Each case's characteristic and critical speed, where it has one (`handling_derivatives`).
 fn characteristic_speeds(results: &Results) -> Vec<(f64, String)> {
-    let Some(t) = table(results, "handling_derivatives") else {
+    let Some(t) = table(results, k::DERIVATIVES_TABLE) else {
         return Vec::new();
     };
     let mut marks = Vec::new();
-    for case in Rows::of(t).distinct("case") {
-        for (key, name) in [("v_char_mps", "V_char"), ("v_crit_mps", "V_crit")] {
-            let at = Rows::of(t).with("case", case.clone()).points(key, key);
+    for case in Rows::of(t).distinct(k::CASE) {
+        for (key, name) in [(k::V_CHAR_MPS, "V_char"), (k::V_CRIT_MPS, "V_crit")] {
+            let at = Rows::of(t).with(k::CASE, case.clone()).points(key, key);
             if let Some((v, _)) = at.first() {
                 marks.push((*v, format!("{} {name}", label(&case))));
             }
@@ -150,16 +155,16 @@ fn capped(mut series: Vec<Series>) -> Vec<Series> {
 /// curves, a panel per analysis speed.
 fn trim(results: &Results, setup: &str) -> Figure {
     let curves = [
-        ("steer δ > 0", "steer_rad"),
-        ("sideslip β < 0", "sideslip_rad"),
+        ("steer δ > 0", k::STEER_RAD),
+        ("sideslip β < 0", k::SIDESLIP_RAD),
     ];
-    let panels = per_speed(table(results, "handling_trim"), |t, v| {
+    let panels = per_speed(table(results, k::TRIM_TABLE), |t, v| {
         let title = format!("trim at {} m/s", label(&v));
         Panel::new(
             &title,
             "a_y, m/s²",
             "angle, rad",
-            cases(t, Some(&v), "ay_mps2", &curves, false),
+            cases(t, Some(&v), k::AY_MPS2, &curves, false),
         )
         .or_say("no trim: the tyres give no curves")
     });

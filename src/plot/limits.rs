@@ -3,6 +3,8 @@
 
 use super::columns::{Rows, label, table};
 use super::figure::{Figure, Look, Panel, Series};
+use crate::car::keys as k;
+use crate::lap::keys as lap_key;
 use crate::solve::Results;
 
 pub fn figures(results: &Results, setup: &str) -> Vec<Figure> {
@@ -18,16 +20,16 @@ pub fn figures(results: &Results, setup: &str) -> Vec<Figure> {
 /// `limits_ggv.svg`: the g-g diagram at every speed of the envelope, slow (dark) to fast
 /// (light).
 fn gg(results: &Results, setup: &str) -> Figure {
-    let series = table(results, "limits_ggv")
+    let series = table(results, k::GGV_TABLE)
         .map(|t| {
-            let speeds = Rows::of(t).distinct("speed_mps");
+            let speeds = Rows::of(t).distinct(k::SPEED_MPS);
             let last = speeds.len().saturating_sub(1).max(1) as f64;
             speeds
                 .into_iter()
                 .enumerate()
                 .map(|(i, v)| Series {
                     name: format!("{} m/s", label(&v)),
-                    points: Rows::of(t).with("speed_mps", v).points("ay_g", "ax_g"),
+                    points: Rows::of(t).with(k::SPEED_MPS, v).points(k::AY_G, k::AX_G),
                     look: Look::Ramp(i as f64 / last),
                 })
                 .collect()
@@ -60,17 +62,17 @@ fn against_speed(results: &Results, setup: &str) -> Figure {
 }
 
 fn speed_series(results: &Results) -> Vec<Series> {
-    let Some(t) = table(results, "limits_speed") else {
+    let Some(t) = table(results, k::SPEED_TABLE) else {
         return Vec::new();
     };
     [
-        ("lateral", "lateral_max_g"),
-        ("drive", "drive_max_g"),
-        ("braking", "brake_max_g"),
+        ("lateral", k::LATERAL_MAX_G),
+        ("drive", k::DRIVE_MAX_G),
+        ("braking", k::BRAKE_MAX_G),
     ]
     .into_iter()
     .enumerate()
-    .map(|(i, (name, key))| Series::line(name, i, Rows::of(t).points("speed_mps", key)))
+    .map(|(i, (name, key))| Series::line(name, i, Rows::of(t).points(k::SPEED_MPS, key)))
     .collect()
 }
 
@@ -78,10 +80,10 @@ fn speed_series(results: &Results) -> Vec<Series> {
 /// limit against speed.
 fn skidpad(results: &Results, setup: &str) -> Figure {
     let mut series: Vec<Series> = speed_series(results).into_iter().take(1).collect();
-    if let Some(t) = table(results, "limits_skidpad") {
-        for (i, lap) in Rows::of(t).distinct("lap").into_iter().enumerate() {
-            let rows = Rows::of(t).with("lap", lap.clone());
-            let time = rows.points("time_s", "time_s").first().map(|p| p.0);
+    if let Some(t) = table(results, k::SKIDPAD_TABLE) {
+        for (i, lap) in Rows::of(t).distinct(k::LAP).into_iter().enumerate() {
+            let rows = Rows::of(t).with(k::LAP, lap.clone());
+            let time = rows.points(k::TIME_S, k::TIME_S).first().map(|p| p.0);
             let name = format!(
                 "skidpad {}, {}",
                 label(&lap),
@@ -90,7 +92,7 @@ fn skidpad(results: &Results, setup: &str) -> Figure {
             series.push(Series::dots(
                 &name,
                 3 + i,
-                rows.points("speed_mps", "lateral_g"),
+                rows.points(k::SPEED_MPS, k::LATERAL_G),
             ));
         }
     }
@@ -111,15 +113,17 @@ fn skidpad(results: &Results, setup: &str) -> Figure {
 
 /// `lap_map.svg`: the lap's track, each point coloured by the speed there (`lap_trace`).
 fn lap_map(results: &Results, setup: &str) -> Figure {
-    let series = table(results, "lap_trace")
+    let series = table(results, lap_key::TRACE_TABLE)
         .map(|t| {
             Rows::of(t)
-                .distinct("lap")
+                .distinct(lap_key::LAP)
                 .into_iter()
                 .map(|lap| {
-                    let points = Rows::of(t)
-                        .with("lap", lap.clone())
-                        .numbers(["x_m", "y_m", "v_mps"]);
+                    let points = Rows::of(t).with(lap_key::LAP, lap.clone()).numbers([
+                        lap_key::X_M,
+                        lap_key::Y_M,
+                        lap_key::V_MPS,
+                    ]);
                     Series {
                         name: label(&lap),
                         points: points.iter().map(|p| (p[0], p[1])).collect(),
@@ -140,14 +144,16 @@ fn lap_map(results: &Results, setup: &str) -> Figure {
 
 /// `lap_speed.svg`: speed along the lap.
 fn lap_speed(results: &Results, setup: &str) -> Figure {
-    let series = table(results, "lap_trace")
+    let series = table(results, lap_key::TRACE_TABLE)
         .map(|t| {
             Rows::of(t)
-                .distinct("lap")
+                .distinct(lap_key::LAP)
                 .into_iter()
                 .enumerate()
                 .map(|(i, lap)| {
-                    let points = Rows::of(t).with("lap", lap.clone()).points("s_m", "v_mps");
+                    let points = Rows::of(t)
+                        .with(lap_key::LAP, lap.clone())
+                        .points(lap_key::S_M, lap_key::V_MPS);
                     Series::line(&label(&lap), i, points)
                 })
                 .collect()

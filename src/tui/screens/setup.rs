@@ -8,7 +8,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use crate::compare::{ChangedKey, changed_keys};
 use crate::report::DIGITS;
 use crate::setup::{Kind, fields};
-use crate::table::Cell;
+use crate::table::{Cell, KEY, VALUE};
 use crate::tui::app::App;
 use crate::tui::screens::{Fields, Screen};
 use crate::tui::theme::Theme;
@@ -239,7 +239,7 @@ impl Page<'_> {
         let label_width = label_width - if against { 18 } else { 0 };
         let delta = |row: Option<&Vec<Cell>>| match row {
             Some(row) if against => {
-                let d = table_delta(app, table, row, (&["key"], "value"), Significant(DIGITS));
+                let d = table_delta(app, table, row, (&[KEY], VALUE), Significant(DIGITS));
                 format!(" {:>8}", d.unwrap_or_default())
             }
             _ => String::new(),

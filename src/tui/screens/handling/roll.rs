@@ -6,6 +6,7 @@ use ratatui::text::Line;
 use super::tables::speed_head;
 use super::{DIGITS, number};
 use crate::handling::RollStudy;
+use crate::handling::keys as k;
 use crate::handling::tables::NOT_FINITE;
 use crate::table::Cell;
 use crate::tui::theme::Theme;
@@ -36,23 +37,23 @@ pub(super) fn roll_table(
     let rows: Vec<&Vec<Cell>> = table
         .rows
         .iter()
-        .filter(|row| v.is_some_and(|v| cell(row, "v_mps") == Cell::Number(v)))
+        .filter(|row| v.is_some_and(|v| cell(row, k::V_MPS) == Cell::Number(v)))
         .collect();
     let Some(speed) = v.and_then(|v| study.speeds.iter().find(|s| s.v_mps == v)) else {
         let why = study.unavailable.as_deref().unwrap_or(NOT_FINITE);
         return vec![Line::styled(format!("n/a ({why})"), theme.error())];
     };
     let mut columns: Vec<(&str, &str, usize)> = vec![
-        ("lateral_limit_g", "limit g", LIMIT_DIGITS),
-        ("limited_by", "axle", DIGITS),
+        (k::LATERAL_LIMIT_G, "limit g", LIMIT_DIGITS),
+        (k::LIMITED_BY, "axle", DIGITS),
     ];
     if wide {
         columns.extend([
-            ("front_limit_g", "front g", LIMIT_DIGITS),
-            ("rear_limit_g", "rear g", LIMIT_DIGITS),
+            (k::FRONT_LIMIT_G, "front g", LIMIT_DIGITS),
+            (k::REAR_LIMIT_G, "rear g", LIMIT_DIGITS),
         ]);
     }
-    columns.push(("understeer_gradient_1g_deg_per_g", "US°/g 1 g", DIGITS));
+    columns.push((k::UNDERSTEER_GRADIENT_1G_DEG_PER_G, "US°/g 1 g", DIGITS));
     let value = 10;
     let label = inner.saturating_sub(value * columns.len());
     let ellipsis = theme.ellipsis();
@@ -66,13 +67,13 @@ pub(super) fn roll_table(
     let shown = rows
         .iter()
         .enumerate()
-        .filter(|(k, row)| cell(row, "point") == Cell::from("setup") || k % step == 0);
+        .filter(|(i, row)| cell(row, k::POINT) == Cell::from(k::SETUP_POINT) || i % step == 0);
     for (_, row) in shown {
-        let share = match cell(row, "front_share") {
+        let share = match cell(row, k::FRONT_SHARE) {
             Cell::Number(s) => format!("{} %", number(s * 100.0)),
             missing => missing.display(DIGITS),
         };
-        let name = if cell(row, "point") == Cell::from("setup") {
+        let name = if cell(row, k::POINT) == Cell::from(k::SETUP_POINT) {
             format!("setup {share}")
         } else {
             format!("front {share}")
@@ -82,7 +83,7 @@ pub(super) fn roll_table(
             let shown = fit(&cell(row, key).display(*digits), value - 1, ellipsis);
             text += &format!("{shown:>value$}");
         }
-        let style = if cell(row, "point") == Cell::from("setup") {
+        let style = if cell(row, k::POINT) == Cell::from(k::SETUP_POINT) {
             theme.title()
         } else {
             ratatui::style::Style::default()

@@ -5,6 +5,7 @@ use ratatui::text::Line;
 use super::{DIGITS, number};
 use crate::compare::same_row;
 use crate::handling::derivatives::DESCRIBE;
+use crate::handling::keys as k;
 use crate::handling::tables::NOT_FINITE;
 use crate::handling::{Case, Handling};
 use crate::table::{Cell, Table};
@@ -165,7 +166,7 @@ impl<'h> CaseRows<'h> {
     fn of(h: &'h Handling, id: &str, v: Option<f64>) -> CaseRows<'h> {
         let table = table(h, id);
         let column = |key: &str| table.and_then(|t| t.columns.iter().position(|c| c.key == key));
-        let (case_column, speed_column) = (column("case"), column("v_mps"));
+        let (case_column, speed_column) = (column(k::CASE), column(k::V_MPS));
         let rows = h
             .trio
             .iter()
@@ -226,11 +227,11 @@ impl<'h> CaseRows<'h> {
     fn by(&self) -> &'static [&'static str] {
         let has_speeds = self
             .table
-            .is_some_and(|t| t.columns.iter().any(|c| c.key == "v_mps"));
+            .is_some_and(|t| t.columns.iter().any(|c| c.key == k::V_MPS));
         if has_speeds {
-            &["case", "v_mps"]
+            &[k::CASE, k::V_MPS]
         } else {
-            &["case"]
+            &[k::CASE]
         }
     }
 
@@ -332,7 +333,7 @@ pub(super) fn derivatives_table(
     columns: Columns,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let rows = CaseRows::of(h, "handling_derivatives", v);
+    let rows = CaseRows::of(h, k::DERIVATIVES_TABLE, v);
     let mut out = case_table(app, h, theme, columns, &speed_head(v));
     for d in &DESCRIBE {
         let cells = rows.cells_against(app, d.key, DIGITS);
@@ -341,9 +342,9 @@ pub(super) fn derivatives_table(
     }
     out.section("axles and CG");
     for (key, label) in [
-        ("cf_n_per_rad", "C_f N/rad"),
-        ("cr_n_per_rad", "C_r N/rad"),
-        ("a_m", "a m"),
+        (k::CF_N_PER_RAD, "C_f N/rad"),
+        (k::CR_N_PER_RAD, "C_r N/rad"),
+        (k::A_M, "a m"),
     ] {
         out.row(label, &rows.cells_against(app, key, DIGITS), DIGITS);
     }
@@ -361,15 +362,15 @@ pub(super) fn stability_table(
     columns: Columns,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let rows = CaseRows::of(h, "handling_derivatives", v);
+    let rows = CaseRows::of(h, k::DERIVATIVES_TABLE, v);
     let mut out = case_table(app, h, theme, columns, &speed_head(v));
     out.section("stability");
     rows.rows_against(
         app,
         &mut out,
         &[
-            ("k_s2_per_m2", "K s²/m²"),
-            ("understeer_gradient_deg_per_g", "US deg/g"),
+            (k::K_S2_PER_M2, "K s²/m²"),
+            (k::UNDERSTEER_GRADIENT_DEG_PER_G, "US deg/g"),
         ],
         DIGITS,
     );
@@ -377,22 +378,24 @@ pub(super) fn stability_table(
         rows.rows_against(
             app,
             &mut out,
-            &[("v_char_mps", "V_char m/s"), ("v_crit_mps", "V_crit m/s")],
+            &[(k::V_CHAR_MPS, "V_char m/s"), (k::V_CRIT_MPS, "V_crit m/s")],
             DIGITS,
         );
     } else {
         // With a baseline, the Δ of the one the setup car has.
-        let setup_has_v_char =
-            matches!(rows.cells("v_char_mps").first(), Some((_, Cell::Number(_))));
+        let setup_has_v_char = matches!(
+            rows.cells(k::V_CHAR_MPS).first(),
+            Some((_, Cell::Number(_)))
+        );
         let against = if setup_has_v_char {
-            "v_char_mps"
+            k::V_CHAR_MPS
         } else {
-            "v_crit_mps"
+            k::V_CRIT_MPS
         };
         let either: Vec<_> = rows
-            .cells_against(app, "v_char_mps", DIGITS)
+            .cells_against(app, k::V_CHAR_MPS, DIGITS)
             .into_iter()
-            .zip(rows.cells_against(app, "v_crit_mps", DIGITS))
+            .zip(rows.cells_against(app, k::V_CRIT_MPS, DIGITS))
             .zip(rows.cells_against(app, against, DIGITS))
             .map(|(((case, v_char), (_, v_crit)), (_, delta))| match case {
                 AGAINST => (case, delta),
@@ -404,22 +407,25 @@ pub(super) fn stability_table(
     rows.rows_against(
         app,
         &mut out,
-        &[("nsp_fraction", "NSP /l"), ("static_margin", "stat margin")],
+        &[
+            (k::NSP_FRACTION, "NSP /l"),
+            (k::STATIC_MARGIN, "stat margin"),
+        ],
         DIGITS,
     );
     out.section("step steer");
     if columns.wide {
-        rows.rows_against(app, &mut out, &[("form", "form")], DIGITS);
+        rows.rows_against(app, &mut out, &[(k::FORM, "form")], DIGITS);
     }
     rows.rows_against(
         app,
         &mut out,
         &[
-            ("wn_rad_per_s", "ω_n rad/s"),
-            ("zeta", "ζ"),
-            ("overshoot_fraction", "overshoot"),
-            ("rise_time_s", "rise s"),
-            ("settling_time_s", "settling s"),
+            (k::WN_RAD_PER_S, "ω_n rad/s"),
+            (k::ZETA, "ζ"),
+            (k::OVERSHOOT_FRACTION, "overshoot"),
+            (k::RISE_TIME_S, "rise s"),
+            (k::SETTLING_TIME_S, "settling s"),
         ],
         DIGITS,
     );
@@ -428,11 +434,11 @@ pub(super) fn stability_table(
             app,
             &mut out,
             &[
-                ("r_ss_rad_per_s", "r_ss rad/s"),
-                ("nonlinear_r_ss_rad_per_s", ""),
-                ("nonlinear_overshoot_fraction", ""),
-                ("nonlinear_rise_time_s", ""),
-                ("nonlinear_settling_time_s", ""),
+                (k::R_SS_RAD_PER_S, "r_ss rad/s"),
+                (k::NONLINEAR_R_SS_RAD_PER_S, ""),
+                (k::NONLINEAR_OVERSHOOT_FRACTION, ""),
+                (k::NONLINEAR_RISE_TIME_S, ""),
+                (k::NONLINEAR_SETTLING_TIME_S, ""),
             ],
             DIGITS,
         );
@@ -441,9 +447,9 @@ pub(super) fn stability_table(
             app,
             &mut out,
             &[
-                ("ay_limit_mps2", ""),
-                ("limited_by", ""),
-                ("stability_lost_mps2", ""),
+                (k::AY_LIMIT_MPS2, ""),
+                (k::LIMITED_BY, ""),
+                (k::STABILITY_LOST_MPS2, ""),
             ],
             DIGITS,
         );
@@ -473,37 +479,37 @@ pub(super) fn tangent_table(
     columns: Columns,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let rows = CaseRows::of(h, "handling_tangent_speed", None);
+    let rows = CaseRows::of(h, k::TANGENT_SPEED_TABLE, None);
     let mut out = case_table(app, h, theme, columns, "case");
-    rows.rows_against(app, &mut out, &[("a_m", "a m")], DIGITS);
+    rows.rows_against(app, &mut out, &[(k::A_M, "a m")], DIGITS);
     rows.rows_against(
         app,
         &mut out,
         &[
-            ("v_formula_mps", "formula m/s"),
-            ("v_sim_linear_mps", "linear m/s"),
+            (k::V_FORMULA_MPS, "formula m/s"),
+            (k::V_SIM_LINEAR_MPS, "linear m/s"),
         ],
         TANGENT_DIGITS,
     );
     rows.rows_against(
         app,
         &mut out,
-        &[("linear_difference_pct", "Δ linear %")],
+        &[(k::LINEAR_DIFFERENCE_PCT, "Δ linear %")],
         DIGITS,
     );
     rows.rows_against(
         app,
         &mut out,
-        &[("v_sim_nonlinear_mps", "tyre m/s")],
+        &[(k::V_SIM_NONLINEAR_MPS, "tyre m/s")],
         TANGENT_DIGITS,
     );
     rows.rows_against(
         app,
         &mut out,
         &[
-            ("nonlinear_difference_pct", "Δ tyre %"),
-            ("radius_m", "radius m"),
-            ("ramp_mps2", "ramp m/s²"),
+            (k::NONLINEAR_DIFFERENCE_PCT, "Δ tyre %"),
+            (k::RADIUS_M, "radius m"),
+            (k::RAMP_MPS2, "ramp m/s²"),
         ],
         DIGITS,
     );

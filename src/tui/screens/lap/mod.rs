@@ -22,6 +22,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::events::EventsSensitivity;
+use crate::events::keys as event_key;
 use crate::lap::{Lap, LapLimit};
 use crate::solve::{Part, Results};
 use crate::table::{Cell, Rows, Table};
@@ -205,9 +206,12 @@ impl Page<'_> {
                         ),
                     ),
                 ];
-                let energy = reader(&results.events.tables, "events_energy");
+                let energy = reader(&results.events.tables, event_key::ENERGY_TABLE);
                 if let Ok(run) = &results.events.times.endurance {
-                    let net = energy.lookup(&[("part", "endurance")], "net_kwh");
+                    let net = energy.lookup(
+                        &[(event_key::PART, event_key::ENDURANCE)],
+                        event_key::NET_KWH,
+                    );
                     let net = match net {
                         Cell::Number(kwh) => format!(", {} kWh", Cell::Number(kwh).display(3)),
                         _ => String::new(),

@@ -9,10 +9,11 @@ use ratatui::text::Line;
 use super::reader;
 use super::screen::EDITOR;
 use crate::events::EventsSensitivity;
+use crate::events::keys as event_key;
 use crate::events::sensitivity::EVENTS;
+use crate::lap::keys as lap_key;
 use crate::solve::Results;
-use crate::table::Cell;
-use crate::table::{Rows, Table};
+use crate::table::{Cell, QUANTITY, Rows, Table, UNIT};
 use crate::text::short_number;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
@@ -110,41 +111,41 @@ pub(super) fn events_and_points(
     theme: &Theme,
 ) -> Vec<Line<'static>> {
     let events = &results.events;
-    let rows = reader(&events.tables, "events");
+    let rows = reader(&events.tables, event_key::EVENTS_TABLE);
     let against = app.baseline().is_some();
     // (heading, column key, width, whether the column is the difference from the baseline)
     let columns: &[(&str, &str, usize, bool)] = match (wide, against) {
         (true, false) => &[
             ("event", "", 13, false),
-            ("time s", "time_s", 8, false),
-            ("T_min s", "t_min_s", 8, false),
-            ("T_max s", "t_max_s", 8, false),
-            ("points", "points", 8, false),
-            ("of", "max_points", 7, false),
-            ("lost", "points_lost", 8, false),
+            ("time s", event_key::TIME_S, 8, false),
+            ("T_min s", event_key::T_MIN_S, 8, false),
+            ("T_max s", event_key::T_MAX_S, 8, false),
+            ("points", event_key::POINTS, 8, false),
+            ("of", event_key::MAX_POINTS, 7, false),
+            ("lost", event_key::POINTS_LOST, 8, false),
         ],
         (true, true) => &[
             ("event", "", 13, false),
-            ("time s", "time_s", 8, false),
-            ("Δ s", "time_s", 8, true),
-            ("T_min s", "t_min_s", 8, false),
-            ("points", "points", 8, false),
-            ("of", "max_points", 7, false),
-            ("Δ pts", "points", 8, true),
+            ("time s", event_key::TIME_S, 8, false),
+            ("Δ s", event_key::TIME_S, 8, true),
+            ("T_min s", event_key::T_MIN_S, 8, false),
+            ("points", event_key::POINTS, 8, false),
+            ("of", event_key::MAX_POINTS, 7, false),
+            ("Δ pts", event_key::POINTS, 8, true),
         ],
         (false, false) => &[
             ("event", "", 13, false),
-            ("time s", "time_s", 8, false),
-            ("T_min s", "t_min_s", 8, false),
-            ("points", "points", 8, false),
-            ("lost", "points_lost", 8, false),
+            ("time s", event_key::TIME_S, 8, false),
+            ("T_min s", event_key::T_MIN_S, 8, false),
+            ("points", event_key::POINTS, 8, false),
+            ("lost", event_key::POINTS_LOST, 8, false),
         ],
         (false, true) => &[
             ("event", "", 13, false),
-            ("time s", "time_s", 8, false),
-            ("Δ s", "time_s", 8, true),
-            ("points", "points", 8, false),
-            ("Δ pts", "points", 8, true),
+            ("time s", event_key::TIME_S, 8, false),
+            ("Δ s", event_key::TIME_S, 8, true),
+            ("points", event_key::POINTS, 8, false),
+            ("Δ pts", event_key::POINTS, 8, true),
         ],
     };
     let widths: Vec<usize> = columns.iter().map(|c| c.2).collect();
@@ -154,18 +155,18 @@ pub(super) fn events_and_points(
     for event in EVENTS {
         let mut texts = vec![event.to_string()];
         for (_, key, _, delta) in &columns[1..] {
-            let text = match (delta, rows.table, rows.find(&[("event", event)])) {
+            let text = match (delta, rows.table, rows.find(&[(event_key::EVENT, event)])) {
                 (true, Some(table), Some(row)) => table_delta(
                     app,
                     table,
                     row,
-                    (&["event"], key),
+                    (&[event_key::EVENT], key),
                     Digits::Significant(DIGITS),
                 )
                 .unwrap_or_default(),
                 (true, ..) => "(none)".into(),
                 (false, ..) => {
-                    let cell = rows.lookup(&[("event", event)], key);
+                    let cell = rows.lookup(&[(event_key::EVENT, event)], key);
                     grid.text(&cell, DIGITS)
                 }
             };
@@ -178,8 +179,10 @@ pub(super) fn events_and_points(
         columns[1..]
             .iter()
             .map(|(_, key, _, delta)| match (*key, delta) {
-                ("points", false) => Cell::Number(events.scores.points_total()).display(DIGITS),
-                ("points", true) => points_delta(app),
+                (event_key::POINTS, false) => {
+                    Cell::Number(events.scores.points_total()).display(DIGITS)
+                }
+                (event_key::POINTS, true) => points_delta(app),
                 _ => String::new(),
             }),
     );
@@ -190,17 +193,17 @@ pub(super) fn events_and_points(
             theme.dim(),
         ));
     }
-    let energy = reader(&events.tables, "events_energy");
-    let of = |key: &str| energy.lookup(&[("part", "endurance")], key);
+    let energy = reader(&events.tables, event_key::ENERGY_TABLE);
+    let of = |key: &str| energy.lookup(&[(event_key::PART, event_key::ENDURANCE)], key);
     let drawn = if events.settings.is_electric() {
-        format!("{} kWh net", grid.text(&of("net_kwh"), 3))
+        format!("{} kWh net", grid.text(&of(event_key::NET_KWH), 3))
     } else {
-        format!("{} l of fuel", grid.text(&of("fuel_l"), 3))
+        format!("{} l of fuel", grid.text(&of(event_key::FUEL_L), 3))
     };
     lines.push(Line::raw(format!(
         "endurance {} laps, {} m: {drawn}",
-        grid.text(&of("laps"), 0),
-        grid.text(&of("distance_m"), 4),
+        grid.text(&of(event_key::LAPS), 0),
+        grid.text(&of(event_key::DISTANCE_M), 4),
     )));
     lines.extend(grid.notes());
     lines
@@ -220,7 +223,7 @@ fn points_delta(app: &App) -> String {
 fn parameters(rows: Rows) -> Vec<(String, String)> {
     let mut keys: Vec<(String, String)> = Vec::new();
     for row in rows.all() {
-        let Cell::Text(key) = rows.cell(row, "parameter") else {
+        let Cell::Text(key) = rows.cell(row, event_key::PARAMETER) else {
             continue;
         };
         if keys.iter().any(|(k, _)| *k == key) {
@@ -229,7 +232,7 @@ fn parameters(rows: Rows) -> Vec<(String, String)> {
         let label = EDITOR
             .iter()
             .find(|i| i.key == key)
-            .map_or_else(|| rows.cell(row, "quantity").display(0), |i| i.label.into());
+            .map_or_else(|| rows.cell(row, QUANTITY).display(0), |i| i.label.into());
         keys.push((key, label));
     }
     keys
@@ -237,10 +240,10 @@ fn parameters(rows: Rows) -> Vec<(String, String)> {
 
 /// The timed events' columns of the sensitivity tables.
 const TIMED: [(&str, &str); 4] = [
-    ("accel", "acceleration"),
-    ("skid", "skidpad"),
-    ("autox", "autocross"),
-    ("endur", "endurance"),
+    ("accel", event_key::ACCELERATION),
+    ("skid", event_key::SKIDPAD),
+    ("autox", event_key::AUTOCROSS),
+    ("endur", event_key::ENDURANCE),
 ];
 
 /// Said in place of the table while the sensitivity is being solved.
@@ -277,7 +280,7 @@ pub(super) fn sensitivity_time(
     let Some(sensitivity) = sensitivity else {
         return solving(theme);
     };
-    let rows = reader(&sensitivity.tables, "events_sensitivity");
+    let rows = reader(&sensitivity.tables, event_key::SENSITIVITY_TABLE);
     let value = 6;
     let step = 11;
     let label = (width as usize)
@@ -291,9 +294,15 @@ pub(super) fn sensitivity_time(
     let mut lines = vec![Line::styled(grid.line(&header), theme.section())];
     for (key, name) in parameters(rows) {
         let of = |event: &str, column: &str| {
-            rows.lookup(&[("parameter", &key), ("event", event)], column)
+            rows.lookup(
+                &[(event_key::PARAMETER, &key), (event_key::EVENT, event)],
+                column,
+            )
         };
-        let step = match (of("total", "step"), of("total", "unit")) {
+        let step = match (
+            of(event_key::TOTAL, event_key::STEP),
+            of(event_key::TOTAL, UNIT),
+        ) {
             (Cell::Number(s), Cell::Text(unit)) if unit == "-" => short_number(s),
             (Cell::Number(s), Cell::Text(unit)) => {
                 plain(&format!("{} {unit}", short_number(s)), theme)
@@ -302,7 +311,7 @@ pub(super) fn sensitivity_time(
         };
         let mut texts = vec![name, step];
         for (_, event) in TIMED {
-            texts.push(match of(event, "dt_s_per_step") {
+            texts.push(match of(event, event_key::DT_S_PER_STEP) {
                 Cell::Number(dt) => signed_ms(dt),
                 missing => grid.text(&missing, 3),
             });
@@ -323,12 +332,12 @@ pub(super) fn sensitivity_points(
     let Some(sensitivity) = sensitivity else {
         return solving(theme);
     };
-    let rows = reader(&sensitivity.tables, "events_sensitivity");
+    let rows = reader(&sensitivity.tables, event_key::SENSITIVITY_TABLE);
     let mut columns: Vec<(&str, &str)> = TIMED.to_vec();
     if wide {
-        columns.push(("effic", "efficiency"));
+        columns.push(("effic", event_key::EFFICIENCY));
     }
-    columns.push(("total", "total"));
+    columns.push(("total", event_key::TOTAL));
     let value = 7;
     let label = (width as usize)
         .saturating_sub(value * columns.len())
@@ -342,7 +351,10 @@ pub(super) fn sensitivity_points(
     for (key, name) in parameters(rows) {
         let mut texts = vec![name];
         for (_, event) in &columns {
-            let cell = rows.lookup(&[("parameter", &key), ("event", event)], "dpoints_per_step");
+            let cell = rows.lookup(
+                &[(event_key::PARAMETER, &key), (event_key::EVENT, event)],
+                event_key::DPOINTS_PER_STEP,
+            );
             texts.push(match cell {
                 Cell::Number(dp) => signed(dp, 2),
                 missing => grid.text(&missing, 3),
@@ -421,38 +433,38 @@ pub(super) fn sectors_and_corners(
     let width = area.width.saturating_sub(2) as usize;
     let sector_columns: &[Column] = if against {
         &[
-            ("sector", "sector", 0, false),
-            ("from m", "start_m", 8, false),
-            ("to m", "end_m", 8, false),
-            ("time s", "time_s", 8, false),
-            ("Δ s", "time_s", 8, true),
+            ("sector", lap_key::SECTOR, 0, false),
+            ("from m", lap_key::START_M, 8, false),
+            ("to m", lap_key::END_M, 8, false),
+            ("time s", lap_key::TIME_S, 8, false),
+            ("Δ s", lap_key::TIME_S, 8, true),
         ]
     } else {
         &[
-            ("sector", "sector", 0, false),
-            ("from m", "start_m", 8, false),
-            ("to m", "end_m", 8, false),
-            ("time s", "time_s", 8, false),
+            ("sector", lap_key::SECTOR, 0, false),
+            ("from m", lap_key::START_M, 8, false),
+            ("to m", lap_key::END_M, 8, false),
+            ("time s", lap_key::TIME_S, 8, false),
         ]
     };
     let corner_columns: &[Column] = if against {
         &[
-            ("corner", "corner", 0, false),
-            ("turn", "direction", 6, false),
-            ("apex m", "apex_m", 7, false),
-            ("v m/s", "min_speed_mps", 6, false),
-            ("Δ v", "min_speed_mps", 6, true),
-            ("time s", "time_s", 7, false),
-            ("Δ s", "time_s", 7, true),
+            ("corner", lap_key::CORNER, 0, false),
+            ("turn", lap_key::DIRECTION, 6, false),
+            ("apex m", lap_key::APEX_M, 7, false),
+            ("v m/s", lap_key::MIN_SPEED_MPS, 6, false),
+            ("Δ v", lap_key::MIN_SPEED_MPS, 6, true),
+            ("time s", lap_key::TIME_S, 7, false),
+            ("Δ s", lap_key::TIME_S, 7, true),
         ]
     } else {
         &[
-            ("corner", "corner", 0, false),
-            ("turn", "direction", 6, false),
-            ("apex m", "apex_m", 8, false),
-            ("R min m", "min_radius_m", 8, false),
-            ("v m/s", "min_speed_mps", 8, false),
-            ("time s", "time_s", 8, false),
+            ("corner", lap_key::CORNER, 0, false),
+            ("turn", lap_key::DIRECTION, 6, false),
+            ("apex m", lap_key::APEX_M, 8, false),
+            ("R min m", lap_key::MIN_RADIUS_M, 8, false),
+            ("v m/s", lap_key::MIN_SPEED_MPS, 8, false),
+            ("time s", lap_key::TIME_S, 8, false),
         ]
     };
     // The first column takes what the others leave, and at least six.
@@ -464,7 +476,7 @@ pub(super) fn sectors_and_corners(
     };
     let headings =
         |columns: &[Column]| -> Vec<String> { columns.iter().map(|c| plain(c.0, theme)).collect() };
-    let sectors = reader(tables, "lap_sectors");
+    let sectors = reader(tables, lap_key::SECTORS_TABLE);
     let mut grid = Grid::new(&widths(sector_columns), theme);
     let mut lines = vec![Line::styled(
         grid.line(&headings(sector_columns)),
@@ -476,12 +488,12 @@ pub(super) fn sectors_and_corners(
             &mut grid,
             sectors,
             row,
-            (sector_columns, &["sector"]),
+            (sector_columns, &[lap_key::SECTOR]),
             DIGITS,
         );
         lines.push(grid.row(&texts));
     }
-    let corners = reader(tables, "lap_corners");
+    let corners = reader(tables, lap_key::CORNERS_TABLE);
     let mut corner_grid = Grid::new(&widths(corner_columns), theme);
     lines.push(Line::styled(
         corner_grid.line(&headings(corner_columns)),
@@ -498,7 +510,7 @@ pub(super) fn sectors_and_corners(
             &mut corner_grid,
             corners,
             row,
-            (corner_columns, &["corner"]),
+            (corner_columns, &[lap_key::CORNER]),
             3,
         );
         lines.push(corner_grid.row(&texts));

@@ -8,6 +8,7 @@ use ratatui::widgets::Widget;
 
 use super::{DIGITS, reader, speeds};
 use crate::car::Limits;
+use crate::car::keys as k;
 use crate::table::Cell;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::plot::{Plot, Series};
@@ -79,15 +80,15 @@ fn speed_of(limits: &Limits, speed: Option<usize>) -> Option<f64> {
 /// limits it changes (front, rear, powertrain), each part in that limiter's glyph and colour.
 pub(super) fn gg<'t>(limits: &Limits, speed: Option<usize>, theme: &'t Theme) -> Chart<'t> {
     let v = speed_of(limits, speed);
-    let rows = reader(limits, "limits_ggv");
+    let rows = reader(limits, k::GGV_TABLE);
     let points: Vec<(f64, f64, String)> = rows
         .all()
         .iter()
-        .filter(|row| v.is_some() && rows.number(row, "speed_mps") == v)
+        .filter(|row| v.is_some() && rows.number(row, k::SPEED_MPS) == v)
         .filter_map(|row| {
-            let ax = rows.number(row, "ax_g")?;
-            let ay = rows.number(row, "ay_g")?;
-            let by = match rows.cell(row, "limited_by") {
+            let ax = rows.number(row, k::AX_G)?;
+            let ay = rows.number(row, k::AY_G)?;
+            let by = match rows.cell(row, k::LIMITED_BY) {
                 Cell::Text(t) => t,
                 _ => return None,
             };
@@ -145,17 +146,17 @@ pub(super) fn against_speed<'t>(
     speed: Option<usize>,
     theme: &'t Theme,
 ) -> Chart<'t> {
-    let rows = reader(limits, "limits_speed");
+    let rows = reader(limits, k::SPEED_TABLE);
     let series = |key: &str| -> Vec<(f64, f64)> {
         rows.all()
             .iter()
-            .filter_map(|row| Some((rows.number(row, "speed_mps")?, rows.number(row, key)?)))
+            .filter_map(|row| Some((rows.number(row, k::SPEED_MPS)?, rows.number(row, key)?)))
             .collect()
     };
     let curves = [
-        ("lateral", 'L', "lateral_max_g"),
-        ("drive", 'D', "drive_max_g"),
-        ("brake", 'B', "brake_max_g"),
+        ("lateral", 'L', k::LATERAL_MAX_G),
+        ("drive", 'D', k::DRIVE_MAX_G),
+        ("brake", 'B', k::BRAKE_MAX_G),
     ]
     .into_iter()
     .enumerate()
@@ -170,8 +171,8 @@ pub(super) fn against_speed<'t>(
         .all()
         .iter()
         .filter_map(|row| {
-            let v = rows.number(row, "speed_mps")?;
-            let Cell::Text(by) = rows.cell(row, "lateral_limited_by") else {
+            let v = rows.number(row, k::SPEED_MPS)?;
+            let Cell::Text(by) = rows.cell(row, k::LATERAL_LIMITED_BY) else {
                 return None;
             };
             let (glyph, colour) = limiter_glyph(&by);
@@ -179,10 +180,10 @@ pub(super) fn against_speed<'t>(
         })
         .collect();
     let mut marks = Vec::new();
-    let skidpad = reader(limits, "limits_skidpad");
+    let skidpad = reader(limits, k::SKIDPAD_TABLE);
     if let Some(v) = skidpad
-        .find(&[("lap", "mean")])
-        .and_then(|row| skidpad.number(row, "speed_mps"))
+        .find(&[(k::LAP, k::MEAN)])
+        .and_then(|row| skidpad.number(row, k::SPEED_MPS))
     {
         marks.push((v, "skid".to_string()));
     }

@@ -20,7 +20,8 @@ use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use crate::car::Limits;
-use crate::table::{Cell, Rows};
+use crate::car::keys as k;
+use crate::table::{Cell, KEY, Rows, VALUE};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, unsolved};
@@ -50,10 +51,10 @@ fn reader<'a>(limits: &'a Limits, id: &str) -> Rows<'a> {
 
 /// The g-g-V's speeds, m/s, from `limits_speed` (none when it has no solution).
 fn speeds(limits: &Limits) -> Vec<f64> {
-    let rows = reader(limits, "limits_speed");
+    let rows = reader(limits, k::SPEED_TABLE);
     rows.all()
         .iter()
-        .filter_map(|row| rows.number(row, "speed_mps"))
+        .filter_map(|row| rows.number(row, k::SPEED_MPS))
         .collect()
 }
 
@@ -123,11 +124,11 @@ impl Page<'_> {
     /// The selected speed and its lateral, driving and braking limits with what limits each,
     /// and the top speed; the less important parts left out when the line is too long.
     fn header(&self, limits: &Limits, speed: Option<usize>, width: u16) -> Line<'static> {
-        let rows = reader(limits, "limits_speed");
+        let rows = reader(limits, k::SPEED_TABLE);
         let row = speed.and_then(|i| {
             rows.all()
                 .iter()
-                .filter(|r| rows.number(r, "speed_mps").is_some())
+                .filter(|r| rows.number(r, k::SPEED_MPS).is_some())
                 .nth(i)
         });
         let parts = match row {
@@ -139,19 +140,19 @@ impl Page<'_> {
                     };
                     format!("{name} {value} {}", shown(&rows.cell(row, by), DIGITS))
                 };
-                let car = reader(limits, "limits_car");
+                let car = reader(limits, k::CAR_TABLE);
                 let top = car
-                    .find(&[("key", "top_speed_mps")])
-                    .map(|r| shown(&car.cell(r, "value"), DIGITS))
+                    .find(&[(KEY, k::TOP_SPEED_MPS)])
+                    .map(|r| shown(&car.cell(r, VALUE), DIGITS))
                     .unwrap_or_default();
                 vec![
                     (
                         0,
-                        format!("{} m/s", shown(&rows.cell(row, "speed_mps"), DIGITS)),
+                        format!("{} m/s", shown(&rows.cell(row, k::SPEED_MPS), DIGITS)),
                     ),
-                    (0, limit("lateral", "lateral_max_g", "lateral_limited_by")),
-                    (1, limit("drive", "drive_max_g", "drive_limited_by")),
-                    (1, limit("brake", "brake_max_g", "brake_limited_by")),
+                    (0, limit("lateral", k::LATERAL_MAX_G, k::LATERAL_LIMITED_BY)),
+                    (1, limit("drive", k::DRIVE_MAX_G, k::DRIVE_LIMITED_BY)),
+                    (1, limit("brake", k::BRAKE_MAX_G, k::BRAKE_LIMITED_BY)),
                     (2, format!("top speed {top} m/s")),
                     (3, "v/V: speed".to_string()),
                 ]

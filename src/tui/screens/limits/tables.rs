@@ -6,7 +6,8 @@ use ratatui::text::Line;
 
 use super::{DIGITS, reader, shown};
 use crate::car::Limits;
-use crate::table::Cell;
+use crate::car::keys as k;
+use crate::table::{Cell, KEY, VALUE};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::against::{Digits, in_few_letters, table_delta, table_delta_along};
@@ -47,16 +48,16 @@ pub(super) fn skidpad_and_car(
     let inner = width.saturating_sub(2) as usize;
     let value = 8;
     let label = inner.saturating_sub(3 * value);
-    let skidpad = reader(limits, "limits_skidpad");
+    let skidpad = reader(limits, k::SKIDPAD_TABLE);
     let against = app.baseline().is_some();
     let shown_laps: &[&str] = if against {
-        &["left", "mean"]
+        &[k::LEFT, k::MEAN]
     } else {
-        &["left", "right", "mean"]
+        &[k::LEFT, k::RIGHT, k::MEAN]
     };
     let laps: Vec<&Vec<Cell>> = shown_laps
         .iter()
-        .filter_map(|lap| skidpad.find(&[("lap", lap)]))
+        .filter_map(|lap| skidpad.find(&[(k::LAP, lap)]))
         .collect();
     let mut heads: Vec<String> = shown_laps.iter().map(|l| (*l).to_string()).collect();
     if against {
@@ -67,7 +68,7 @@ pub(super) fn skidpad_and_car(
         |row| {
             format!(
                 "{} m",
-                shown(&skidpad.cell(row, "radius_m"), SKIDPAD_DIGITS)
+                shown(&skidpad.cell(row, k::RADIUS_M), SKIDPAD_DIGITS)
             )
         },
     );
@@ -79,9 +80,9 @@ pub(super) fn skidpad_and_car(
         Err(why) => lines.push(Line::styled(format!("n/a ({why})"), theme.error())),
         Ok(_) => {
             for (name, key) in [
-                ("lap s", "time_s"),
-                ("speed m/s", "speed_mps"),
-                ("a_y g", "lateral_g"),
+                ("lap s", k::TIME_S),
+                ("speed m/s", k::SPEED_MPS),
+                ("a_y g", k::LATERAL_G),
             ] {
                 let mut values: Vec<String> = laps
                     .iter()
@@ -96,7 +97,7 @@ pub(super) fn skidpad_and_car(
                                 app,
                                 table,
                                 row,
-                                (&["lap"], key),
+                                (&[k::LAP], key),
                                 Digits::Significant(SKIDPAD_DIGITS),
                             )
                             .unwrap_or_default()
@@ -107,7 +108,7 @@ pub(super) fn skidpad_and_car(
             }
             // Left and right are mirror images: one limiter, said once.
             let by = laps.last().map_or_else(String::new, |row| {
-                shown(&skidpad.cell(row, "limited_by"), 0)
+                shown(&skidpad.cell(row, k::LIMITED_BY), 0)
             });
             lines.push(Line::raw(line(
                 "limited by",
@@ -118,13 +119,13 @@ pub(super) fn skidpad_and_car(
             )));
         }
     }
-    let car = reader(limits, "limits_car");
+    let car = reader(limits, k::CAR_TABLE);
     let pair = |front: &str, rear: &str| -> Vec<String> {
         [front, rear]
             .iter()
             .map(|key| {
-                car.find(&[("key", key)])
-                    .map_or_else(String::new, |row| shown(&car.cell(row, "value"), DIGITS))
+                car.find(&[(KEY, key)])
+                    .map_or_else(String::new, |row| shown(&car.cell(row, VALUE), DIGITS))
             })
             .collect()
     };
@@ -142,13 +143,13 @@ pub(super) fn skidpad_and_car(
     for (name, front, rear) in [
         (
             "roll stiffness N·m/rad",
-            "front_roll_stiffness_nm_per_rad",
-            "rear_roll_stiffness_nm_per_rad",
+            k::FRONT_ROLL_STIFFNESS_NM_PER_RAD,
+            k::REAR_ROLL_STIFFNESS_NM_PER_RAD,
         ),
         (
             "load transfer per g, N",
-            "front_lateral_transfer_n_per_g",
-            "rear_lateral_transfer_n_per_g",
+            k::FRONT_LATERAL_TRANSFER_N_PER_G,
+            k::REAR_LATERAL_TRANSFER_N_PER_G,
         ),
     ] {
         lines.push(Line::raw(line(
@@ -160,8 +161,8 @@ pub(super) fn skidpad_and_car(
         )));
     }
     let share = car
-        .find(&[("key", "front_roll_stiffness_share")])
-        .map_or_else(String::new, |row| shown(&car.cell(row, "value"), DIGITS));
+        .find(&[(KEY, k::FRONT_ROLL_STIFFNESS_SHARE)])
+        .map_or_else(String::new, |row| shown(&car.cell(row, VALUE), DIGITS));
     lines.push(Line::raw(line(
         "front share of roll stiffness",
         &[share],
@@ -185,11 +186,11 @@ pub(super) fn at_each_speed(
     wide: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let rows = reader(limits, "limits_speed");
+    let rows = reader(limits, k::SPEED_TABLE);
     let all: Vec<&Vec<Cell>> = rows
         .all()
         .iter()
-        .filter(|r| rows.number(r, "speed_mps").is_some())
+        .filter(|r| rows.number(r, k::SPEED_MPS).is_some())
         .collect();
     let Some(selected) = speed.filter(|i| *i < all.len()) else {
         let why = match &limits.ggv {
@@ -259,7 +260,7 @@ pub(super) fn at_each_speed(
                 };
                 let d = rows
                     .table
-                    .and_then(|t| table_delta_along(app, t, row, (&[], "speed_mps", key), digits))
+                    .and_then(|t| table_delta_along(app, t, row, (&[], k::SPEED_MPS, key), digits))
                     .unwrap_or_default();
                 let d = if compact { in_few_letters(d) } else { d };
                 text += &format!("{:>delta$}", fit(&d, delta - 1, theme.ellipsis()));
@@ -273,10 +274,10 @@ pub(super) fn at_each_speed(
         };
         let text = format!(
             "{mark}{:>speed_width$}{}{}{}",
-            shown(&rows.cell(row, "speed_mps"), DIGITS),
-            limit("lateral_max_g", "lateral_limited_by"),
-            limit("drive_max_g", "drive_limited_by"),
-            limit("brake_max_g", "brake_limited_by"),
+            shown(&rows.cell(row, k::SPEED_MPS), DIGITS),
+            limit(k::LATERAL_MAX_G, k::LATERAL_LIMITED_BY),
+            limit(k::DRIVE_MAX_G, k::DRIVE_LIMITED_BY),
+            limit(k::BRAKE_MAX_G, k::BRAKE_LIMITED_BY),
         );
         lines.push(if k == selected {
             Line::styled(text, theme.title())
