@@ -7,6 +7,7 @@
 
 pub mod cg_study;
 mod inputs;
+pub mod keys;
 mod powertrain;
 pub mod sensitivity;
 mod simulate;

@@ -3,6 +3,7 @@
 
 use serde_json::{Value as Json, json};
 
+use super::keys as k;
 use super::{AccelInputs, Limit, Run, Sample, simulate};
 use crate::setup::choice::{Choice, SlipMode};
 use crate::table::{Cell, Column, KEY, QUANTITY, Table, UNIT, VALUE};
@@ -23,11 +24,9 @@ pub const RUN_DISTANCE_M: f64 = if EVENT_M + STAGING_M > 100.0 {
 };
 pub const RUN_SPEED_MPS: f64 = 100.0 / KMH;
 
-/// The id of the splits table.
-pub const SPLITS_TABLE: &str = "accel_splits";
 /// The keys of the splits table's times from standstill and over the event: the
 /// Acceleration screen's header shows them.
-pub const TIME_KEYS: [&str; 4] = ["t_75m_event_s", "t_75m_s", "t_100m_s", "t_0_100kmh_s"];
+pub const TIME_KEYS: [&str; 4] = [k::T_75M_EVENT_S, k::T_75M_S, k::T_100M_S, k::T_0_100KMH_S];
 
 /// The splits of one run; `None` where the run never got there (all of them in the default,
 /// which stands in for a run a stopped study skipped).
@@ -73,7 +72,7 @@ impl Accel {
 
     /// The splits table (`accel_splits`).
     pub fn splits_table(&self) -> Option<&Table> {
-        self.tables.iter().find(|t| t.id == SPLITS_TABLE)
+        self.tables.iter().find(|t| t.id == k::SPLITS_TABLE)
     }
 
     /// The `accel` object of `report --json`.
@@ -178,16 +177,16 @@ fn splits_table(s: &Splits, run: &Run) -> Table {
         row(t75, "0-75 m from standstill", value(s.t_75m_s), "s"),
         row(t100, "0-100 m from standstill", value(s.t_100m_s), "s"),
         row(t0_100, "0-100 km/h", value(s.t_0_100kmh_s), "s"),
-        row("v_75m_kmh", "speed at 75 m", value(s.v_75m_kmh), "km/h"),
-        row("v_100m_kmh", "speed at 100 m", value(s.v_100m_kmh), "km/h"),
+        row(k::V_75M_KMH, "speed at 75 m", value(s.v_75m_kmh), "km/h"),
+        row(k::V_100M_KMH, "speed at 100 m", value(s.v_100m_kmh), "km/h"),
         row(
-            "limited_by_tyre_fraction",
+            k::LIMITED_BY_TYRE_FRACTION,
             "share of the time tyre-limited",
             value(s.limited_by_tyre_fraction),
             "-",
         ),
         row(
-            "wheelie",
+            k::WHEELIE,
             "front axle lifted (1 = yes)",
             Cell::Count(u64::from(s.wheelie)),
             "-",
@@ -209,7 +208,7 @@ fn splits_table(s: &Splits, run: &Run) -> Table {
         ));
     }
     Table {
-        id: SPLITS_TABLE.into(),
+        id: k::SPLITS_TABLE.into(),
         title: "Acceleration splits".into(),
         columns: vec![
             Column::new(KEY, "key", ""),
@@ -235,19 +234,19 @@ fn row(key: &str, quantity: &str, value: Cell, unit: &str) -> Vec<Cell> {
 /// sample to 100 m; the loads, the force and the slips are the step's.
 fn trace_table(run: &Run, t_100m_s: Option<f64>) -> Table {
     let columns = vec![
-        Column::new("t_s", "t", "s"),
-        Column::new("x_m", "x", "m"),
-        Column::new("v_mps", "v", "m/s"),
-        Column::new("a_mps2", "a", "m/s²"),
-        Column::new("gear", "gear", "-"),
-        Column::new("rpm", "engine speed", "rpm"),
-        Column::new("drive_force_n", "drive force", "N"),
-        Column::new("fz_front_n", "Fz front axle", "N"),
-        Column::new("fz_rear_n", "Fz rear axle", "N"),
-        Column::new("slip_ratio", "slip ratio, driven", "-"),
-        Column::new("limit", "limited by", ""),
-        Column::new("slip_ratio_front", "slip ratio front", "-"),
-        Column::new("slip_ratio_rear", "slip ratio rear", "-"),
+        Column::new(k::T_S, "t", "s"),
+        Column::new(k::X_M, "x", "m"),
+        Column::new(k::V_MPS, "v", "m/s"),
+        Column::new(k::A_MPS2, "a", "m/s²"),
+        Column::new(k::GEAR, "gear", "-"),
+        Column::new(k::RPM, "engine speed", "rpm"),
+        Column::new(k::DRIVE_FORCE_N, "drive force", "N"),
+        Column::new(k::FZ_FRONT_N, "Fz front axle", "N"),
+        Column::new(k::FZ_REAR_N, "Fz rear axle", "N"),
+        Column::new(k::SLIP_RATIO, "slip ratio, driven", "-"),
+        Column::new(k::LIMIT, "limited by", ""),
+        Column::new(k::SLIP_RATIO_FRONT, "slip ratio front", "-"),
+        Column::new(k::SLIP_RATIO_REAR, "slip ratio rear", "-"),
     ];
     let before = run.samples.partition_point(|s| s.x_m < 100.0);
     let at_100m = t_100m_s
@@ -282,7 +281,7 @@ fn trace_table(run: &Run, t_100m_s: Option<f64>) -> Table {
         })
         .collect();
     Table {
-        id: "accel_trace".into(),
+        id: k::TRACE_TABLE.into(),
         title: "Acceleration trace".into(),
         columns,
         rows,

@@ -4,12 +4,13 @@
 use serde_json::{Value as Json, json};
 
 use super::cg_study::CgStudy;
+use super::keys as k;
 use super::sensitivity::{Sensitivity, sensitivities_with};
 use super::slip_study::SlipStudy;
 use super::study_inputs::{Runs, StudyInputs};
 use crate::setup::choice::Choice;
 use crate::stop::Stop;
-use crate::table::{Cell, Column, Table};
+use crate::table::{Cell, Column, KEY, QUANTITY, Table, UNIT, VALUE};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AccelStudies {
@@ -112,17 +113,17 @@ fn cg_table(cg: &CgStudy) -> Table {
         })
         .collect();
     Table {
-        id: "accel_cg_study".into(),
+        id: k::CG_STUDY_TABLE.into(),
         title: "CG height study".into(),
         columns: vec![
-            Column::new("layout", "layout", ""),
-            Column::new("cg_height_m", "CG height", "m"),
-            Column::new("t_75m_event_s", "FS event", "s"),
-            Column::new("t_75m_s", "0-75 m", "s"),
-            Column::new("t_100m_s", "0-100 m", "s"),
-            Column::new("launch_fz_rear_n", "rear load at launch", "N"),
-            Column::new("launch_drive_force_n", "drive force at launch", "N"),
-            Column::new("wheelie", "front lifts", ""),
+            Column::new(k::LAYOUT, "layout", ""),
+            Column::new(k::CG_HEIGHT_M, "CG height", "m"),
+            Column::new(k::T_75M_EVENT_S, "FS event", "s"),
+            Column::new(k::T_75M_S, "0-75 m", "s"),
+            Column::new(k::T_100M_S, "0-100 m", "s"),
+            Column::new(k::LAUNCH_FZ_REAR_N, "rear load at launch", "N"),
+            Column::new(k::LAUNCH_DRIVE_FORCE_N, "drive force at launch", "N"),
+            Column::new(k::WHEELIE, "front lifts", ""),
         ],
         rows,
     }
@@ -150,18 +151,18 @@ fn sensitivity_table(rows: &[Sensitivity]) -> Table {
         })
         .collect();
     Table {
-        id: "accel_sensitivity".into(),
+        id: k::SENSITIVITY_TABLE.into(),
         title: "What each input is worth (parameter: a setup key `--set` takes, unless derived_from names the keys it is made of)".into(),
         columns: vec![
-            Column::new("parameter", "key", ""),
-            Column::new("quantity", "quantity", ""),
-            Column::new("value", "value", ""),
-            Column::new("unit", "unit", ""),
-            Column::new("step", "step", ""),
-            Column::new("dt_100m_ms_per_step", "Δt 100 m per step", "ms"),
-            Column::new("dt_75m_event_ms_per_step", "Δt event per step", "ms"),
-            Column::new("dt_100m_s_per_unit", "Δt 100 m per unit", "s"),
-            Column::new("derived_from", "a setup key, or derived from", ""),
+            Column::new(k::PARAMETER, "key", ""),
+            Column::new(QUANTITY, "quantity", ""),
+            Column::new(VALUE, "value", ""),
+            Column::new(UNIT, "unit", ""),
+            Column::new(k::STEP, "step", ""),
+            Column::new(k::DT_100M_MS_PER_STEP, "Δt 100 m per step", "ms"),
+            Column::new(k::DT_75M_EVENT_MS_PER_STEP, "Δt event per step", "ms"),
+            Column::new(k::DT_100M_S_PER_UNIT, "Δt 100 m per unit", "s"),
+            Column::new(k::DERIVED_FROM, "a setup key, or derived from", ""),
         ],
         rows,
     }
@@ -178,56 +179,56 @@ fn slip_table(slip: &SlipStudy) -> Table {
     };
     let rows = vec![
         row(
-            "setup_target_slip",
+            k::SETUP_TARGET_SLIP,
             "the setup's target slip",
             Cell::Number(slip.setup_target_slip),
             "-",
         ),
         row(
-            "setup_target_slip_t_75m_event_s",
+            k::SETUP_TARGET_SLIP_T_75M_EVENT_S,
             "FS event, driver at that target",
             reached(slip.at_setup_target.t_75m_event_s),
             "s",
         ),
         row(
-            "best_target_slip",
+            k::BEST_TARGET_SLIP,
             "quickest fixed target slip",
             Cell::Number(slip.best_target_slip),
             "-",
         ),
         row(
-            "best_target_slip_t_75m_event_s",
+            k::BEST_TARGET_SLIP_T_75M_EVENT_S,
             "FS event, driver at the quickest",
             reached(slip.at_best_target.t_75m_event_s),
             "s",
         ),
         row(
-            "best_target_slip_t_100m_s",
+            k::BEST_TARGET_SLIP_T_100M_S,
             "0-100 m, driver at the quickest",
             reached(slip.at_best_target.t_100m_s),
             "s",
         ),
         row(
-            "setup_target_slip_loss_ms",
+            k::SETUP_TARGET_SLIP_LOSS_MS,
             "the setup's target loses",
             reached(slip.setup_target_loss_s().map(|s| s * 1e3)),
             "ms",
         ),
         row(
-            "peak_slip_t_75m_event_s",
+            k::PEAK_SLIP_T_75M_EVENT_S,
             "FS event, traction control at peak",
             reached(slip.at_peak.t_75m_event_s),
             "s",
         ),
     ];
     Table {
-        id: "accel_slip_study".into(),
+        id: k::SLIP_STUDY_TABLE.into(),
         title: "What the driver's slip is worth".into(),
         columns: vec![
-            Column::new("key", "key", ""),
-            Column::new("quantity", "quantity", ""),
-            Column::new("value", "value", ""),
-            Column::new("unit", "unit", ""),
+            Column::new(KEY, "key", ""),
+            Column::new(QUANTITY, "quantity", ""),
+            Column::new(VALUE, "value", ""),
+            Column::new(UNIT, "unit", ""),
         ],
         rows,
     }

@@ -2,6 +2,7 @@
 
 use super::columns::{Rows, label, table};
 use super::figure::{Figure, Panel, Series};
+use crate::accel::keys;
 use crate::solve::Results;
 use crate::table::{KEY, VALUE};
 
@@ -12,9 +13,9 @@ pub fn figures(results: &Results, setup: &str) -> Vec<Figure> {
 /// `accel_vat.svg`: the run's speed, acceleration and distance against time
 /// (`accel_trace`).
 fn trace(results: &Results, setup: &str) -> Figure {
-    let marks: Vec<(f64, String)> = table(results, "accel_splits")
+    let marks: Vec<(f64, String)> = table(results, keys::SPLITS_TABLE)
         .map(|t| {
-            [("t_75m_s", "75 m"), ("t_100m_s", "100 m")]
+            [(keys::T_75M_S, "75 m"), (keys::T_100M_S, "100 m")]
                 .into_iter()
                 .filter_map(|(key, name)| {
                     let at = Rows::of(t).with(KEY, key).points(VALUE, VALUE);
@@ -24,14 +25,14 @@ fn trace(results: &Results, setup: &str) -> Figure {
         })
         .unwrap_or_default();
     let panels = [
-        ("speed", "v, m/s", "v_mps"),
-        ("acceleration", "a, m/s²", "a_mps2"),
-        ("distance", "x, m", "x_m"),
+        ("speed", "v, m/s", keys::V_MPS),
+        ("acceleration", "a, m/s²", keys::A_MPS2),
+        ("distance", "x, m", keys::X_M),
     ]
     .into_iter()
     .map(|(title, y_label, key)| {
-        let points = table(results, "accel_trace")
-            .map(|t| Rows::of(t).points("t_s", key))
+        let points = table(results, keys::TRACE_TABLE)
+            .map(|t| Rows::of(t).points(keys::T_S, key))
             .unwrap_or_default();
         Panel::new(title, "t, s", y_label, vec![Series::line("", 0, points)]).marked(marks.clone())
     })
@@ -47,17 +48,17 @@ fn trace(results: &Results, setup: &str) -> Figure {
 
 /// `accel_cg_study.svg`: the FS event time against CG height, each drive layout a curve.
 fn cg_study(results: &Results, setup: &str) -> Figure {
-    let series = table(results, "accel_cg_study")
+    let series = table(results, keys::CG_STUDY_TABLE)
         .map(|t| {
             let rows = Rows::of(t);
-            rows.distinct("layout")
+            rows.distinct(keys::LAYOUT)
                 .into_iter()
                 .enumerate()
                 .map(|(i, layout)| {
                     let name = format!("{}, 75 m event", label(&layout));
                     let points = Rows::of(t)
-                        .with("layout", layout)
-                        .points("cg_height_m", "t_75m_event_s");
+                        .with(keys::LAYOUT, layout)
+                        .points(keys::CG_HEIGHT_M, keys::T_75M_EVENT_S);
                     Series::line(&name, i, points)
                 })
                 .collect()

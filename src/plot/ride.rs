@@ -8,6 +8,7 @@
 use super::columns::{Rows, number, table};
 use super::figure::{Figure, Grid, Panel, Series};
 use crate::ride::Solution;
+use crate::ride::keys;
 use crate::solve::Results;
 
 /// The cost metrics in the solution's order, with their legend names.
@@ -130,7 +131,7 @@ fn matrix(results: &Results, setup: &str) -> Figure {
         "Cf, N·s/m",
         Vec::new(),
     );
-    if let Some(t) = table(results, "ride_cases") {
+    if let Some(t) = table(results, keys::CASES_TABLE) {
         let sorted = |key: &str| {
             let mut values: Vec<f64> = Rows::of(t)
                 .distinct(key)
@@ -143,7 +144,13 @@ fn matrix(results: &Results, setup: &str) -> Figure {
         let (cf, cr) = (sorted("cf_ns_per_m"), sorted("cr_ns_per_m"));
         let at = |values: &[f64], v: f64| values.iter().position(|x| *x == v);
         let cells = Rows::of(t)
-            .numbers(["cr_ns_per_m", "cf_ns_per_m", "cost", "rank", "case"])
+            .numbers([
+                keys::CR_NS_PER_M,
+                keys::CF_NS_PER_M,
+                keys::COST,
+                keys::RANK,
+                keys::CASE,
+            ])
             .into_iter()
             .filter_map(|[r, f, cost, rank, case]| {
                 let label = format!("#{rank:.0} (case {case:.0})");

@@ -18,6 +18,7 @@
 pub mod contact;
 pub mod frequency;
 pub mod inputs;
+pub mod keys;
 pub mod model;
 pub mod modes;
 pub mod optimise;

@@ -10,6 +10,7 @@
 //! progressive". trackside compares that gap on each axle as a fraction of the axle's Cc and adds
 //! the midpoint on the axle where it is larger, one case per value of the other axle (17-20).
 
+use super::keys;
 use super::model::OUTPUTS;
 
 /// J = Σ wᵢ·RMSᵢ/RMSᵢ,min (portfolio §2.4; NOTES.md).
@@ -142,9 +143,9 @@ impl Ranking {
     /// "best" for the three lowest costs, "worst" for the three highest (portfolio §2.4).
     pub fn mark(&self, case: &Case) -> &'static str {
         if case.rank <= 3 {
-            "best"
+            keys::BEST_MARK
         } else if case.rank + 3 > self.cases.len() {
-            "worst"
+            keys::WORST_MARK
         } else {
             ""
         }

@@ -3,10 +3,11 @@
 //! `ride_cost`).
 
 use super::inputs::RideInputs;
+use super::keys as k;
 use super::model::OUTPUTS;
 use super::ranking::Source;
 use super::{COST_BASIS, Metrics, OUTPUT_KEYS, OUTPUT_NAMES, OUTPUT_UNITS, Solution, weighted_rms};
-use crate::table::{Cell, Column, Table};
+use crate::table::{Cell, Column, Table, UNIT};
 
 const WHY: &str = "not finite for this setup";
 const AXLES: [&str; 2] = ["front", "rear"];
@@ -67,127 +68,127 @@ type Spec = (
 fn specs() -> Vec<Spec> {
     vec![
         (
-            "ride_metrics",
+            k::METRICS_TABLE,
             "Ride RMS values: setup, theoretical 0.4·Cc and best dampers",
             vec![
-                ("metric_key", "key", ""),
-                ("metric", "metric", ""),
-                ("unit", "unit", ""),
-                ("rms_setup", "setup dampers", ""),
-                ("rms_theory", "0.4·Cc dampers", ""),
-                ("rms_best", "best case", ""),
-                ("rms_min", "per-metric minimum", ""),
+                (k::METRIC_KEY, "key", ""),
+                (k::METRIC, "metric", ""),
+                (UNIT, "unit", ""),
+                (k::RMS_SETUP, "setup dampers", ""),
+                (k::RMS_THEORY, "0.4·Cc dampers", ""),
+                (k::RMS_BEST, "best case", ""),
+                (k::RMS_MIN, "per-metric minimum", ""),
             ],
         ),
         (
-            "ride_optima",
+            k::OPTIMA_TABLE,
             "Per-metric damper optima (portfolio §2.3, Table 3)",
             vec![
-                ("metric", "metric", ""),
-                ("iterations", "iterations", "-"),
-                ("evaluations", "evaluations", "-"),
-                ("rms_min", "min RMS", ""),
-                ("unit", "unit", ""),
-                ("cf_ns_per_m", "Cf", "N·s/m"),
-                ("cr_ns_per_m", "Cr", "N·s/m"),
-                ("zeta_front", "ζ front (c/Cc)", "-"),
-                ("zeta_rear", "ζ rear (c/Cc)", "-"),
-                ("on_edge", "on the box edge", ""),
+                (k::METRIC, "metric", ""),
+                (k::ITERATIONS, "iterations", "-"),
+                (k::EVALUATIONS, "evaluations", "-"),
+                (k::RMS_MIN, "min RMS", ""),
+                (UNIT, "unit", ""),
+                (k::CF_NS_PER_M, "Cf", "N·s/m"),
+                (k::CR_NS_PER_M, "Cr", "N·s/m"),
+                (k::ZETA_FRONT, "ζ front (c/Cc)", "-"),
+                (k::ZETA_REAR, "ζ rear (c/Cc)", "-"),
+                (k::ON_EDGE, "on the box edge", ""),
             ],
         ),
         (
-            "ride_ranking",
+            k::RANKING_TABLE,
             "Cost (cosh) function J by Cf (rows) and Cr (columns), portfolio §2.4",
             vec![
-                ("cf_ns_per_m", "Cf", "N·s/m"),
-                ("cf_from", "Cf from", ""),
-                ("marks", "best three / worst three", ""),
+                (k::CF_NS_PER_M, "Cf", "N·s/m"),
+                (k::CF_FROM, "Cf from", ""),
+                (k::MARKS, "best three / worst three", ""),
             ],
         ),
         (
-            "ride_cases",
+            k::CASES_TABLE,
             "Cost (cosh) function ranking, lowest first (portfolio §2.4, Table 9)",
             vec![
-                ("rank", "rank", "-"),
-                ("case", "case", "-"),
-                ("cf_ns_per_m", "Cf", "N·s/m"),
-                ("cr_ns_per_m", "Cr", "N·s/m"),
-                ("cost", "cost J", "-"),
-                ("mark", "mark", ""),
-                ("cf_from", "Cf from", ""),
-                ("cr_from", "Cr from", ""),
-                ("rear_patch_n", "rear patch RMS", "N"),
-                ("front_patch_n", "front patch RMS", "N"),
-                ("heave_mps2", "heave acc. RMS", "m/s²"),
-                ("pitch_radps2", "pitch acc. RMS", "rad/s²"),
-                ("front_travel_m", "front travel RMS", "m"),
-                ("rear_travel_m", "rear travel RMS", "m"),
+                (k::RANK, "rank", "-"),
+                (k::CASE, "case", "-"),
+                (k::CF_NS_PER_M, "Cf", "N·s/m"),
+                (k::CR_NS_PER_M, "Cr", "N·s/m"),
+                (k::COST, "cost J", "-"),
+                (k::MARK, "mark", ""),
+                (k::CF_FROM, "Cf from", ""),
+                (k::CR_FROM, "Cr from", ""),
+                (k::REAR_PATCH_N, "rear patch RMS", "N"),
+                (k::FRONT_PATCH_N, "front patch RMS", "N"),
+                (k::HEAVE_MPS2, "heave acc. RMS", "m/s²"),
+                (k::PITCH_RADPS2, "pitch acc. RMS", "rad/s²"),
+                (k::FRONT_TRAVEL_M, "front travel RMS", "m"),
+                (k::REAR_TRAVEL_M, "rear travel RMS", "m"),
             ],
         ),
         (
-            "ride_travel",
+            k::TRAVEL_TABLE,
             "Suspension travel of the best case (portfolio §2.5)",
             vec![
-                ("axle", "axle", ""),
-                ("rms_m", "RMS", "m"),
-                ("three_sigma_m", "3σ", "m"),
-                ("largest_m", "largest", "m"),
-                ("clearance_m", "clearance", "m"),
-                ("margin_m", "clearance − largest", "m"),
-                ("pass", "pass", ""),
-                ("run", "run", ""),
+                (k::AXLE, "axle", ""),
+                (k::RMS_M, "RMS", "m"),
+                (k::THREE_SIGMA_M, "3σ", "m"),
+                (k::LARGEST_M, "largest", "m"),
+                (k::CLEARANCE_M, "clearance", "m"),
+                (k::MARGIN_M, "clearance − largest", "m"),
+                (k::PASS, "pass", ""),
+                (k::RUN, "run", ""),
             ],
         ),
         (
-            "ride_modes",
+            k::MODES_TABLE,
             "Modes of the half car: setup and best dampers",
             vec![
-                ("mode", "mode", ""),
-                ("axle", "axle", ""),
-                ("undamped_f_hz", "undamped f", "Hz"),
-                ("f_hz", "f, setup", "Hz"),
-                ("zeta", "modal ζ, setup", "-"),
-                ("nominal_zeta", "nominal ζ, setup (c/Cc)", "-"),
-                ("f_best_hz", "f, best", "Hz"),
-                ("zeta_best", "modal ζ, best", "-"),
+                (k::MODE, "mode", ""),
+                (k::AXLE, "axle", ""),
+                (k::UNDAMPED_F_HZ, "undamped f", "Hz"),
+                (k::F_HZ, "f, setup", "Hz"),
+                (k::ZETA, "modal ζ, setup", "-"),
+                (k::NOMINAL_ZETA, "nominal ζ, setup (c/Cc)", "-"),
+                (k::F_BEST_HZ, "f, best", "Hz"),
+                (k::ZETA_BEST, "modal ζ, best", "-"),
             ],
         ),
         (
-            "ride_winner",
+            k::WINNER_TABLE,
             "Best case: cost (cosh) function terms, whose sum is its J in ride_cases (portfolio §2.6, Table 11)",
             vec![
-                ("metric", "metric", ""),
-                ("rms", "RMS", ""),
-                ("rms_min", "RMS min", ""),
-                ("normalised", "RMS/RMS min", "-"),
-                ("weight", "weight", "-"),
-                ("weighted", "weight·RMS/RMS min", "-"),
-                ("unit", "unit", ""),
+                (k::METRIC, "metric", ""),
+                (k::RMS, "RMS", ""),
+                (k::RMS_MIN, "RMS min", ""),
+                (k::NORMALISED, "RMS/RMS min", "-"),
+                (k::WEIGHT, "weight", "-"),
+                (k::WEIGHTED, "weight·RMS/RMS min", "-"),
+                (UNIT, "unit", ""),
             ],
         ),
         (
-            "ride_dampers",
+            k::DAMPERS_TABLE,
             "Theoretical 0.4·Cc dampers beside the best case (portfolio §2.6)",
             vec![
-                ("axle", "axle", ""),
-                ("critical_ns_per_m", "Cc", "N·s/m"),
-                ("setup_ns_per_m", "setup", "N·s/m"),
-                ("theory_ns_per_m", "0.4·Cc", "N·s/m"),
-                ("best_ns_per_m", "best case", "N·s/m"),
-                ("difference_ns_per_m", "best − 0.4·Cc", "N·s/m"),
-                ("zeta_best", "ζ best (c/Cc)", "-"),
+                (k::AXLE, "axle", ""),
+                (k::CRITICAL_NS_PER_M, "Cc", "N·s/m"),
+                (k::SETUP_NS_PER_M, "setup", "N·s/m"),
+                (k::THEORY_NS_PER_M, "0.4·Cc", "N·s/m"),
+                (k::BEST_NS_PER_M, "best case", "N·s/m"),
+                (k::DIFFERENCE_NS_PER_M, "best − 0.4·Cc", "N·s/m"),
+                (k::ZETA_BEST, "ζ best (c/Cc)", "-"),
             ],
         ),
         (
-            "ride_cost",
+            k::COST_TABLE,
             COST_BASIS,
             vec![
-                ("dampers", "dampers", ""),
-                ("cf_ns_per_m", "Cf", "N·s/m"),
-                ("cr_ns_per_m", "Cr", "N·s/m"),
-                ("cost", "cost J", "-"),
-                ("weighted_rms", "weighted RMS", "-"),
-                ("on_edge", "on the box edge", ""),
+                (k::DAMPERS, "dampers", ""),
+                (k::CF_NS_PER_M, "Cf", "N·s/m"),
+                (k::CR_NS_PER_M, "Cr", "N·s/m"),
+                (k::COST, "cost J", "-"),
+                (k::WEIGHTED_RMS, "weighted RMS", "-"),
+                (k::ON_EDGE, "on the box edge", ""),
             ],
         ),
     ]
@@ -297,8 +298,8 @@ fn optima_rows(s: &Solution, inputs: &RideInputs) -> Vec<Vec<Cell>> {
 fn matrix(s: &Solution) -> Table {
     let r = &s.ranking;
     let mut columns = vec![
-        Column::new("cf_ns_per_m", "Cf", "N·s/m"),
-        Column::new("cf_from", "Cf from", ""),
+        Column::new(k::CF_NS_PER_M, "Cf", "N·s/m"),
+        Column::new(k::CF_FROM, "Cf from", ""),
     ];
     for (cr, source) in &r.cr_values {
         columns.push(Column::new(
@@ -307,7 +308,7 @@ fn matrix(s: &Solution) -> Table {
             "-",
         ));
     }
-    columns.push(Column::new("marks", "best three / worst three", ""));
+    columns.push(Column::new(k::MARKS, "best three / worst three", ""));
     let rows = r
         .cf_values
         .iter()

@@ -12,8 +12,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
-use crate::accel::TIME_KEYS;
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
+use crate::accel::{TIME_KEYS, keys};
 use crate::setup::choice::{self, Choice};
 use crate::solve::Part;
 use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE, format_significant};
@@ -278,13 +278,13 @@ impl Page<'_> {
             .iter()
             .position(|p| (p.cg_height_m - cg.cg_height_m).abs() < 1e-9)
             .unwrap_or(0);
-        let table = studies.tables.iter().find(|t| t.id == "accel_cg_study");
+        let table = studies.tables.iter().find(|t| t.id == keys::CG_STUDY_TABLE);
         let delta = |height: f64| {
             let layout = Cell::from(cg.layouts[0].word());
             let row = table.and_then(|t| {
                 let row = t.rows.iter().find(|r| {
-                    t.cell(r, "layout") == layout
-                        && t.cell(r, "cg_height_m") == Cell::Number(height)
+                    t.cell(r, keys::LAYOUT) == layout
+                        && t.cell(r, keys::CG_HEIGHT_M) == Cell::Number(height)
                 })?;
                 Some((t, row))
             });
@@ -293,7 +293,7 @@ impl Page<'_> {
                     self.app,
                     t,
                     row,
-                    (&["layout"], "cg_height_m", "t_75m_event_s"),
+                    (&[keys::LAYOUT], keys::CG_HEIGHT_M, keys::T_75M_EVENT_S),
                     Digits::Decimals(3),
                 )
             })

@@ -8,6 +8,7 @@ use ratatui::widgets::{Block, Paragraph};
 
 use super::RideScreen;
 use super::{AXLES, METRICS, Page, damper, fixed, mm, row, sig, source_tag};
+use crate::ride::keys;
 use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
 use crate::ride::{OUTPUT_UNITS, Solution};
@@ -47,16 +48,16 @@ impl Page<'_> {
     /// The mark drawn after a matrix cost and its style: best three, worst three.
     fn mark(&self, mark: &str) -> (char, Style) {
         match (mark, self.theme.ascii) {
-            ("best", false) => ('▲', self.theme.title()),
-            ("best", true) => ('+', self.theme.title()),
-            ("worst", false) => ('▼', self.theme.error()),
-            ("worst", true) => ('-', self.theme.error()),
+            (keys::BEST_MARK, false) => ('▲', self.theme.title()),
+            (keys::BEST_MARK, true) => ('+', self.theme.title()),
+            (keys::WORST_MARK, false) => ('▼', self.theme.error()),
+            (keys::WORST_MARK, true) => ('-', self.theme.error()),
             _ => (' ', Style::new()),
         }
     }
 
     fn matrix_legend(&self, r: &Ranking, width: usize) -> String {
-        let (best, worst) = (self.mark("best").0, self.mark("worst").0);
+        let (best, worst) = (self.mark(keys::BEST_MARK).0, self.mark(keys::WORST_MARK).0);
         let mut legend = format!(" {best} best three  {worst} worst three  C in N·s/m ");
         let between = r
             .cf_values
@@ -100,7 +101,7 @@ impl Page<'_> {
             .app
             .results
             .as_ref()
-            .and_then(|r| r.ride.tables.iter().find(|t| t.id == "ride_optima"));
+            .and_then(|r| r.ride.tables.iter().find(|t| t.id == keys::OPTIMA_TABLE));
         let against = self.app.baseline().is_some();
         let last = if against { "Δ min RMS" } else { "on edge" };
         let mut lines =
@@ -132,7 +133,7 @@ impl Page<'_> {
                         self.app,
                         t,
                         row,
-                        (&["metric"], "rms_min"),
+                        (&[keys::METRIC], keys::RMS_MIN),
                         Digits::Significant(4),
                     )
                     .unwrap_or_default(),
@@ -343,18 +344,18 @@ impl Page<'_> {
             .app
             .results
             .as_ref()
-            .and_then(|r| r.ride.tables.iter().find(|t| t.id == "ride_modes"));
+            .and_then(|r| r.ride.tables.iter().find(|t| t.id == keys::MODES_TABLE));
         let delta = |mode: &str, key: &str, digits: Digits| {
             let row = table.and_then(|t| {
                 let row = t
                     .rows
                     .iter()
-                    .find(|r| t.cell(r, "mode") == Cell::from(mode))?;
+                    .find(|r| t.cell(r, keys::MODE) == Cell::from(mode))?;
                 Some((t, row))
             });
             match row {
                 Some((t, row)) => {
-                    table_delta(self.app, t, row, (&["mode"], key), digits).unwrap_or_default()
+                    table_delta(self.app, t, row, (&[keys::MODE], key), digits).unwrap_or_default()
                 }
                 None => "(none)".into(),
             }
@@ -364,9 +365,9 @@ impl Page<'_> {
                 [
                     m.name.to_string(),
                     sig(m.f_hz, 4),
-                    delta(m.name, "f_hz", Digits::Significant(4)),
+                    delta(m.name, keys::F_HZ, Digits::Significant(4)),
                     fixed(m.zeta, 3),
-                    delta(m.name, "zeta", Digits::Decimals(3)),
+                    delta(m.name, keys::ZETA, Digits::Decimals(3)),
                 ]
                 .to_vec()
             } else {
