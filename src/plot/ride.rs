@@ -141,7 +141,7 @@ fn matrix(results: &Results, setup: &str) -> Figure {
             values.sort_by(f64::total_cmp);
             values
         };
-        let (cf, cr) = (sorted("cf_ns_per_m"), sorted("cr_ns_per_m"));
+        let (cf, cr) = (sorted(keys::CF_NS_PER_M), sorted(keys::CR_NS_PER_M));
         let at = |values: &[f64], v: f64| values.iter().position(|x| *x == v);
         let cells = Rows::of(t)
             .numbers([

@@ -5,8 +5,11 @@ use super::columns::{Rows, label, table};
 use super::figure::{Figure, Look, Panel, Series};
 use crate::solve::Results;
 use crate::table::Table;
+use crate::tyre::axle::Axle;
+use crate::tyre::keys;
 
-const AXLES: [&str; 2] = ["front", "rear"];
+/// The axles by the names their rows have (`axle`).
+const AXLES: [&str; 2] = [Axle::Front.name(), Axle::Rear.name()];
 
 pub fn figures(results: &Results, setup: &str) -> Vec<Figure> {
     let mut figures = Vec::new();
@@ -36,37 +39,37 @@ const CURVES: [CurveChart; 4] = [
     CurveChart {
         stem: "tyre_fy_alpha",
         title: "Fy(α)",
-        sweep: "alpha",
-        x: ("alpha_deg", "α, deg"),
-        y: ("fy_n", "Fy, N"),
+        sweep: keys::ALPHA_SWEEP,
+        x: (keys::ALPHA_DEG, "α, deg"),
+        y: (keys::FY_N, "Fy, N"),
     },
     CurveChart {
         stem: "tyre_fx_kappa",
         title: "Fx(κ)",
-        sweep: "kappa",
-        x: ("kappa", "κ"),
-        y: ("fx_n", "Fx, N"),
+        sweep: keys::KAPPA_SWEEP,
+        x: (keys::KAPPA, "κ"),
+        y: (keys::FX_N, "Fx, N"),
     },
     CurveChart {
         stem: "tyre_mz_alpha",
         title: "Mz(α)",
-        sweep: "alpha",
-        x: ("alpha_deg", "α, deg"),
-        y: ("mz_nm", "Mz, N·m"),
+        sweep: keys::ALPHA_SWEEP,
+        x: (keys::ALPHA_DEG, "α, deg"),
+        y: (keys::MZ_NM, "Mz, N·m"),
     },
     CurveChart {
         stem: "tyre_friction_circle",
         title: "friction circle",
-        sweep: "friction_circle",
-        x: ("fx_n", "Fx, N"),
-        y: ("fy_n", "Fy, N"),
+        sweep: keys::FRICTION_CIRCLE_SWEEP,
+        x: (keys::FX_N, "Fx, N"),
+        y: (keys::FY_N, "Fy, N"),
     },
 ];
 
 /// `tyre_fy_alpha_front.svg` and the rest (`tyre_curves`): a panel per load, a curve per model
 /// (the friction circle: per model and slip angle).
 fn curves(results: &Results, setup: &str, axle: &str) -> Vec<Figure> {
-    let Some(t) = table(results, "tyre_curves") else {
+    let Some(t) = table(results, keys::CURVES_TABLE) else {
         return Vec::new();
     };
     CURVES
@@ -79,23 +82,26 @@ fn curves(results: &Results, setup: &str, axle: &str) -> Vec<Figure> {
                 x: (x, x_label),
                 y: (y, y_label),
             } = *chart;
-            let on_axle = || Rows::of(t).with("axle", axle).with("sweep", sweep);
+            let on_axle = || Rows::of(t).with(keys::AXLE, axle).with(keys::SWEEP, sweep);
             let panels = on_axle()
-                .distinct("load_factor")
+                .distinct(keys::LOAD_FACTOR)
                 .into_iter()
                 .map(|load| {
-                    let at_load = || on_axle().with("load_factor", load.clone());
-                    let fz = at_load().points("fz_n", "fz_n").first().map(|p| p.0);
+                    let at_load = || on_axle().with(keys::LOAD_FACTOR, load.clone());
+                    let fz = at_load()
+                        .points(keys::FZ_N, keys::FZ_N)
+                        .first()
+                        .map(|p| p.0);
                     let mut series = Vec::new();
-                    for (i, model) in at_load().distinct("model").into_iter().enumerate() {
-                        let of_model = || at_load().with("model", model.clone());
-                        if sweep == "friction_circle" {
+                    for (i, model) in at_load().distinct(keys::MODEL).into_iter().enumerate() {
+                        let of_model = || at_load().with(keys::MODEL, model.clone());
+                        if sweep == keys::FRICTION_CIRCLE_SWEEP {
                             // One legend line a model: its curves (one a slip angle) share it.
                             for (k, alpha) in
-                                of_model().distinct("alpha_deg").into_iter().enumerate()
+                                of_model().distinct(keys::ALPHA_DEG).into_iter().enumerate()
                             {
                                 let name = if k == 0 { label(&model) } else { String::new() };
-                                let points = of_model().with("alpha_deg", alpha).points(x, y);
+                                let points = of_model().with(keys::ALPHA_DEG, alpha).points(x, y);
                                 series.push(Series::line(&name, i, points));
                             }
                         } else {
@@ -108,10 +114,13 @@ fn curves(results: &Results, setup: &str, axle: &str) -> Vec<Figure> {
                         label(&load),
                         fz.map_or("?".into(), |f| format!("{f:.0}"))
                     );
-                    let circle = sweep == "friction_circle";
+                    let circle = sweep == keys::FRICTION_CIRCLE_SWEEP;
                     if circle {
-                        let alphas: Vec<String> =
-                            at_load().distinct("alpha_deg").iter().map(label).collect();
+                        let alphas: Vec<String> = at_load()
+                            .distinct(keys::ALPHA_DEG)
+                            .iter()
+                            .map(label)
+                            .collect();
                         title += &format!(", α {}° inside out", alphas.join(", "));
                     }
                     let mut panel = Panel::new(&title, x_label, y_label, series);
@@ -133,16 +142,19 @@ fn curves(results: &Results, setup: &str, axle: &str) -> Vec<Figure> {
 /// `tyre_transient_front.svg`: the force building up after a slip angle step and a slip
 /// ratio step, slip relaxation against the rigid ring, at each load (`tyre_transient`).
 fn steps(results: &Results, setup: &str, axle: &str) -> Figure {
-    let panels = [("slip angle", "Fy, N"), ("slip ratio", "Fx, N")]
-        .into_iter()
-        .map(|(step, y_label)| {
-            let series = table(results, "tyre_transient")
-                .map(|t| step_series(t, axle, step))
-                .unwrap_or_default();
-            let title = format!("{step} stepped");
-            Panel::new(&title, "rolled distance s, m", y_label, series)
-        })
-        .collect();
+    let panels = [
+        (keys::SLIP_ANGLE_STEP, "Fy, N"),
+        (keys::SLIP_RATIO_STEP, "Fx, N"),
+    ]
+    .into_iter()
+    .map(|(step, y_label)| {
+        let series = table(results, keys::TRANSIENT_TABLE)
+            .map(|t| step_series(t, axle, step))
+            .unwrap_or_default();
+        let title = format!("{step} stepped");
+        Panel::new(&title, "rolled distance s, m", y_label, series)
+    })
+    .collect();
     Figure::new(
         &format!("tyre_transient_{axle}.svg"),
         &format!("{axle} tyre step responses"),
@@ -153,16 +165,20 @@ fn steps(results: &Results, setup: &str, axle: &str) -> Figure {
 }
 
 fn step_series(t: &Table, axle: &str, step: &str) -> Vec<Series> {
-    let of_step = || Rows::of(t).with("axle", axle).with("step", step);
-    let models = of_step().distinct("model");
+    let of_step = || Rows::of(t).with(keys::AXLE, axle).with(keys::STEP, step);
+    let models = of_step().distinct(keys::MODEL);
     let mut series = Vec::new();
-    for (i, load) in of_step().distinct("load_factor").into_iter().enumerate() {
+    for (i, load) in of_step()
+        .distinct(keys::LOAD_FACTOR)
+        .into_iter()
+        .enumerate()
+    {
         for (j, model) in models.iter().enumerate() {
             let rows = of_step()
-                .with("load_factor", load.clone())
-                .with("model", model.clone());
+                .with(keys::LOAD_FACTOR, load.clone())
+                .with(keys::MODEL, model.clone());
             let name = format!("{} × static, {}", label(&load), label(model));
-            let mut curve = Series::line(&name, i, rows.points("s_m", "relaxed_n"));
+            let mut curve = Series::line(&name, i, rows.points(keys::S_M, keys::RELAXED_N));
             if j > 0 {
                 curve.look = Look::Pale(i);
             }
@@ -176,28 +192,28 @@ fn step_series(t: &Table, axle: &str, step: &str) -> Vec<Series> {
 /// `tyre_cleat_front.svg`: the cleat run, point contact against enveloped: the road and the
 /// effective road, the axle's Fz and its Fx (`tyre_cleat`).
 fn cleat(results: &Results, setup: &str, axle: &str) -> Figure {
-    let t = table(results, "tyre_cleat");
+    let t = table(results, keys::CLEAT_TABLE);
     let along = |contact: &str, y: &str| {
         t.map(|t| {
             Rows::of(t)
-                .with("axle", axle)
-                .with("contact", contact)
-                .points("x_m", y)
+                .with(keys::AXLE, axle)
+                .with(keys::CONTACT, contact)
+                .points(keys::X_M, y)
         })
         .unwrap_or_default()
     };
     let road = vec![
-        Series::line("road", 7, along("point", "road_z_m")),
+        Series::line("road", 7, along(keys::POINT_CONTACT, keys::ROAD_Z_M)),
         Series::line(
             "effective road, enveloped",
             1,
-            along("enveloped", "effective_z_m"),
+            along(keys::ENVELOPED_CONTACT, keys::EFFECTIVE_Z_M),
         ),
     ];
     let force = |key: &str| {
         vec![
-            Series::line("point contact", 0, along("point", key)),
-            Series::line("enveloped", 1, along("enveloped", key)),
+            Series::line("point contact", 0, along(keys::POINT_CONTACT, key)),
+            Series::line("enveloped", 1, along(keys::ENVELOPED_CONTACT, key)),
         ]
     };
     let panels = vec![
@@ -206,13 +222,13 @@ fn cleat(results: &Results, setup: &str, axle: &str) -> Figure {
             "Fz of the sidewalls on the axle",
             "x, m",
             "Fz, N",
-            force("fz_axle_n"),
+            force(keys::FZ_AXLE_N),
         ),
         Panel::new(
             "Fx of the sidewalls on the axle",
             "x, m",
             "Fx, N",
-            force("fx_axle_n"),
+            force(keys::FX_AXLE_N),
         ),
     ];
     Figure::new(

@@ -28,7 +28,7 @@ pub enum Axle {
 impl Axle {
     pub const BOTH: [Axle; 2] = [Axle::Front, Axle::Rear];
 
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Axle::Front => "front",
             Axle::Rear => "rear",

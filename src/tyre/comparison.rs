@@ -12,7 +12,7 @@ use super::analysis::{
 use super::axle::{Axle, AxleSet, AxleTyres, CURVE_SPEED_MPS};
 use super::matched::{ALPHA_RANGE_RAD, pure_slip};
 use super::peak::peak;
-use super::{Operating, Tyre, tables};
+use super::{Operating, Tyre, keys, tables};
 use crate::table::Table;
 
 const SWEEP_POINTS: usize = 61;
@@ -99,10 +99,10 @@ fn steady_case(axle: &AxleTyres, load_factor: f64) -> SteadyCase {
                 forces,
             });
         };
-        sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS).for_each(|a| add("alpha", 0.0, a));
-        sweep(KAPPA_SWEEP, SWEEP_POINTS).for_each(|k| add("kappa", k, 0.0));
+        sweep(ALPHA_SWEEP_DEG, SWEEP_POINTS).for_each(|a| add(keys::ALPHA_SWEEP, 0.0, a));
+        sweep(KAPPA_SWEEP, SWEEP_POINTS).for_each(|k| add(keys::KAPPA_SWEEP, k, 0.0));
         for alpha in CIRCLE_ALPHAS_DEG {
-            sweep(CIRCLE_KAPPA_SWEEP, 51).for_each(|k| add("friction_circle", k, alpha));
+            sweep(CIRCLE_KAPPA_SWEEP, 51).for_each(|k| add(keys::FRICTION_CIRCLE_SWEEP, k, alpha));
         }
     }
     // One curve per model (and circle slip angle) from the points of `sweep`.
@@ -111,7 +111,7 @@ fn steady_case(axle: &AxleTyres, load_factor: f64) -> SteadyCase {
         for p in points.iter().filter(|p| p.sweep == sweep) {
             let Some(point) = xy(p) else { continue };
             // A friction-circle curve holds one slip angle; the others one model.
-            let alpha_deg = if sweep == "friction_circle" {
+            let alpha_deg = if sweep == keys::FRICTION_CIRCLE_SWEEP {
                 p.alpha_deg
             } else {
                 0.0
@@ -127,10 +127,14 @@ fn steady_case(axle: &AxleTyres, load_factor: f64) -> SteadyCase {
         }
         curves
     };
-    let fy_alpha = curves("alpha", &|p| Some((p.alpha_deg, p.forces.fy_n)));
-    let fx_kappa = curves("kappa", &|p| Some((p.kappa, p.forces.fx_n)));
-    let mz_alpha = curves("alpha", &|p| p.forces.mz_nm.map(|mz| (p.alpha_deg, mz)));
-    let circle = curves("friction_circle", &|p| Some((p.forces.fy_n, p.forces.fx_n)));
+    let fy_alpha = curves(keys::ALPHA_SWEEP, &|p| Some((p.alpha_deg, p.forces.fy_n)));
+    let fx_kappa = curves(keys::KAPPA_SWEEP, &|p| Some((p.kappa, p.forces.fx_n)));
+    let mz_alpha = curves(keys::ALPHA_SWEEP, &|p| {
+        p.forces.mz_nm.map(|mz| (p.alpha_deg, mz))
+    });
+    let circle = curves(keys::FRICTION_CIRCLE_SWEEP, &|p| {
+        Some((p.forces.fy_n, p.forces.fx_n))
+    });
     SteadyCase {
         axle: axle.axle,
         load_factor,

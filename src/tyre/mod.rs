@@ -11,6 +11,7 @@ pub mod clipping;
 pub mod comparison;
 pub mod envelope;
 pub mod fiala;
+pub mod keys;
 pub mod matched;
 pub mod mf;
 pub(crate) mod peak;

@@ -5,11 +5,12 @@ use super::analysis::{LoadCase, SWIFT_STYLE, Summary};
 use super::axle::{Axle, AxleSet, AxleTyres};
 use super::cleat::{CLEAT_ROAD, CleatRun, RUN_FROM_M};
 use super::comparison::SteadyCase;
+use super::keys as k;
 use super::responses::StepCase;
 use super::ring::MAX_SAMPLES;
 use super::structure::Source;
 use super::transient::{StepInput, StepResponse};
-use crate::table::{Cell, Column, Table};
+use crate::table::{Cell, Column, KEY, Table, UNIT, VALUE};
 
 /// What the portfolio's comparison (§4.6) says of each model, in a few words, and the model's
 /// capabilities as implemented here.
@@ -90,34 +91,34 @@ pub const COST_MEASURED_BY: &str = "measured by `cargo bench --bench tyres`, see
 /// One row per model, axle and load.
 pub fn comparison(axles: &AxleSet, cases: &[LoadCase]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("load_factor", "load × static", "-"),
-        Column::new("fz_n", "Fz", "N"),
-        Column::new("model", "model", ""),
-        Column::new("inputs", "inputs", "-"),
-        Column::new("outputs", "outputs", ""),
-        Column::new("combined_slip", "combined slip", ""),
-        Column::new("camber", "camber", ""),
-        Column::new("pressure", "pressure", ""),
-        Column::new("transient", "transient", ""),
-        Column::new("peak_fx_n", "peak Fx", "N"),
-        Column::new("kappa_at_peak_fx", "κ at peak Fx", "-"),
-        Column::new("mu_x", "μx = peak Fx/Fz", "-"),
-        Column::new("peak_fy_n", "peak |Fy|", "N"),
-        Column::new("alpha_at_peak_fy_deg", "α at peak Fy", "deg"),
-        Column::new("mu_y", "μy = peak |Fy|/Fz", "-"),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::LOAD_FACTOR, "load × static", "-"),
+        Column::new(k::FZ_N, "Fz", "N"),
+        Column::new(k::MODEL, "model", ""),
+        Column::new(k::INPUTS, "inputs", "-"),
+        Column::new(k::OUTPUTS, "outputs", ""),
+        Column::new(k::COMBINED_SLIP, "combined slip", ""),
+        Column::new(k::CAMBER, "camber", ""),
+        Column::new(k::PRESSURE, "pressure", ""),
+        Column::new(k::TRANSIENT, "transient", ""),
+        Column::new(k::PEAK_FX_N, "peak Fx", "N"),
+        Column::new(k::KAPPA_AT_PEAK_FX, "κ at peak Fx", "-"),
+        Column::new(k::MU_X, "μx = peak Fx/Fz", "-"),
+        Column::new(k::PEAK_FY_N, "peak |Fy|", "N"),
+        Column::new(k::ALPHA_AT_PEAK_FY_DEG, "α at peak Fy", "deg"),
+        Column::new(k::MU_Y, "μy = peak |Fy|/Fz", "-"),
         Column::new(
-            "cornering_stiffness_n_per_rad",
+            k::CORNERING_STIFFNESS_N_PER_RAD,
             "cornering stiffness",
             "N/rad",
         ),
-        Column::new("slip_stiffness_n", "slip stiffness", "N"),
-        Column::new("peak_mz_nm", "peak |Mz|", "N·m"),
-        Column::new("cost_ns_per_call", "cost per call (measured)", "ns"),
-        Column::new("sigma_kappa_m", "relaxation length σκ", "m"),
-        Column::new("sigma_alpha_m", "relaxation length σα", "m"),
-        Column::new("advantages", "advantages", ""),
-        Column::new("disadvantages", "disadvantages", ""),
+        Column::new(k::SLIP_STIFFNESS_N, "slip stiffness", "N"),
+        Column::new(k::PEAK_MZ_NM, "peak |Mz|", "N·m"),
+        Column::new(k::COST_NS_PER_CALL, "cost per call (measured)", "ns"),
+        Column::new(k::SIGMA_KAPPA_M, "relaxation length σκ", "m"),
+        Column::new(k::SIGMA_ALPHA_M, "relaxation length σα", "m"),
+        Column::new(k::ADVANTAGES, "advantages", ""),
+        Column::new(k::DISADVANTAGES, "disadvantages", ""),
     ];
     let rows = cases
         .iter()
@@ -129,7 +130,7 @@ pub fn comparison(axles: &AxleSet, cases: &[LoadCase]) -> Table {
         })
         .collect();
     Table {
-        id: "tyre_comparison".into(),
+        id: k::COMPARISON_TABLE.into(),
         title: "Tyre models compared".into(),
         columns,
         rows,
@@ -191,18 +192,18 @@ fn relaxation(s: &Summary, length: fn(&super::relaxation::RelaxationLengths) -> 
 /// that has them.
 pub fn transient(cases: &[StepCase]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("load_factor", "load × static", "-"),
-        Column::new("fz_n", "Fz", "N"),
-        Column::new("step", "step in", ""),
-        Column::new("step_value", "step (α in deg, κ)", "-"),
-        Column::new("sigma_m", "relaxation length", "m"),
-        Column::new("distance_63_m", "distance to 63 %", "m"),
-        Column::new("s_m", "rolled distance", "m"),
-        Column::new("t_s", "time", "s"),
-        Column::new("steady_n", "steady force", "N"),
-        Column::new("relaxed_n", "relaxed force", "N"),
-        Column::new("model", "model", ""),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::LOAD_FACTOR, "load × static", "-"),
+        Column::new(k::FZ_N, "Fz", "N"),
+        Column::new(k::STEP, "step in", ""),
+        Column::new(k::STEP_VALUE, "step (α in deg, κ)", "-"),
+        Column::new(k::SIGMA_M, "relaxation length", "m"),
+        Column::new(k::DISTANCE_63_M, "distance to 63 %", "m"),
+        Column::new(k::S_M, "rolled distance", "m"),
+        Column::new(k::T_S, "time", "s"),
+        Column::new(k::STEADY_N, "steady force", "N"),
+        Column::new(k::RELAXED_N, "relaxed force", "N"),
+        Column::new(k::MODEL, "model", ""),
     ];
     let rows = cases
         .iter()
@@ -225,7 +226,7 @@ pub fn transient(cases: &[StepCase]) -> Table {
         ))
     });
     Table {
-        id: "tyre_transient".into(),
+        id: k::TRANSIENT_TABLE.into(),
         title: noting(
             "Step responses with slip relaxation and the rigid ring",
             "rigid ring",
@@ -260,8 +261,8 @@ fn transient_rows<'a>(
     model: &'static str,
 ) -> impl Iterator<Item = Vec<Cell>> + 'a {
     let (step, value) = match r.input {
-        StepInput::SlipAngle { alpha_rad } => ("slip angle", alpha_rad.to_degrees()),
-        StepInput::SlipRatio { kappa } => ("slip ratio", kappa),
+        StepInput::SlipAngle { alpha_rad } => (k::SLIP_ANGLE_STEP, alpha_rad.to_degrees()),
+        StepInput::SlipRatio { kappa } => (k::SLIP_RATIO_STEP, kappa),
     };
     r.points.iter().map(move |p| {
         vec![
@@ -285,27 +286,30 @@ fn transient_rows<'a>(
 /// enveloped run, with the road the ring felt there.
 pub fn cleat(runs: &[(Axle, Result<CleatRun, String>)]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("fz_n", "static load", "N"),
-        Column::new("speed_mps", "speed", "m/s"),
-        Column::new("contact", "contact", ""),
-        Column::new("x_m", "road distance", "m"),
-        Column::new("t_s", "time", "s"),
-        Column::new("road_z_m", "road height", "m"),
-        Column::new("effective_z_m", "effective height", "m"),
-        Column::new("effective_slope_rad", "effective slope", "rad"),
-        Column::new("effective_curvature_per_m", "effective curvature", "1/m"),
-        Column::new("fx_axle_n", "Fx on the axle", "N"),
-        Column::new("fz_axle_n", "Fz on the axle", "N"),
-        Column::new("windup_nm", "wind-up torque", "N·m"),
-        Column::new("fx_contact_n", "Fx at the road", "N"),
-        Column::new("fz_contact_n", "Fz at the road", "N"),
-        Column::new("kappa_contact", "contact slip κc", "-"),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::FZ_N, "static load", "N"),
+        Column::new(k::SPEED_MPS, "speed", "m/s"),
+        Column::new(k::CONTACT, "contact", ""),
+        Column::new(k::X_M, "road distance", "m"),
+        Column::new(k::T_S, "time", "s"),
+        Column::new(k::ROAD_Z_M, "road height", "m"),
+        Column::new(k::EFFECTIVE_Z_M, "effective height", "m"),
+        Column::new(k::EFFECTIVE_SLOPE_RAD, "effective slope", "rad"),
+        Column::new(k::EFFECTIVE_CURVATURE_PER_M, "effective curvature", "1/m"),
+        Column::new(k::FX_AXLE_N, "Fx on the axle", "N"),
+        Column::new(k::FZ_AXLE_N, "Fz on the axle", "N"),
+        Column::new(k::WINDUP_NM, "wind-up torque", "N·m"),
+        Column::new(k::FX_CONTACT_N, "Fx at the road", "N"),
+        Column::new(k::FZ_CONTACT_N, "Fz at the road", "N"),
+        Column::new(k::KAPPA_CONTACT, "contact slip κc", "-"),
     ];
     let mut rows = Vec::new();
     for (axle, run) in runs {
         let Ok(run) = run else { continue };
-        for (contact, c) in [("point", &run.point), ("enveloped", &run.enveloped)] {
+        for (contact, c) in [
+            (k::POINT_CONTACT, &run.point),
+            (k::ENVELOPED_CONTACT, &run.enveloped),
+        ] {
             for p in &c.samples {
                 let x = RUN_FROM_M + p.s_m;
                 let (z, slope, curvature) = c.road.at(x);
@@ -335,7 +339,7 @@ pub fn cleat(runs: &[(Axle, Result<CleatRun, String>)]) -> Table {
         Some(format!("{}: {}", axle.name(), run.thinning()?))
     });
     Table {
-        id: "tyre_cleat".into(),
+        id: k::CLEAT_TABLE.into(),
         title: noting(
             &format!("Cleat run over {CLEAT_ROAD}, point contact and enveloped"),
             "cleat run",
@@ -350,13 +354,13 @@ pub fn cleat(runs: &[(Axle, Result<CleatRun, String>)]) -> Table {
 /// the numbers derived from them.
 pub fn ring(cases: &[StepCase]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("load_factor", "load × static", "-"),
-        Column::new("fz_n", "Fz", "N"),
-        Column::new("key", "parameter", ""),
-        Column::new("value", "value", ""),
-        Column::new("unit", "unit", ""),
-        Column::new("source", "source", ""),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::LOAD_FACTOR, "load × static", "-"),
+        Column::new(k::FZ_N, "Fz", "N"),
+        Column::new(KEY, "parameter", ""),
+        Column::new(VALUE, "value", ""),
+        Column::new(UNIT, "unit", ""),
+        Column::new(k::SOURCE, "source", ""),
     ];
     let mut rows = Vec::new();
     for case in cases {
@@ -385,7 +389,7 @@ pub fn ring(cases: &[StepCase]) -> Table {
         }
     }
     Table {
-        id: "tyre_ring".into(),
+        id: k::RING_TABLE.into(),
         title: "Rigid ring and enveloping: parameters and derived numbers".into(),
         columns,
         rows,
@@ -396,18 +400,18 @@ pub fn ring(cases: &[StepCase]) -> Table {
 /// the columns `tyre eval` writes, α in degrees as the charts draw it.
 pub fn curves(cases: &[SteadyCase]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("load_factor", "load × static", "-"),
-        Column::new("fz_n", "Fz", "N"),
-        Column::new("model", "model", ""),
-        Column::new("sweep", "sweep", ""),
-        Column::new("kappa", "κ", "-"),
-        Column::new("alpha_deg", "α", "deg"),
-        Column::new("fx_n", "Fx", "N"),
-        Column::new("fy_n", "Fy", "N"),
-        Column::new("mz_nm", "Mz", "N·m"),
-        Column::new("mx_nm", "Mx", "N·m"),
-        Column::new("my_nm", "My", "N·m"),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::LOAD_FACTOR, "load × static", "-"),
+        Column::new(k::FZ_N, "Fz", "N"),
+        Column::new(k::MODEL, "model", ""),
+        Column::new(k::SWEEP, "sweep", ""),
+        Column::new(k::KAPPA, "κ", "-"),
+        Column::new(k::ALPHA_DEG, "α", "deg"),
+        Column::new(k::FX_N, "Fx", "N"),
+        Column::new(k::FY_N, "Fy", "N"),
+        Column::new(k::MZ_NM, "Mz", "N·m"),
+        Column::new(k::MX_NM, "Mx", "N·m"),
+        Column::new(k::MY_NM, "My", "N·m"),
     ];
     let moment = |m: Option<f64>, name: &str| match m {
         Some(v) => Cell::number(v, "not finite"),
@@ -437,7 +441,7 @@ pub fn curves(cases: &[SteadyCase]) -> Table {
         })
         .collect();
     Table {
-        id: "tyre_curves".into(),
+        id: k::CURVES_TABLE.into(),
         title: "Tyre curves".into(),
         columns,
         rows,
@@ -466,13 +470,13 @@ pub fn warnings(axles: &AxleSet, cases: &[LoadCase]) -> Table {
         })
         .collect();
     Table::of(
-        "tyre_warnings",
+        k::WARNINGS_TABLE,
         "Where the Magic Formula answers at its file's limits",
         &[
-            ("axle", "axle", ""),
-            ("load_factor", "load × static", "-"),
-            ("fz_n", "Fz", "N"),
-            ("mf_clipping", "MF clipped", ""),
+            (k::AXLE, "axle", ""),
+            (k::LOAD_FACTOR, "load × static", "-"),
+            (k::FZ_N, "Fz", "N"),
+            (k::MF_CLIPPING, "MF clipped", ""),
         ],
         rows,
     )
@@ -481,12 +485,12 @@ pub fn warnings(axles: &AxleSet, cases: &[LoadCase]) -> Table {
 /// How Fiala and Brush were matched to each axle's reference tyre.
 pub fn derivation(axles: &[AxleTyres]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("model", "model", ""),
-        Column::new("parameter", "parameter", ""),
-        Column::new("value", "value", ""),
-        Column::new("unit", "unit", ""),
-        Column::new("from", "derived from", ""),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::MODEL, "model", ""),
+        Column::new(k::PARAMETER, "parameter", ""),
+        Column::new(VALUE, "value", ""),
+        Column::new(UNIT, "unit", ""),
+        Column::new(k::FROM, "derived from", ""),
     ];
     let rows = axles
         .iter()
@@ -504,7 +508,7 @@ pub fn derivation(axles: &[AxleTyres]) -> Table {
         })
         .collect();
     Table {
-        id: "tyre_derivation".into(),
+        id: k::DERIVATION_TABLE.into(),
         title: "Fiala and Brush matched to the reference tyre".into(),
         columns,
         rows,
@@ -514,10 +518,10 @@ pub fn derivation(axles: &[AxleTyres]) -> Table {
 /// Each axle's property file: format, coefficients read and those that took the default.
 pub fn property_files(axles: &[AxleTyres]) -> Table {
     let columns = vec![
-        Column::new("axle", "axle", ""),
-        Column::new("format", "format", ""),
-        Column::new("coefficients_read", "read", "-"),
-        Column::new("defaulted", "defaulted (standard's value)", ""),
+        Column::new(k::AXLE, "axle", ""),
+        Column::new(k::FORMAT, "format", ""),
+        Column::new(k::COEFFICIENTS_READ, "read", "-"),
+        Column::new(k::DEFAULTED, "defaulted (standard's value)", ""),
     ];
     let rows = axles
         .iter()
@@ -547,7 +551,7 @@ pub fn property_files(axles: &[AxleTyres]) -> Table {
         })
         .collect();
     Table {
-        id: "tyre_property_files".into(),
+        id: k::PROPERTY_FILES_TABLE.into(),
         title: "Tyre property files".into(),
         columns,
         rows,
