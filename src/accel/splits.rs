@@ -1,12 +1,14 @@
 //! What an acceleration run is worth: event and standstill times, speeds at the marks, shifts,
 //! and how much of the run the tyres limited; as tables and the JSON `accel` object.
 
-use serde_json::{Value as Json, json};
+use serde_json::{Map, Value as Json, json};
 
 use super::keys as k;
 use super::{AccelInputs, Limit, Run, Sample, simulate};
 use crate::setup::choice::{Choice, SlipMode};
-use crate::table::{Cell, Column, KEY, QUANTITY, Table, UNIT, VALUE};
+use crate::table::{
+    Cell, Column, KEY, NOT_IN_TABLE, QUANTITY, Rows, Table, UNIT, VALUE, json as table_json,
+};
 
 /// Time step of the run, s: halving it changes t(100 m) by less than 1 ms (a test holds this;
 /// shifts and crossings are found inside the step, and Heun's method is second order away from
@@ -75,24 +77,34 @@ impl Accel {
         self.tables.iter().find(|t| t.id == k::SPLITS_TABLE)
     }
 
-    /// The `accel` object of `report --json`.
+    /// The `accel` object of `report --json`, read from the splits table (the shifts' gears
+    /// and the slip mode, which it holds only as text, from the run).
     pub fn json(&self) -> Json {
-        let s = &self.splits;
-        json!({
-            "t_75m_event_s": s.t_75m_event_s,
-            "t_75m_s": s.t_75m_s,
-            "t_100m_s": s.t_100m_s,
-            "t_0_100kmh_s": s.t_0_100kmh_s,
-            "v_75m_kmh": s.v_75m_kmh,
-            "v_100m_kmh": s.v_100m_kmh,
-            "shifts": self.run.shifts.iter().map(|sh| json!({
-                "t_s": sh.t_s, "v_kmh": sh.v_mps * KMH, "from_gear": sh.from_gear, "to_gear": sh.to_gear,
-            })).collect::<Vec<_>>(),
-            "limited_by_tyre_fraction": s.limited_by_tyre_fraction,
-            "wheelie": s.wheelie,
-            "slip_mode": self.slip_mode.word(),
-        })
+        let splits = Rows::of(&self.tables, k::SPLITS_TABLE, NOT_IN_TABLE);
+        let figure = |key: &str| splits.lookup(&[(KEY, key)], VALUE);
+        let mut accel: Map<String, Json> = TIME_KEYS
+            .into_iter()
+            .chain([k::V_75M_KMH, k::V_100M_KMH, k::LIMITED_BY_TYRE_FRACTION])
+            .map(|key| (key.to_string(), table_json::value(&figure(key))))
+            .collect();
+        accel.insert(k::WHEELIE.into(), table_json::flag(&figure(k::WHEELIE)));
+        let shifts = self.run.shifts.iter().enumerate().map(|(n, sh)| {
+            json!({
+                "t_s": table_json::value(&figure(&shift_key(n, "t_s"))),
+                "v_kmh": table_json::value(&figure(&shift_key(n, "v_kmh"))),
+                "from_gear": sh.from_gear,
+                "to_gear": sh.to_gear,
+            })
+        });
+        accel.insert("shifts".into(), shifts.collect());
+        accel.insert("slip_mode".into(), json!(self.slip_mode.word()));
+        Json::Object(accel)
     }
+}
+
+/// The splits table's key of the `n`th shift's (from 0) `what`: `shift_1_t_s`.
+fn shift_key(n: usize, what: &str) -> String {
+    format!("shift_{}_{what}", n + 1)
 }
 
 impl Splits {
@@ -195,13 +207,13 @@ fn splits_table(s: &Splits, run: &Run) -> Table {
     for (n, sh) in run.shifts.iter().enumerate() {
         let what = format!("shift {}→{}", sh.from_gear, sh.to_gear);
         rows.push(row(
-            &format!("shift_{}_t_s", n + 1),
+            &shift_key(n, "t_s"),
             &format!("{what} at"),
             Cell::Number(sh.t_s),
             "s",
         ));
         rows.push(row(
-            &format!("shift_{}_v_kmh", n + 1),
+            &shift_key(n, "v_kmh"),
             &format!("{what} speed"),
             Cell::Number(sh.v_mps * KMH),
             "km/h",

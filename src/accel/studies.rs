@@ -1,7 +1,7 @@
 //! The CG-height study, the sensitivity table and the slip study together: run side by side
 //! on threads, as tables and JSON.
 
-use serde_json::{Value as Json, json};
+use serde_json::{Map, Value as Json, json};
 
 use super::cg_study::CgStudy;
 use super::keys as k;
@@ -10,7 +10,9 @@ use super::slip_study::SlipStudy;
 use super::study_inputs::{Runs, StudyInputs};
 use crate::setup::choice::Choice;
 use crate::stop::Stop;
-use crate::table::{Cell, Column, KEY, QUANTITY, Table, UNIT, VALUE};
+use crate::table::{
+    Cell, Column, KEY, NOT_IN_TABLE, QUANTITY, Rows, Table, UNIT, VALUE, json as table_json,
+};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AccelStudies {
@@ -57,37 +59,62 @@ impl AccelStudies {
     }
 
     /// `cg_study`, `sensitivity` and the slip study's keys, beside the run's own keys in the
-    /// `accel` object.
+    /// `accel` object, read from the studies' tables (where a table holds a time in ms, the
+    /// JSON's seconds and the CG study's verdict from the studies).
     pub fn json(&self) -> Json {
-        let slip = &self.slip;
-        json!({
-            "best_target_slip": slip.best_target_slip,
-            "best_target_slip_t_75m_event_s": slip.at_best_target.t_75m_event_s,
-            "best_target_slip_t_100m_s": slip.at_best_target.t_100m_s,
-            "setup_target_slip_t_75m_event_s": slip.at_setup_target.t_75m_event_s,
-            "setup_target_slip_loss_s": slip.setup_target_loss_s(),
-            "peak_slip_t_75m_event_s": slip.at_peak.t_75m_event_s,
-            "cg_study": {
-                "verdict": self.cg.verdict.text(),
-                "points": self.cg.points.iter().map(|p| json!({
-                    "layout": p.layout.word(),
-                    "cg_height_m": p.cg_height_m,
-                    "t_75m_event_s": p.splits.t_75m_event_s,
-                    "t_75m_s": p.splits.t_75m_s,
-                    "t_100m_s": p.splits.t_100m_s,
-                    "wheelie": p.splits.wheelie,
-                })).collect::<Vec<_>>(),
-            },
-            "sensitivity": self.sensitivity.iter().map(|s| json!({
-                "parameter": s.key,
-                "value": s.value,
-                "unit": s.unit,
-                "step": s.step,
-                "dt_100m_s_per_step": s.dt_100m_s,
-                "dt_75m_event_s_per_step": s.dt_75m_event_s,
-                "dt_100m_s_per_unit": s.dt_100m_s_per_unit(),
-            })).collect::<Vec<_>>(),
+        let table = |id| Rows::of(&self.tables, id, NOT_IN_TABLE);
+        let slip = table(k::SLIP_STUDY_TABLE);
+        let mut studies: Map<String, Json> = [
+            k::BEST_TARGET_SLIP,
+            k::BEST_TARGET_SLIP_T_75M_EVENT_S,
+            k::BEST_TARGET_SLIP_T_100M_S,
+            k::SETUP_TARGET_SLIP_T_75M_EVENT_S,
+            k::PEAK_SLIP_T_75M_EVENT_S,
+        ]
+        .into_iter()
+        .map(|key| {
+            let value = slip.lookup(&[(KEY, key)], VALUE);
+            (key.to_string(), table_json::value(&value))
         })
+        .collect();
+        studies.insert(
+            "setup_target_slip_loss_s".into(),
+            json!(self.slip.setup_target_loss_s()),
+        );
+        let cg = table(k::CG_STUDY_TABLE);
+        let points = cg.all().iter().map(|row| {
+            let keys = [
+                k::LAYOUT,
+                k::CG_HEIGHT_M,
+                k::T_75M_EVENT_S,
+                k::T_75M_S,
+                k::T_100M_S,
+            ];
+            let mut point = table_json::object(cg, row, &keys);
+            point.insert(
+                k::WHEELIE.into(),
+                table_json::flag(&cg.cell(row, k::WHEELIE)),
+            );
+            Json::Object(point)
+        });
+        studies.insert(
+            "cg_study".into(),
+            json!({ "verdict": self.cg.verdict.text(), "points": points.collect::<Vec<_>>() }),
+        );
+        let sensitivity = table(k::SENSITIVITY_TABLE);
+        let parameters = sensitivity
+            .all()
+            .iter()
+            .zip(&self.sensitivity)
+            .map(|(row, s)| {
+                let keys = [k::PARAMETER, VALUE, UNIT, k::STEP, k::DT_100M_S_PER_UNIT];
+                let mut parameter = table_json::object(sensitivity, row, &keys);
+                parameter.insert("dt_100m_s_per_step".into(), json!(s.dt_100m_s));
+                parameter.insert("dt_75m_event_s_per_step".into(), json!(s.dt_75m_event_s));
+                Json::Object(parameter)
+            });
+        studies.insert("sensitivity".into(), parameters.collect());
+        Json::Object(studies)
     }
 }
 

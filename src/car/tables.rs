@@ -1,7 +1,7 @@
 //! The limits tables (`limits_speed`, `limits_ggv`, `limits_skidpad`, `limits_car`) and the
 //! `limits` object of `report --json`: one model for screen, report and CSV.
 
-use serde_json::{Value as Json, json};
+use serde_json::{Map, Value as Json, json};
 
 use super::Limits;
 use super::ggv::{Ggv, SpeedLimits};
@@ -10,7 +10,7 @@ use super::roll::front_roll_stiffness_share;
 use super::search::Limit;
 use super::skidpad::{Lap, Skidpad};
 use crate::derived::G;
-use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE};
+use crate::table::{Cell, KEY, NOT_IN_TABLE, QUANTITY, Rows, Table, UNIT, VALUE, json};
 
 const WHY: &str = "not finite for this setup";
 
@@ -221,58 +221,49 @@ impl Limits {
         )
     }
 
-    /// The `limits` object of `report --json`; a missing figure is null.
+    /// The `limits` object of `report --json`, read from the limits tables; a missing figure
+    /// is null, a part without a solution `{"error": why}`.
     pub fn json(&self) -> Json {
-        let g = |l: &Result<Limit, String>| l.as_ref().ok().map(|l| l.magnitude_mps2 / G);
-        let by = |l: &Result<Limit, String>| l.as_ref().ok().map(|l| l.limited_by.name());
+        let table = |id| Rows::of(&self.tables, id, NOT_IN_TABLE);
         let ggv = match &self.ggv {
-            Ok(ggv) => {
-                let column =
-                    |f: &dyn Fn(&SpeedLimits) -> Json| ggv.speeds.iter().map(f).collect::<Vec<_>>();
-                json!({
-                    "speeds_mps": column(&|s| json!(s.speed_mps)),
-                    "lateral_max_g": column(&|s| json!(g(&s.lateral))),
-                    "lateral_limited_by": column(&|s| json!(by(&s.lateral))),
-                    "drive_max_g": column(&|s| json!(g(&s.drive))),
-                    "drive_limited_by": column(&|s| json!(by(&s.drive))),
-                    "brake_max_g": column(&|s| json!(g(&s.brake))),
-                    "brake_limited_by": column(&|s| json!(by(&s.brake))),
-                    "envelope": ggv.envelope.iter().map(|p| {
-                        let a = p.acceleration_mps2();
-                        json!({
-                            "speed_mps": p.speed_mps,
-                            "direction_deg": p.direction_rad.to_degrees(),
-                            "ax_g": a.map(|a| a.0 / G),
-                            "ay_g": a.map(|a| a.1 / G),
-                            "limited_by": by(&p.limit),
-                        })
-                    }).collect::<Vec<_>>(),
-                })
+            Ok(_) => {
+                let speeds = table(k::SPEED_TABLE);
+                let mut ggv: Map<String, Json> = SPEED_COLUMNS[1..]
+                    .iter()
+                    .map(|(key, ..)| ((*key).to_string(), json::column(speeds, key)))
+                    .collect();
+                ggv.insert("speeds_mps".into(), json::column(speeds, k::SPEED_MPS));
+                ggv.insert("envelope".into(), json::objects(table(k::GGV_TABLE)));
+                Json::Object(ggv)
             }
             Err(e) => json!({ "error": e }),
         };
-        let lap = |l: &Lap| {
-            json!({
-                "time_s": l.time_s,
-                "speed_mps": l.speed_mps,
-                "lateral_g": l.lateral_mps2 / G,
-                "limited_by": l.limited_by.name(),
-            })
-        };
         let skidpad = match &self.skidpad {
-            Ok(s) => {
-                let mut j = lap(&mean_lap(s));
-                j["radius_m"] = json!(s.radius_m);
-                j["left"] = lap(&s.left);
-                j["right"] = lap(&s.right);
-                j
+            Ok(_) => {
+                let laps = table(k::SKIDPAD_TABLE);
+                let lap = |name| {
+                    laps.find(&[(k::LAP, name)]).map_or_else(Map::new, |row| {
+                        let keys = [k::TIME_S, k::SPEED_MPS, k::LATERAL_G, k::LIMITED_BY];
+                        json::object(laps, row, &keys)
+                    })
+                };
+                let mut skidpad = lap(k::MEAN);
+                let radius = laps.lookup(&[(k::LAP, k::MEAN)], k::RADIUS_M);
+                skidpad.insert(k::RADIUS_M.into(), json::value(&radius));
+                skidpad.insert(k::LEFT.into(), Json::Object(lap(k::LEFT)));
+                skidpad.insert(k::RIGHT.into(), Json::Object(lap(k::RIGHT)));
+                Json::Object(skidpad)
             }
             Err(e) => json!({ "radius_m": self.skidpad_radius_m, "error": e }),
         };
-        let roll = self.car.roll_stiffness_nm_per_rad();
+        let car = table(k::CAR_TABLE);
+        let figure = |key| json::value(&car.lookup(&[(KEY, key)], VALUE));
         json!({
-            "top_speed_mps": self.car.top_speed_mps(),
-            "roll_stiffness_nm_per_rad": { "front": roll[0], "rear": roll[1] },
+            "top_speed_mps": figure(k::TOP_SPEED_MPS),
+            "roll_stiffness_nm_per_rad": {
+                "front": figure(k::FRONT_ROLL_STIFFNESS_NM_PER_RAD),
+                "rear": figure(k::REAR_ROLL_STIFFNESS_NM_PER_RAD),
+            },
             "ggv": ggv,
             "skidpad": skidpad,
         })

@@ -37,12 +37,15 @@ pub const DPOINTS_PER_STEP: &str = "dpoints_per_step";
 pub const DENERGY_KWH_PER_STEP: &str = "denergy_kwh_per_step";
 
 /// The events (rows of the events and sensitivity tables; the endurance is also the energy
-/// table's lap row).
+/// table's row of the whole run).
 pub const ACCELERATION: &str = "acceleration";
 pub const SKIDPAD: &str = "skidpad";
 pub const AUTOCROSS: &str = "autocross";
 pub const ENDURANCE: &str = "endurance";
 pub const EFFICIENCY: &str = "efficiency";
+/// The energy table's other rows (`part`).
+pub const FLYING_LAP: &str = "flying lap";
+pub const FIRST_LAP: &str = "lap from standstill";
 /// The sensitivity table's row of the points total.
 pub const TOTAL: &str = "total";
 /// The total table's row of the points total.

@@ -1,12 +1,12 @@
 //! The sensitivity table `events_sensitivity` (one row per parameter and event) and the
 //! `events.sensitivity` array of `report --json`.
 
-use serde_json::{Value as Json, json};
+use serde_json::{Map, Value as Json};
 
 use super::keys as k;
 use super::reason;
 use super::sensitivity::{EVENTS, EventsSensitivity, Row};
-use crate::table::{Cell, QUANTITY, Table, UNIT, VALUE};
+use crate::table::{Cell, NOT_IN_TABLE, QUANTITY, Rows, Table, UNIT, VALUE, json as table_json};
 
 const COLUMNS: [(&str, &str, &str); 9] = [
     (k::PARAMETER, "key", ""),
@@ -83,34 +83,34 @@ impl EventsSensitivity {
         )
     }
 
-    /// One object per parameter: its key, value and step, and per event `dt_s_per_step` and
-    /// `dpoints_per_step` (null where not solved).
+    /// One object per parameter, read from the sensitivity table: its key, value and step,
+    /// and per event `dt_s_per_step` and `dpoints_per_step` (null where not solved).
     pub fn json(&self) -> Json {
-        Json::Array(
-            self.rows
-                .iter()
-                .map(|r| {
-                    let mut object = json!({
-                        "parameter": r.key,
-                        "quantity": r.label,
-                        "value": r.value,
-                        "unit": r.unit,
-                        "step": r.step,
-                        "total": { "dpoints_per_step": r.dpoints_total },
-                    });
-                    for (event, change) in EVENTS.iter().zip(&r.events) {
-                        let mut e = json!({
-                            "dt_s_per_step": change.dt_s,
-                            "dpoints_per_step": change.dpoints,
-                        });
-                        if *event == "endurance" {
-                            e["denergy_kwh_per_step"] = json!(r.denergy_kwh);
-                        }
-                        object[*event] = e;
-                    }
-                    object
-                })
-                .collect(),
-        )
+        let rows = Rows::of(&self.tables, k::SENSITIVITY_TABLE, NOT_IN_TABLE);
+        let mut parameters: Vec<Map<String, Json>> = Vec::new();
+        for row in rows.all() {
+            let parameter = table_json::value(&rows.cell(row, k::PARAMETER));
+            if parameters.last().and_then(|p| p.get(k::PARAMETER)) != Some(&parameter) {
+                let head = [k::PARAMETER, QUANTITY, VALUE, UNIT, k::STEP];
+                parameters.push(table_json::object(rows, row, &head));
+            }
+            let Cell::Text(event) = rows.cell(row, k::EVENT) else {
+                continue;
+            };
+            let keys: &[&str] = match event.as_str() {
+                k::TOTAL => &[k::DPOINTS_PER_STEP],
+                k::ENDURANCE => &[
+                    k::DT_S_PER_STEP,
+                    k::DPOINTS_PER_STEP,
+                    k::DENERGY_KWH_PER_STEP,
+                ],
+                _ => &[k::DT_S_PER_STEP, k::DPOINTS_PER_STEP],
+            };
+            if let Some(object) = parameters.last_mut() {
+                let changes = table_json::object(rows, row, keys);
+                object.insert(event, Json::Object(changes));
+            }
+        }
+        parameters.into_iter().map(Json::Object).collect()
     }
 }

@@ -9,7 +9,9 @@ use super::keys as k;
 use super::points::{EfficiencyScore, Score};
 use super::reason;
 use super::settings::kwh;
-use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE};
+use crate::table::{
+    Cell, KEY, NOT_IN_TABLE, QUANTITY, Rows, Table, UNIT, VALUE, json as table_json,
+};
 
 const WHY: &str = "not finite for this setup";
 
@@ -145,14 +147,14 @@ impl Events {
                 let laps = |n: f64| Cell::Number(n);
                 vec![
                     self.energy_row(
-                        "flying lap",
+                        k::FLYING_LAP,
                         run.flying_lap_s,
                         run_lap_m(run),
                         &run.flying_lap,
                         laps(1.0),
                     ),
                     self.energy_row(
-                        "lap from standstill",
+                        k::FIRST_LAP,
                         run.first_lap_s,
                         run_lap_m(run),
                         &run.first_lap,
@@ -205,35 +207,61 @@ impl Events {
         ]
     }
 
-    /// The `events` object: each event's `time_s` and `points` (null with an `error` where it
-    /// is not scored), the endurance's `energy_kwh` and `laps`, `points_total`.
+    /// The `events` object, read from the events tables: each event's `time_s` and `points`
+    /// (null with an `error` where it is not scored), the endurance's `energy_kwh` and
+    /// `laps`, `points_total`.
     pub fn json(&self) -> Json {
         let s = &self.scores;
-        let mut endurance = score_json(&s.endurance);
+        let table = |id| Rows::of(&self.tables, id, NOT_IN_TABLE);
+        let events = table(k::EVENTS_TABLE);
+        let score = |event: &str, score: &Result<Score, String>| match score {
+            Ok(_) => events.find(&[(k::EVENT, event)]).map_or(Json::Null, |row| {
+                let keys = [
+                    k::TIME_S,
+                    k::POINTS,
+                    k::MAX_POINTS,
+                    k::POINTS_LOST,
+                    k::T_MIN_S,
+                    k::T_MAX_S,
+                ];
+                Json::Object(table_json::object(events, row, &keys))
+            }),
+            Err(e) => json!({ "time_s": null, "points": null, "error": e }),
+        };
+        let mut endurance = score(k::ENDURANCE, &s.endurance);
         if let (Json::Object(object), Ok(run)) = (&mut endurance, &self.times.endurance) {
-            let e = &run.total;
+            let energy = table(k::ENERGY_TABLE);
+            let part =
+                |part: &str, key: &str| table_json::value(&energy.lookup(&[(k::PART, part)], key));
             object.extend(
-                json!({
-                    "energy_kwh": kwh(e.net_j()),
-                    "laps": run.laps,
-                    "runs": run.runs,
-                    "distance_m": run.distance_m,
-                    "energy_per_lap_kwh": kwh(run.flying_lap.net_j()),
-                    "wheel_propulsive_kwh": kwh(e.wheel_propulsive_j),
-                    "wheel_braking_kwh": kwh(e.wheel_braking_j),
-                    "drawn_kwh": kwh(e.drawn_j),
-                    "regenerated_kwh": kwh(e.regenerated_j),
-                    "fuel_l": self.settings.fuel_l(e),
-                    "co2_kg": self.settings.co2_kg(e),
-                })
-                .as_object()
-                .cloned()
-                .unwrap_or_default(),
+                energy
+                    .find(&[(k::PART, k::ENDURANCE)])
+                    .map(|row| {
+                        table_json::object(
+                            energy,
+                            row,
+                            &[
+                                k::DISTANCE_M,
+                                k::WHEEL_PROPULSIVE_KWH,
+                                k::WHEEL_BRAKING_KWH,
+                                k::DRAWN_KWH,
+                                k::REGENERATED_KWH,
+                                k::FUEL_L,
+                                k::CO2_KG,
+                            ],
+                        )
+                    })
+                    .unwrap_or_default(),
             );
+            object.insert("energy_kwh".into(), part(k::ENDURANCE, k::NET_KWH));
+            object.insert("energy_per_lap_kwh".into(), part(k::FLYING_LAP, k::NET_KWH));
+            object.insert("laps".into(), json!(run.laps));
+            object.insert("runs".into(), json!(run.runs));
         }
+        let efficiency_points = events.lookup(&[(k::EVENT, k::EFFICIENCY)], k::POINTS);
         let efficiency = match &s.efficiency {
             Ok(e) => json!({
-                "points": e.points,
+                "points": table_json::value(&efficiency_points),
                 "factor": e.factor,
                 "factor_min": e.factor_min,
                 "factor_max": e.factor_max,
@@ -247,14 +275,15 @@ impl Events {
                 "co2_limit_kg": s.co2_limit_kg.as_ref().ok(),
             }),
         };
+        let total = table(k::TOTAL_TABLE).lookup(&[(KEY, k::POINTS_TOTAL)], VALUE);
         json!({
             "energy_source": crate::setup::choice::Choice::word(self.settings.energy_source),
-            "acceleration": score_json(&s.acceleration),
-            "skidpad": score_json(&s.skidpad),
-            "autocross": score_json(&s.autocross),
+            "acceleration": score(k::ACCELERATION, &s.acceleration),
+            "skidpad": score(k::SKIDPAD, &s.skidpad),
+            "autocross": score(k::AUTOCROSS, &s.autocross),
             "endurance": endurance,
             "efficiency": efficiency,
-            "points_total": s.points_total(),
+            "points_total": table_json::value(&total),
         })
     }
 }
@@ -262,18 +291,4 @@ impl Events {
 /// One lap's length: the endurance distance over its laps.
 fn run_lap_m(run: &EnduranceRun) -> f64 {
     run.distance_m / f64::from(run.laps)
-}
-
-fn score_json(score: &Result<Score, String>) -> Json {
-    match score {
-        Ok(s) => json!({
-            "time_s": s.time_s,
-            "points": s.points,
-            "max_points": s.max_points,
-            "points_lost": s.points_lost(),
-            "t_min_s": s.t_min_s,
-            "t_max_s": s.t_max_s,
-        }),
-        Err(e) => json!({ "time_s": null, "points": null, "error": e }),
-    }
 }

@@ -7,6 +7,7 @@ use serde_json::{Value as Json, json};
 use super::axle::{AxleCurve, cornering_stiffness};
 use super::derivatives::{Bicycle, DESCRIBE, Derivatives};
 use super::inputs::HandlingInputs;
+use super::keys as k;
 use super::loaded::SteadyAxles;
 use super::nonlinear::{Axles, Car, Nonlinear, NonlinearStep};
 use super::responses::{ResponsePoint, responses};
@@ -16,7 +17,7 @@ use super::tables;
 use super::tangent::{self, TangentSpeed};
 use super::trio::{CaseKind, moved};
 use crate::car::loads::LoadModel;
-use crate::table::Table;
+use crate::table::{NOT_IN_TABLE, Rows, Table, json as table_json};
 
 /// Both axles' lateral curves at one speed: the quasi-steady car's steady turns there.
 #[derive(Debug, Clone, PartialEq)]
@@ -239,8 +240,9 @@ impl Handling {
         self.trio.iter().find(|c| c.kind == CaseKind::Setup)
     }
 
-    /// The `handling` object of `report --json`.
+    /// The `handling` object of `report --json` (the tangent speeds read from their table).
     pub fn json(&self) -> Json {
+        let tangent = Rows::of(&self.tables, k::TANGENT_SPEED_TABLE, NOT_IN_TABLE);
         let setup = self.setup_case();
         let stability = setup.map(|c| c.stability);
         json!({
@@ -257,14 +259,16 @@ impl Handling {
             "v_crit_mps": stability.and_then(|s| s.v_crit_mps),
             "nsp_fraction": stability.map(|s| s.nsp_fraction),
             "static_margin": stability.map(|s| s.static_margin),
-            "tangent_speed": self.trio.iter().map(|c| json!({
-                "case": c.kind.name(),
-                "formula_mps": c.tangent.formula_mps,
-                "simulated_linear_mps": c.tangent.simulated_linear_mps,
-                "simulated_nonlinear_mps": c.tangent.simulated_nonlinear_mps,
-                "radius_m": c.tangent.radius_m,
-                "ramp_mps2": c.tangent.ramp_mps2,
-            })).collect::<Vec<_>>(),
+            "tangent_speed": tangent.all().iter().map(|row| {
+                Json::Object(table_json::renamed(tangent, row, &[
+                    ("case", k::CASE),
+                    ("formula_mps", k::V_FORMULA_MPS),
+                    ("simulated_linear_mps", k::V_SIM_LINEAR_MPS),
+                    ("simulated_nonlinear_mps", k::V_SIM_NONLINEAR_MPS),
+                    ("radius_m", k::RADIUS_M),
+                    ("ramp_mps2", k::RAMP_MPS2),
+                ]))
+            }).collect::<Vec<_>>(),
             "step_steer": self.trio.iter().flat_map(|c| c.step_steer.iter().map(move |s| {
                 let closed = &s.linear.closed_form;
                 json!({

@@ -4,9 +4,9 @@
 use serde_json::{Value as Json, json};
 
 use super::keys as k;
-use super::roll_study::{BELOW_1G, RollPoint, RollStudy};
+use super::roll_study::{BELOW_1G, RollPoint, RollSpeed, RollStudy};
 use crate::derived::G;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, Rows, Table, json as table_json};
 
 const WHY: &str = "not finite for this setup";
 
@@ -45,16 +45,15 @@ fn row(v_mps: f64, name: &str, p: &RollPoint) -> Vec<Cell> {
     ]
 }
 
-fn point_json(p: &RollPoint) -> Json {
-    json!({
-        "front_share": p.front_share,
-        "lateral_limit_mps2": p.limit_mps2,
-        "limited_by": p.limited_by.name(),
-        "front_limit_mps2": p.axle_limits_mps2[0],
-        "rear_limit_mps2": p.axle_limits_mps2[1],
-        "understeer_gradient_1g_deg_per_g": p.understeer_gradient_deg_per_g,
-    })
-}
+/// The keys of each point's object in JSON: the table's columns of it.
+const POINT_KEYS: [&str; 6] = [
+    k::FRONT_SHARE,
+    k::LATERAL_LIMIT_MPS2,
+    k::LIMITED_BY,
+    k::FRONT_LIMIT_MPS2,
+    k::REAR_LIMIT_MPS2,
+    k::UNDERSTEER_GRADIENT_1G_DEG_PER_G,
+];
 
 impl RollStudy {
     /// `handling_roll_study`: per analysis speed the study's shares and then the setup's own
@@ -87,19 +86,32 @@ impl RollStudy {
         )
     }
 
-    /// `handling.roll_stiffness_study`.
+    /// `handling.roll_stiffness_study`, its points read from the table (the best share and
+    /// the verdict from the study).
     pub fn json(&self) -> Json {
-        json!({
-            "setup_front_share": self.setup_front_share,
-            "unavailable": self.unavailable,
-            "speeds": self.speeds.iter().map(|s| json!({
+        let table = Rows::whole(&self.table);
+        let speed = |s: &RollSpeed| {
+            let at = |point: &'static str| {
+                let v_mps = Cell::Number(s.v_mps);
+                table.all().iter().filter(move |row| {
+                    table.cell(row, k::V_MPS) == v_mps
+                        && table.cell(row, k::POINT) == Cell::from(point)
+                })
+            };
+            let point = |row: &Vec<Cell>| Json::Object(table_json::object(table, row, &POINT_KEYS));
+            json!({
                 "v_mps": s.v_mps,
-                "points": s.points.iter().map(point_json).collect::<Vec<_>>(),
-                "setup": point_json(&s.setup),
+                "points": at(k::STUDY_POINT).map(point).collect::<Vec<_>>(),
+                "setup": at(k::SETUP_POINT).next().map_or(Json::Null, point),
                 "best_front_share": s.best_front_share,
                 "best_lateral_limit_mps2": s.best_limit_mps2,
                 "verdict": s.verdict.text(),
-            })).collect::<Vec<_>>(),
+            })
+        };
+        json!({
+            "setup_front_share": self.setup_front_share,
+            "unavailable": self.unavailable,
+            "speeds": self.speeds.iter().map(speed).collect::<Vec<_>>(),
         })
     }
 }

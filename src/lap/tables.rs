@@ -6,7 +6,7 @@ use serde_json::{Value as Json, json};
 use super::analysis::{Endurance, Laps};
 use super::keys as k;
 use super::{Lap, LapLimit};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, NOT_IN_TABLE, Rows, Table, json as table_json};
 
 const WHY: &str = "not finite for this setup";
 
@@ -170,7 +170,13 @@ impl Laps {
     /// without a solution is `{"error": why}`.
     pub fn json(&self) -> Json {
         let mut lap = match &self.selected {
-            Ok(lap) => lap_json(lap),
+            Ok(lap) => {
+                let mut json = lap_json(lap);
+                let table = |id| Rows::of(&self.tables, id, NOT_IN_TABLE);
+                json["sectors"] = table_json::objects(table(k::SECTORS_TABLE));
+                json["corners"] = table_json::objects(table(k::CORNERS_TABLE));
+                json
+            }
             Err(e) => json!({ "error": e }),
         };
         lap["endurance"] = match &self.endurance {
@@ -181,6 +187,7 @@ impl Laps {
     }
 }
 
+/// The selected lap's figures (its sectors and corners are read from their tables).
 fn lap_json(lap: &Lap) -> Json {
     let (min_speed, max_speed) = lap.speed_range();
     let shares = lap.time_shares();
@@ -196,19 +203,6 @@ fn lap_json(lap: &Lap) -> Json {
         "average_speed_mps": lap.length_m / lap.time_s,
         "max_speed_mps": max_speed,
         "min_speed_mps": min_speed,
-        "sectors": lap.sectors.iter().map(|s| json!({
-            "sector": s.number, "start_m": s.start_m, "end_m": s.end_m, "time_s": s.time_s,
-        })).collect::<Vec<_>>(),
-        "corners": lap.corners.iter().map(|c| json!({
-            "corner": c.number,
-            "direction": direction(c.direction),
-            "start_m": c.start_m,
-            "end_m": c.end_m,
-            "apex_m": c.apex_m,
-            "min_radius_m": c.min_radius_m,
-            "min_speed_mps": c.min_speed_mps,
-            "time_s": c.time_s,
-        })).collect::<Vec<_>>(),
         "time_share": LapLimit::ALL
             .iter()
             .zip(shares)

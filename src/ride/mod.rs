@@ -38,7 +38,7 @@ pub use road::RoadInput;
 pub use travel::TravelCheck;
 
 use crate::derived::FIRST_GUESS_ZETA;
-use crate::table::Table;
+use crate::table::{Cell, NOT_IN_TABLE, Rows, Table, json as table_json};
 use frequency::{FrequencyDomain, GridSpec};
 use model::{HalfCar, OUTPUTS};
 use road::SynthRoad;
@@ -275,8 +275,10 @@ impl Ride {
         }
     }
 
-    /// The `ride` object of `report --json`.
+    /// The `ride` object of `report --json`: the modes and the ranking read from their
+    /// tables, the rest from the solution.
     pub fn json(&self) -> Json {
+        let table = |id| Rows::of(&self.tables, id, NOT_IN_TABLE);
         let s = match &self.solution {
             Ok(s) => s,
             Err(e) => return json!({ "road": self.road, "error": e }),
@@ -295,11 +297,25 @@ impl Ride {
                 "rms": outputs(&m.rms), "cost": m.cost,
             })
         };
+        // The ranking in the cases' own order; the table lists them lowest cost first.
+        let cases = table(keys::CASES_TABLE);
         let case = |c: &Case| {
-            json!({
-                "case": c.number, "cf_ns_per_m": c.dampers[0], "cr_ns_per_m": c.dampers[1],
-                "cost": c.cost, "rank": c.rank, "mark": s.ranking.mark(c),
-            })
+            let number = Cell::Count(c.number as u64);
+            cases
+                .all()
+                .iter()
+                .find(|row| cases.cell(row, keys::CASE) == number)
+                .map_or(Json::Null, |row| {
+                    let keys = [
+                        keys::CASE,
+                        keys::CF_NS_PER_M,
+                        keys::CR_NS_PER_M,
+                        keys::COST,
+                        keys::RANK,
+                        keys::MARK,
+                    ];
+                    Json::Object(table_json::object(cases, row, &keys))
+                })
         };
         let axle_travel = |a: &travel::AxleTravel| {
             json!({
@@ -312,10 +328,10 @@ impl Ride {
             "road": self.road,
             "road_notes": s.road_notes(),
             "method": s.method.describe(),
-            "modes": s.modes.iter().map(|m| json!({
-                "mode": m.name, "f_hz": m.f_hz, "zeta": m.zeta,
-                "undamped_f_hz": m.undamped_f_hz, "nominal_zeta": m.nominal_zeta,
-            })).collect::<Vec<_>>(),
+            "modes": table_json::objects_of(
+                table(keys::MODES_TABLE),
+                &[keys::MODE, keys::F_HZ, keys::ZETA, keys::UNDAMPED_F_HZ, keys::NOMINAL_ZETA],
+            ),
             "baseline": metrics(&s.baseline),
             "optima": s.optima.iter().map(|o| json!({
                 "metric": OUTPUT_KEYS[o.metric], "cf_ns_per_m": o.dampers[0],

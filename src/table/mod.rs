@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+pub mod json;
 mod rows;
 pub use rows::Rows;
 

@@ -21,6 +21,14 @@ impl<'a> Rows<'a> {
         }
     }
 
+    /// A reader of `table` itself.
+    pub fn whole(table: &'a Table) -> Rows<'a> {
+        Rows {
+            table: Some(table),
+            missing: super::NOT_IN_TABLE,
+        }
+    }
+
     pub fn all(self) -> &'a [Vec<Cell>] {
         self.table.map_or(&[], |t| t.rows.as_slice())
     }
