@@ -20,6 +20,8 @@
 
 use std::f64::consts::TAU;
 
+use rayon::prelude::*;
+
 use crate::numeric::{cubic_hermite, maximise};
 use crate::tyre::axle::CURVE_SPEED_MPS;
 use crate::tyre::{Operating, Tyre};
@@ -152,7 +154,9 @@ impl WheelEnvelope {
         };
         let fiala = matches!(tyre, Tyre::Fiala(_));
         let load_step_n = max_load_n / (LOADS - 1) as f64;
+        // Each load's boundary is its own search: side by side on the solve's rayon threads.
         let capacity_n: Vec<[f64; DIRECTIONS]> = (0..LOADS)
+            .into_par_iter()
             .map(|j| match j {
                 0 => [0.0; DIRECTIONS],
                 _ => boundary_at(&wheel, load_step_n * j as f64, fiala).map(|r| r * grip_scale),

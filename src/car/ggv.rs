@@ -5,6 +5,8 @@
 
 use std::f64::consts::TAU;
 
+use rayon::prelude::*;
+
 use super::search::{Limit, largest_acceleration};
 use super::trim::Car;
 
@@ -71,9 +73,11 @@ pub fn speeds_mps(top_speed_mps: f64) -> Result<Vec<f64>, String> {
 impl Ggv {
     pub fn of(car: &Car) -> Result<Ggv, String> {
         let speeds = speeds_mps(car.top_speed_mps())?;
+        // The speeds are independent searches: side by side on the solve's rayon threads,
+        // collected in order.
         let envelope: Vec<EnvelopePoint> = speeds
-            .iter()
-            .flat_map(|&v| {
+            .par_iter()
+            .flat_map_iter(|&v| {
                 (0..DIRECTIONS).map(move |k| {
                     let direction_rad = TAU * k as f64 / DIRECTIONS as f64;
                     let (sin, cos) = direction_rad.sin_cos();

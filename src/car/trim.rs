@@ -175,16 +175,17 @@ impl Car {
                 max_load_n,
             )
         };
-        let front = envelope(0);
-        // Axles on the same tyre at the same camber share one table.
-        let rear = if inputs.tyres[1] == inputs.tyres[0]
-            && inputs.static_camber_rad[1] == inputs.static_camber_rad[0]
-        {
-            front.clone()
+        // Axles on the same tyre at the same camber share one table; two are built side by
+        // side.
+        let shared = inputs.tyres[1] == inputs.tyres[0]
+            && inputs.static_camber_rad[1] == inputs.static_camber_rad[0];
+        let envelopes = if shared {
+            let front = envelope(0);
+            [front.clone(), front]
         } else {
-            envelope(1)
+            let (front, rear) = rayon::join(|| envelope(0), || envelope(1));
+            [front, rear]
         };
-        let envelopes = [front, rear];
         Car {
             loads: LoadModel::of(inputs),
             resistance,

@@ -2,6 +2,7 @@
 //! figures, responses, step steers, tangent speeds and nonlinear trim; as tables and the JSON
 //! `handling` object.
 
+use rayon::prelude::*;
 use serde_json::{Value as Json, json};
 
 use super::axle::{AxleCurve, cornering_stiffness};
@@ -119,7 +120,7 @@ impl Handling {
     pub fn tangent_speeds(&self, inputs: &HandlingInputs) -> Vec<TangentSpeed> {
         let axles = SteadyAxles::new(inputs, LoadModel::new(&inputs.loads));
         self.trio
-            .iter()
+            .par_iter()
             .map(|case| {
                 let bike = case.bicycle;
                 let curves = axles.as_ref().and_then(|axles| {
@@ -211,11 +212,12 @@ impl Handling {
                 .collect()
         });
         let delta = self.step_steer_rad;
-        for case in &mut self.trio {
+        let curves = &self.curves;
+        // The cases are independent: simulated side by side on the solve's rayon threads.
+        self.trio.par_iter_mut().for_each(|case| {
             let bike = case.bicycle;
-            case.nonlinear = (!self.curves.is_empty()).then(|| Nonlinear {
-                trims: self
-                    .curves
+            case.nonlinear = (!curves.is_empty()).then(|| Nonlinear {
+                trims: curves
                     .iter()
                     .filter_map(|c| c.car(&bike).trim_curve(c.v_mps))
                     .collect(),
@@ -225,13 +227,12 @@ impl Handling {
                 let (v, grid, samples) =
                     (step.linear.v_mps, step.linear.grid, step.linear.t_s.len());
                 let trim = case.nonlinear.as_ref().and_then(|n| n.at(v));
-                step.nonlinear = self
-                    .curves
+                step.nonlinear = curves
                     .iter()
                     .find(|c| c.v_mps == v)
                     .map(|c| c.car(&bike).step_steer(v, delta, grid, samples, trim));
             }
-        }
+        });
         self.simulated = true;
     }
 

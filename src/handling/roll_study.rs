@@ -13,6 +13,8 @@
 //! directly on the tyres (the peaks by golden-section search, the slip at 1 g by bisection),
 //! not from the tabulated curves of the main analysis.
 
+use rayon::prelude::*;
+
 use super::inputs::HandlingInputs;
 use super::loaded::SteadyAxles;
 use super::nonlinear::LimitAxle;
@@ -177,8 +179,9 @@ fn point(inputs: &HandlingInputs, v_mps: f64, share: f64) -> Option<RollPoint> {
 
 /// The study at one speed.
 fn speed(inputs: &HandlingInputs, v_mps: f64, setup_share: f64) -> Option<RollSpeed> {
+    // Each share is its own car: side by side on the solve's rayon threads.
     let points: Vec<RollPoint> = shares()
-        .into_iter()
+        .into_par_iter()
         .map(|share| point(inputs, v_mps, share))
         .collect::<Option<_>>()?;
     let setup = point(inputs, v_mps, setup_share)?;

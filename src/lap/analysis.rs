@@ -133,15 +133,28 @@ impl Laps {
                 .map(Arc::new)
                 .map_err(|e| format!("{}: {e}", shape.source))
         };
-        let autocross = run(&inputs.autocross);
-        let endurance = run(&inputs.endurance).and_then(|lap| {
-            let laps = Endurance::laps_for(&inputs.settings, lap.length_m);
-            Endurance::of(lap, laps).map_err(|e| format!("events.endurance_track: {e}"))
-        });
-        let selected = match &inputs.selected {
-            Some(shape) => run(&Ok(Arc::clone(shape))),
-            None => autocross.clone(),
-        };
+        // The laps are independent of each other: run side by side.
+        let ((autocross, selected), endurance) = rayon::join(
+            || {
+                let (autocross, selected) = rayon::join(
+                    || run(&inputs.autocross),
+                    || {
+                        inputs
+                            .selected
+                            .as_ref()
+                            .map(|shape| run(&Ok(Arc::clone(shape))))
+                    },
+                );
+                let selected = selected.unwrap_or_else(|| autocross.clone());
+                (autocross, selected)
+            },
+            || {
+                run(&inputs.endurance).and_then(|lap| {
+                    let laps = Endurance::laps_for(&inputs.settings, lap.length_m);
+                    Endurance::of(lap, laps).map_err(|e| format!("events.endurance_track: {e}"))
+                })
+            },
+        );
         let mut laps = Laps {
             autocross,
             endurance,

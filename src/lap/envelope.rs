@@ -16,6 +16,8 @@
 //! Agreement with the direct search: `tests/suite/lap.rs` (the error bound is stated there and in
 //! the README's Lap section).
 
+use rayon::prelude::*;
+
 use super::search::{held_top_speed_mps, steady_speed_mps, tyre_limited_ax};
 use crate::car::Car;
 use crate::car::search::largest_acceleration;
@@ -76,6 +78,37 @@ fn side(ay_mps2: f64) -> usize {
     usize::from(ay_mps2 < 0.0)
 }
 
+/// One side of one speed row of the table: the lateral limit, and the driving and braking
+/// limits at each level of it.
+struct SideRow {
+    lateral: f64,
+    drive: Vec<f64>,
+    brake: Vec<f64>,
+}
+
+/// The row of the table at `v_mps`, left turns then right, or why the car has none there.
+fn speed_row(car: &Car, v_mps: f64) -> Result<[SideRow; 2], String> {
+    let at = car.at_speed(v_mps);
+    let side = |sign: f64| -> Result<SideRow, String> {
+        let lateral = largest_acceleration(car, v_mps, 0.0, sign)
+            .map_err(|e| format!("at {v_mps:.2} m/s: {e}"))?
+            .magnitude_mps2;
+        let ays: Vec<f64> = (0..=LEVELS).map(|l| sign * level(l) * lateral).collect();
+        Ok(SideRow {
+            lateral,
+            drive: ays
+                .iter()
+                .map(|&ay| tyre_limited_ax(&at, ay, 1.0))
+                .collect(),
+            brake: ays
+                .iter()
+                .map(|&ay| tyre_limited_ax(&at, ay, -1.0))
+                .collect(),
+        })
+    };
+    Ok([side(1.0)?, side(-1.0)?])
+}
+
 /// The car's envelope tabulated over speed and lateral acceleration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GgvTable {
@@ -112,22 +145,27 @@ impl GgvTable {
             gears: Vec::new(),
         };
         let power_rows = (top / POWER_STEP_MPS).ceil() as usize;
-        (table.power, table.gears) = (0..=power_rows)
-            .map(|k| powertrain(car, (k as f64 * POWER_STEP_MPS).min(top)))
-            .unzip();
-        for k in 0..=intervals {
-            let v = table.row_speed_mps(k);
-            let at = car.at_speed(v);
-            for (s, sign) in [1.0, -1.0].into_iter().enumerate() {
-                let lateral = largest_acceleration(car, v, 0.0, sign)
-                    .map_err(|e| format!("at {v:.2} m/s: {e}"))?
-                    .magnitude_mps2;
-                table.lateral[s].push(lateral);
-                for l in 0..=LEVELS {
-                    let ay = sign * level(l) * lateral;
-                    table.drive[s].push(tyre_limited_ax(&at, ay, 1.0));
-                    table.brake[s].push(tyre_limited_ax(&at, ay, -1.0));
-                }
+        // The rows are independent: worked out side by side (on the solve's rayon threads),
+        // each in its own slot, so the table is the same whatever the threads do.
+        let (power, rows) = rayon::join(
+            || {
+                (0..=power_rows)
+                    .map(|k| powertrain(car, (k as f64 * POWER_STEP_MPS).min(top)))
+                    .unzip()
+            },
+            || {
+                (0..=intervals)
+                    .into_par_iter()
+                    .map(|k| speed_row(car, table.row_speed_mps(k)))
+                    .collect::<Vec<_>>()
+            },
+        );
+        (table.power, table.gears) = power;
+        for row in rows {
+            for (s, side) in row?.into_iter().enumerate() {
+                table.lateral[s].push(side.lateral);
+                table.drive[s].extend(side.drive);
+                table.brake[s].extend(side.brake);
             }
         }
         Ok(table)

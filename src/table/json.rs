@@ -105,7 +105,14 @@ mod tests {
             r#"[{"lap":"left","time_s":5.1},{"lap":"right","time_s":5.2}]"#
         );
         assert_eq!(column(rows, "time_s").to_string(), "[5.1,5.2]");
-        let named = renamed(rows, &table.rows[1], &[("seconds", "time_s"), ("x", "none")]);
-        assert_eq!(Json::Object(named).to_string(), r#"{"seconds":5.2,"x":null}"#);
+        let named = renamed(
+            rows,
+            &table.rows[1],
+            &[("seconds", "time_s"), ("x", "none")],
+        );
+        assert_eq!(
+            Json::Object(named).to_string(),
+            r#"{"seconds":5.2,"x":null}"#
+        );
     }
 }
