@@ -28,6 +28,8 @@ pub mod tables;
 pub mod time;
 pub mod travel;
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use serde_json::{Value as Json, json};
 
 pub use inputs::{AxleInputs, RideInputs};
@@ -42,7 +44,7 @@ use crate::table::{Cell, NOT_IN_TABLE, Rows, Table, json as table_json};
 use frequency::{FrequencyDomain, GridSpec};
 use model::{HalfCar, OUTPUTS};
 use road::SynthRoad;
-use time::TimeRoad;
+use time::{TimeRoad, TimeRun};
 
 /// Machine keys of the six outputs (order of [`model::OUTPUTS`]).
 pub const OUTPUT_KEYS: [&str; OUTPUTS] = [
@@ -372,6 +374,77 @@ impl Ride {
     }
 }
 
+/// The travel check's run at the best case's `dampers` and the road it was run on, in words:
+/// the road of the time domain, or for the frequency domain an ISO 8608 road synthesised.
+fn travel_run(
+    inputs: &RideInputs,
+    car: &HalfCar,
+    evaluator: &Evaluator,
+    enveloped: Option<&[contact::AxleSteps; 2]>,
+    dampers: [f64; 2],
+) -> Result<(TimeRun, String), String> {
+    match evaluator {
+        Evaluator::Frequency(_) => {
+            let RoadInput::Iso8608 { gd_n0_m3, class } = &inputs.road else {
+                return Err("a frequency-domain road that is not ISO 8608".into());
+            };
+            let dx = (0.1 / inputs.band_cycles_per_m[1]).min(0.01);
+            let road = SynthRoad::iso8608(
+                *gd_n0_m3,
+                inputs.band_cycles_per_m,
+                TRAVEL_ROAD_M,
+                dx,
+                ROAD_SEED,
+            );
+            let run = TimeRoad::synthesised(car, &road, inputs.speed_mps).run(car, dampers);
+            let described = format!(
+                "synthesised ISO 8608 class {} road, {:.0} m, seed {ROAD_SEED}",
+                crate::setup::choice::Choice::word(*class),
+                road.length_m
+            );
+            Ok((run, described))
+        }
+        Evaluator::Time(t) => {
+            let notes = enveloped.into_iter().flat_map(contact::notes);
+            let notes = notes.map(|n| format!("; {n}"));
+            let described = std::iter::once(road_line(inputs)).chain(notes).collect();
+            Ok((t.run(car, dampers), described))
+        }
+    }
+}
+
+/// The RMS values (`rms`) and their cost (`cost`) along the search box on `axle`, the other
+/// damper held at the best case's (`best`).
+fn damper_sweep(
+    search: SearchBox,
+    best: [f64; 2],
+    axle: usize,
+    rms: impl Fn([f64; 2]) -> [f64; OUTPUTS],
+    cost: impl Fn(&[f64; OUTPUTS]) -> f64,
+) -> Sweep {
+    let dampers_ns_per_m: Vec<f64> = (0..SWEEP_POINTS)
+        .map(|k| {
+            let t = k as f64 / (SWEEP_POINTS - 1) as f64;
+            search.lo[axle] + t * (search.hi[axle] - search.lo[axle])
+        })
+        .collect();
+    let rms: Vec<[f64; OUTPUTS]> = dampers_ns_per_m
+        .iter()
+        .map(|&c| {
+            let mut d = best;
+            d[axle] = c;
+            rms(d)
+        })
+        .collect();
+    Sweep {
+        axle,
+        held_ns_per_m: best[1 - axle],
+        dampers_ns_per_m,
+        cost: rms.iter().map(cost).collect(),
+        rms,
+    }
+}
+
 /// The road and how the tyres meet it, in one line.
 fn road_line(inputs: &RideInputs) -> String {
     inputs
@@ -386,15 +459,15 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
     if critical.iter().any(|c| !(c.is_finite() && *c > 0.0)) {
         return Err("the critical damping of an axle is not positive".into());
     }
-    let mut evaluations = 0;
-    let mut eval = |d: [f64; 2]| {
-        evaluations += 1;
+    let evaluations = AtomicUsize::new(0);
+    let eval = |d: [f64; 2]| {
+        evaluations.fetch_add(1, Ordering::Relaxed);
         evaluator.rms(&car, d)
     };
     let search = SearchBox::of(critical, inputs.search_zeta);
-    let optima = optimise::optimise(search, &mut eval);
+    let optima = optimise::optimise(search, eval);
     let optimal = [0, 1].map(|axle| std::array::from_fn(|m| optima[m].dampers[axle]));
-    let ranking = Ranking::of(optimal, inputs.weights, critical, &mut eval);
+    let ranking = Ranking::of(optimal, inputs.weights, critical, eval);
     let best = ranking
         .best()
         .cloned()
@@ -410,13 +483,6 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         weighted_rms: weighted_rms(&rms, inputs.weights),
     };
     let baseline = metrics(inputs.dampers(), evaluator.rms(&car, inputs.dampers()));
-    let (j_dampers, _, j_bounds) = optimise::minimise_from(search, best.dampers, best.cost, |d| {
-        metrics(d, evaluator.rms(&car, d)).cost
-    });
-    let j_optimum = JOptimum {
-        metrics: metrics(j_dampers, evaluator.rms(&car, j_dampers)),
-        on_edge: j_bounds.iter().any(Option::is_some),
-    };
     let theory_dampers = critical.map(|c| FIRST_GUESS_ZETA * c);
     let theory = Theory {
         zeta: FIRST_GUESS_ZETA,
@@ -428,34 +494,31 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         Evaluator::Time(t) => t.enveloped.clone(),
         Evaluator::Frequency(_) => None,
     };
-    let (run, described) = match &evaluator {
-        Evaluator::Frequency(_) => {
-            let RoadInput::Iso8608 { gd_n0_m3, class } = &inputs.road else {
-                return Err("a frequency-domain road that is not ISO 8608".into());
-            };
-            let dx = (0.1 / inputs.band_cycles_per_m[1]).min(0.01);
-            let road = SynthRoad::iso8608(
-                *gd_n0_m3,
-                inputs.band_cycles_per_m,
-                TRAVEL_ROAD_M,
-                dx,
-                ROAD_SEED,
-            );
-            let run = TimeRoad::synthesised(&car, &road, inputs.speed_mps).run(&car, best.dampers);
-            let described = format!(
-                "synthesised ISO 8608 class {} road, {:.0} m, seed {ROAD_SEED}",
-                crate::setup::choice::Choice::word(*class),
-                road.length_m
-            );
-            (run, described)
-        }
-        Evaluator::Time(t) => {
-            let notes = enveloped.iter().flat_map(contact::notes);
-            let notes = notes.map(|n| format!("; {n}"));
-            let described = std::iter::once(road_line(inputs)).chain(notes).collect();
-            (t.run(&car, best.dampers), described)
-        }
-    };
+    // From the best case on, the J optimum, the travel run and the damper sweeps are
+    // independent: worked out side by side on rayon's threads.
+    let (j_optimum, (run, sweeps)) = rayon::join(
+        || {
+            let (j_dampers, _, j_bounds) =
+                optimise::minimise_from(search, best.dampers, best.cost, |d| {
+                    metrics(d, evaluator.rms(&car, d)).cost
+                });
+            JOptimum {
+                metrics: metrics(j_dampers, evaluator.rms(&car, j_dampers)),
+                on_edge: j_bounds.iter().any(Option::is_some),
+            }
+        },
+        || {
+            rayon::join(
+                || travel_run(inputs, &car, &evaluator, enveloped.as_ref(), best.dampers),
+                || {
+                    let rms = |d| evaluator.rms(&car, d);
+                    let cost = |r: &[f64; OUTPUTS]| metrics(best.dampers, *r).cost;
+                    [0, 1].map(|axle| damper_sweep(search, best.dampers, axle, rms, cost))
+                },
+            )
+        },
+    );
+    let (run, described) = run?;
     let travel = TravelCheck::of(
         &run,
         [inputs.front.clearance_m, inputs.rear.clearance_m],
@@ -464,30 +527,6 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         described,
     );
 
-    let sweeps = [0, 1].map(|axle| {
-        let dampers_ns_per_m: Vec<f64> = (0..SWEEP_POINTS)
-            .map(|k| {
-                let t = k as f64 / (SWEEP_POINTS - 1) as f64;
-                search.lo[axle] + t * (search.hi[axle] - search.lo[axle])
-            })
-            .collect();
-        let rms: Vec<[f64; OUTPUTS]> = dampers_ns_per_m
-            .iter()
-            .map(|&c| {
-                let mut d = best.dampers;
-                d[axle] = c;
-                evaluator.rms(&car, d)
-            })
-            .collect();
-        let cost = rms.iter().map(|r| metrics(best.dampers, *r).cost).collect();
-        Sweep {
-            axle,
-            held_ns_per_m: best.dampers[1 - axle],
-            dampers_ns_per_m,
-            rms,
-            cost,
-        }
-    });
     let f_hz: Vec<f64> = (0..TRANSFER_POINTS)
         .map(|k| {
             let t = k as f64 / (TRANSFER_POINTS - 1) as f64;
@@ -513,7 +552,7 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         travel,
         sweeps,
         transfer: Transfer { f_hz, magnitude },
-        evaluations,
+        evaluations: evaluations.into_inner(),
         enveloped,
     })
 }

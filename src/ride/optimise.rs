@@ -6,6 +6,8 @@
 //! Mead 1965; standard coefficients 1, 2, ½, ½) from the best grid point with one grid cell as
 //! the first simplex, every trial point projected into the box.
 
+use rayon::prelude::*;
+
 use super::model::OUTPUTS;
 
 /// Grid points per axle of the first stage.
@@ -68,19 +70,21 @@ impl SearchBox {
     }
 }
 
-/// The minimum of each of the first four outputs of `eval` inside `search`.
+/// The minimum of each of the first four outputs of `eval` inside `search`. The grid's
+/// points and the four searches are independent: worked out side by side on rayon's threads,
+/// each in its own slot, so the optima are the same whatever the threads do.
 pub fn optimise(
     search: SearchBox,
-    mut eval: impl FnMut([f64; 2]) -> [f64; OUTPUTS],
+    eval: impl Fn([f64; 2]) -> [f64; OUTPUTS] + Sync,
 ) -> [Optimum; 4] {
-    let mut grid = Vec::with_capacity(GRID * GRID);
-    for i in 0..GRID {
-        for j in 0..GRID {
-            let s = [i as f64, j as f64].map(|v| v / (GRID - 1) as f64);
-            grid.push((s, eval(search.dampers(s))));
-        }
-    }
-    std::array::from_fn(|metric| {
+    let grid: Vec<([f64; 2], [f64; OUTPUTS])> = (0..GRID * GRID)
+        .into_par_iter()
+        .map(|n| {
+            let s = [n / GRID, n % GRID].map(|v| v as f64 / (GRID - 1) as f64);
+            (s, eval(search.dampers(s)))
+        })
+        .collect();
+    let optimum = |metric: usize| {
         let (start, start_rms) = grid
             .iter()
             .map(|(s, rms)| (*s, rms[metric]))
@@ -102,7 +106,12 @@ pub fn optimise(
             evaluations,
             bounds,
         }
-    })
+    };
+    let ((a, b), (c, d)) = rayon::join(
+        || rayon::join(|| optimum(0), || optimum(1)),
+        || rayon::join(|| optimum(2), || optimum(3)),
+    );
+    [a, b, c, d]
 }
 
 /// The minimum of `f` inside `search` by Nelder-Mead from the dampers `start` (whose value is
