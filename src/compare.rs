@@ -8,6 +8,10 @@ use crate::numeric::interpolate;
 use crate::setup::{Setup, fields};
 use crate::table::{Cell, Table, format_significant};
 
+/// What a figure or a difference that does not exist is written as, in `compare` and the
+/// workbench's Δ cells.
+pub const NONE: &str = "(none)";
+
 /// A key whose value differs, as each setup gives it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChangedKey {

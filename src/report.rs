@@ -2,7 +2,7 @@
 
 use serde_json::{Map, Value as Json, json};
 
-use crate::compare::{ChangedKey, Figure, signed};
+use crate::compare::{ChangedKey, Figure, NONE, signed};
 use crate::headline::{HEADLINES, headlines};
 use crate::setup::SetupFile;
 use crate::solve::Results;
@@ -269,8 +269,7 @@ pub fn compare_text(
             );
         }
     }
-    let value =
-        |v: Option<f64>| v.map_or_else(|| "(none)".into(), |v| format_significant(v, DIGITS));
+    let value = |v: Option<f64>| v.map_or_else(|| NONE.into(), |v| format_significant(v, DIGITS));
     let rows: Vec<[String; 4]> = figures
         .iter()
         .map(|f| {
@@ -284,7 +283,7 @@ pub fn compare_text(
                     let verdict = f.verdict().map(|v| format!(" ({v})")).unwrap_or_default();
                     format!("{} {unit}{verdict}", signed(d, DIGITS - 1)).replace("  (", " (")
                 }
-                None => "(none)".into(),
+                None => NONE.into(),
             };
             [
                 f.headline.name.to_string(),

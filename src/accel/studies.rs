@@ -102,10 +102,10 @@ impl AccelStudies {
             json!({ "verdict": self.cg.verdict.text(), "points": points.collect::<Vec<_>>() }),
         );
         let sensitivity = table(k::SENSITIVITY_TABLE);
-        let parameters = sensitivity
-            .all()
+        let parameters = self
+            .sensitivity
             .iter()
-            .zip(&self.sensitivity)
+            .filter_map(|s| Some((sensitivity.find(&[(k::PARAMETER, s.key)])?, s)))
             .map(|(row, s)| {
                 let keys = [k::PARAMETER, VALUE, UNIT, k::STEP, k::DT_100M_S_PER_UNIT];
                 let mut parameter = table_json::object(sensitivity, row, &keys);

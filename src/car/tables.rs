@@ -228,10 +228,17 @@ impl Limits {
         let ggv = match &self.ggv {
             Ok(_) => {
                 let speeds = table(k::SPEED_TABLE);
-                let mut ggv: Map<String, Json> = SPEED_COLUMNS[1..]
-                    .iter()
-                    .map(|(key, ..)| ((*key).to_string(), json::column(speeds, key)))
-                    .collect();
+                let mut ggv: Map<String, Json> = [
+                    k::LATERAL_MAX_G,
+                    k::LATERAL_LIMITED_BY,
+                    k::DRIVE_MAX_G,
+                    k::DRIVE_LIMITED_BY,
+                    k::BRAKE_MAX_G,
+                    k::BRAKE_LIMITED_BY,
+                ]
+                .into_iter()
+                .map(|key| (key.to_string(), json::column(speeds, key)))
+                .collect();
                 ggv.insert("speeds_mps".into(), json::column(speeds, k::SPEED_MPS));
                 ggv.insert("envelope".into(), json::objects(table(k::GGV_TABLE)));
                 Json::Object(ggv)

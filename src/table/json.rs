@@ -28,17 +28,22 @@ pub fn flag(cell: &Cell) -> Json {
 
 /// One row as an object: the row's cell in each column of `keys`, named by its key.
 pub fn object(table: Rows, row: &[Cell], keys: &[&str]) -> Map<String, Json> {
-    keys.iter()
-        .map(|key| ((*key).to_string(), value(&table.cell(row, key))))
-        .collect()
+    named(table, row, keys.iter().map(|key| (*key, *key)))
 }
 
 /// One row as an object of JSON names other than the column keys: for each
 /// `(name, column key)` of `fields`, the row's cell.
 pub fn renamed(table: Rows, row: &[Cell], fields: &[(&str, &str)]) -> Map<String, Json> {
+    named(table, row, fields.iter().copied())
+}
+
+fn named<'k>(
+    table: Rows,
+    row: &[Cell],
+    fields: impl Iterator<Item = (&'k str, &'k str)>,
+) -> Map<String, Json> {
     fields
-        .iter()
-        .map(|(name, key)| ((*name).to_string(), value(&table.cell(row, key))))
+        .map(|(name, key)| (name.to_string(), value(&table.cell(row, key))))
         .collect()
 }
 

@@ -8,7 +8,7 @@
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
-use crate::compare::{Figure, delta_along, row_delta};
+use crate::compare::{Figure, NONE, delta_along, row_delta};
 use crate::table::{Cell, Table, format_significant};
 use crate::tui::app::{App, Baseline};
 use crate::tui::ascii::spelling;
@@ -211,7 +211,7 @@ fn written_spans(
         if detail.value() {
             let value = figure
                 .base
-                .map_or("(none)".into(), |v| written(v, shown.digits));
+                .map_or(NONE.into(), |v| written(v, shown.digits));
             name += &format!(" {value}");
         }
         spans.push(Span::raw(format!("{name} ")));
@@ -281,11 +281,7 @@ pub fn table_delta_along(
 
 /// A Δ cell's text for a column too narrow for `(none)`: `none`.
 pub fn in_few_letters(delta: String) -> String {
-    if delta == "(none)" {
-        "none".into()
-    } else {
-        delta
-    }
+    if delta == NONE { "none".into() } else { delta }
 }
 
 /// The text of a difference `delta` finds against the baseline's table of the same id.
@@ -298,14 +294,7 @@ fn delta_text(
 ) -> Option<String> {
     let baseline = app.baseline()?;
     let Some(base) = baseline.table(&table.id) else {
-        return Some(
-            if baseline.is_partial() {
-                "…"
-            } else {
-                "(none)"
-            }
-            .into(),
-        );
+        return Some(if baseline.is_partial() { "…" } else { NONE }.into());
     };
     let value = table
         .columns
@@ -316,7 +305,7 @@ fn delta_text(
         // Written with the decimals of the larger of the two values.
         (Some(d), Some(Cell::Number(v))) => signed(d, v.abs().max((v - d).abs()), digits),
         (Some(d), Some(Cell::Count(_))) => signed(d, 1.0, Digits::Decimals(0)),
-        _ => "(none)".into(),
+        _ => NONE.into(),
     })
 }
 

@@ -14,6 +14,7 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::accel::{Accel, AccelStudies, Limit, Splits};
 use crate::accel::{TIME_KEYS, keys};
+use crate::compare::NONE;
 use crate::setup::choice::{self, Choice};
 use crate::solve::Part;
 use crate::table::{Cell, KEY, QUANTITY, Table, UNIT, VALUE, format_significant};
@@ -297,7 +298,7 @@ impl Page<'_> {
                     Digits::Decimals(3),
                 )
             })
-            .unwrap_or_else(|| "(none)".into())
+            .unwrap_or_else(|| NONE.into())
         };
         for (k, p) in own.iter().enumerate() {
             if k.abs_diff(middle) % step != 0 {

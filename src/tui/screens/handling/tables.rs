@@ -3,7 +3,7 @@
 use ratatui::text::Line;
 
 use super::{DIGITS, number};
-use crate::compare::same_row;
+use crate::compare::{NONE, same_row};
 use crate::handling::derivatives::DESCRIBE;
 use crate::handling::keys as k;
 use crate::handling::tables::NOT_FINITE;
@@ -218,7 +218,7 @@ impl<'h> CaseRows<'h> {
                 Digits::Significant(digits),
             )
             .unwrap_or_default(),
-            None => "(none)".into(),
+            None => NONE.into(),
         }
     }
 

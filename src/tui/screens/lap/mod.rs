@@ -25,7 +25,7 @@ use crate::events::EventsSensitivity;
 use crate::events::keys as event_key;
 use crate::lap::{Lap, LapLimit};
 use crate::solve::{Part, Results};
-use crate::table::{Cell, Rows, Table};
+use crate::table::{Cell, KEY, Rows, Table, VALUE};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::editor::{analysis_layout, message, solving, unsolved};
@@ -99,6 +99,12 @@ fn legend_lines(items: &[(String, Style)], width: usize, theme: &Theme) -> Vec<L
 /// One of the events' or the laps' tables, its cells read by column key.
 fn reader<'a>(tables: &'a [Table], id: &str) -> Rows<'a> {
     Rows::of(tables, id, NOT_IN_TABLE)
+}
+
+/// The dynamic events' points total, as its table (`events_total`) has it.
+fn points_total(results: &Results) -> Cell {
+    reader(&results.events.tables, event_key::TOTAL_TABLE)
+        .lookup(&[(KEY, event_key::POINTS_TOTAL)], VALUE)
 }
 
 impl Widget for Page<'_> {
@@ -198,13 +204,7 @@ impl Page<'_> {
                         ),
                     ),
                     (1, "centre line, no racing line".to_string()),
-                    (
-                        2,
-                        format!(
-                            "{} points",
-                            Cell::Number(results.events.scores.points_total()).display(4)
-                        ),
-                    ),
+                    (2, format!("{} points", points_total(results).display(4))),
                 ];
                 let energy = reader(&results.events.tables, event_key::ENERGY_TABLE);
                 if let Ok(run) = &results.events.times.endurance {

@@ -6,8 +6,9 @@
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
-use super::reader;
 use super::screen::EDITOR;
+use super::{points_total, reader};
+use crate::compare::NONE;
 use crate::events::EventsSensitivity;
 use crate::events::keys as event_key;
 use crate::events::sensitivity::EVENTS;
@@ -164,7 +165,7 @@ pub(super) fn events_and_points(
                     Digits::Significant(DIGITS),
                 )
                 .unwrap_or_default(),
-                (true, ..) => "(none)".into(),
+                (true, ..) => NONE.into(),
                 (false, ..) => {
                     let cell = rows.lookup(&[(event_key::EVENT, event)], key);
                     grid.text(&cell, DIGITS)
@@ -179,9 +180,7 @@ pub(super) fn events_and_points(
         columns[1..]
             .iter()
             .map(|(_, key, _, delta)| match (*key, delta) {
-                (event_key::POINTS, false) => {
-                    Cell::Number(events.scores.points_total()).display(DIGITS)
-                }
+                (event_key::POINTS, false) => points_total(results).display(DIGITS),
                 (event_key::POINTS, true) => points_delta(app),
                 _ => String::new(),
             }),
@@ -214,7 +213,7 @@ fn points_delta(app: &App) -> String {
     let figure = app.against("events.points_total");
     match figure.and_then(|f| Some((f.delta()?, f.other?))) {
         Some((d, total)) => against::signed(d, total, Digits::Significant(DIGITS)),
-        None => "(none)".into(),
+        None => NONE.into(),
     }
 }
 
@@ -400,12 +399,12 @@ fn texts(
         .iter()
         .map(|&(_, key, width, delta)| {
             let text = match (delta, rows.table) {
-                (true, Some(_)) if !same_lap => "(none)".into(),
+                (true, Some(_)) if !same_lap => NONE.into(),
                 (true, Some(table)) => {
                     table_delta(app, table, row, (by, key), Digits::Significant(digits))
                         .unwrap_or_default()
                 }
-                (true, None) => "(none)".into(),
+                (true, None) => NONE.into(),
                 (false, _) => return grid.text(&rows.cell(row, key), digits),
             };
             // A narrow difference column says it in fewer letters.

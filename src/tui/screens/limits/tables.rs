@@ -7,6 +7,7 @@ use ratatui::text::Line;
 use super::{DIGITS, reader, shown};
 use crate::car::Limits;
 use crate::car::keys as k;
+use crate::compare::NONE;
 use crate::table::{Cell, KEY, VALUE};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
@@ -91,7 +92,7 @@ pub(super) fn skidpad_and_car(
                 if against {
                     let mean = skidpad.table.zip(laps.last());
                     values.push(mean.map_or_else(
-                        || "(none)".into(),
+                        || NONE.into(),
                         |(table, row)| {
                             table_delta(
                                 app,

@@ -8,6 +8,7 @@ use ratatui::widgets::{Block, Paragraph};
 
 use super::RideScreen;
 use super::{AXLES, METRICS, Page, damper, fixed, mm, row, sig, source_tag};
+use crate::compare::NONE;
 use crate::ride::keys;
 use crate::ride::optimise::Bound;
 use crate::ride::ranking::{Case, Ranking, Source};
@@ -137,7 +138,7 @@ impl Page<'_> {
                         Digits::Significant(4),
                     )
                     .unwrap_or_default(),
-                    _ if against => "(none)".into(),
+                    _ if against => NONE.into(),
                     _ => edge,
                 },
             ];
@@ -357,7 +358,7 @@ impl Page<'_> {
                 Some((t, row)) => {
                     table_delta(self.app, t, row, (&[keys::MODE], key), digits).unwrap_or_default()
                 }
-                None => "(none)".into(),
+                None => NONE.into(),
             }
         };
         for m in &s.modes {

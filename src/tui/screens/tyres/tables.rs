@@ -7,6 +7,7 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::against::base_summary;
 use super::number;
+use crate::compare::NONE;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 use crate::tui::widgets::against::Digits::Significant;
@@ -81,9 +82,9 @@ pub(super) fn comparison(
                 read(s).abs().max(read(b).abs()),
                 Significant(4),
             ),
-            Some(_) => "(none)".into(),
+            Some(_) => NONE.into(),
             None if app.baseline().is_some_and(|b| b.is_partial()) => "…".into(),
-            None => "(none)".into(),
+            None => NONE.into(),
         };
         match (wide, against) {
             (true, false) => {
