@@ -115,31 +115,42 @@ pub fn maximise(
         .fold((best_s, best), |b, p| if p.1 > b.1 { p } else { b })
 }
 
-/// The end of a sign change of `f` on [`lo`, `hi`] where `f` ≤ 0 (f(lo) = `f_lo` ≤ 0 < f(hi) =
-/// `f_hi`), narrowed until the bracket is at most `tolerance` wide or `max_steps` evaluations
-/// have been spent: regula falsi, Illinois variant (Dowell and Jarratt 1971), where the end
-/// that stays twice running has its value halved so that both ends close in, and a step
-/// whose secant leaves the bracket bisects.
-pub fn last_non_positive(
+/// A sign change of `f` on [`lo`, `hi`] (f(lo) = `f_lo` ≤ 0 < f(hi) = `f_hi`, a value that is
+/// not a number counting as positive), narrowed until the bracket is at most `tolerance` wide
+/// or `max_steps` evaluations have been spent; the bracket's ends, `lo` the last point found
+/// with `f` ≤ 0: regula falsi, Illinois variant (Dowell and Jarratt 1971), where the end
+/// that stays twice running has its value halved so that both ends close in; a step whose
+/// secant leaves the bracket bisects, and so does one after three that moved the same end
+/// (where `f` jumps, the secant only creeps towards the jump).
+pub fn narrow_sign_change(
     f: impl Fn(f64) -> f64,
     [mut lo, mut hi]: [f64; 2],
     [mut f_lo, mut f_hi]: [f64; 2],
     tolerance: f64,
     max_steps: usize,
-) -> f64 {
+) -> [f64; 2] {
     let mut replaced_lo_last = None;
+    // How many steps running have moved the same end.
+    let mut same_end = 0;
     for _ in 0..max_steps {
         if hi - lo <= tolerance {
             break;
         }
+        let stalled = same_end >= 3;
         let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
-        let x = if secant.is_finite() && secant > lo && secant < hi {
+        let x = if !stalled && secant.is_finite() && secant > lo && secant < hi {
             secant
         } else {
             0.5 * (lo + hi)
         };
         let fx = f(x);
-        if fx <= 0.0 {
+        let replaced_lo = fx <= 0.0;
+        same_end = if replaced_lo_last == Some(replaced_lo) {
+            same_end + 1
+        } else {
+            1
+        };
+        if replaced_lo {
             (lo, f_lo) = (x, fx);
             if replaced_lo_last == Some(true) {
                 f_hi *= 0.5;
@@ -153,12 +164,48 @@ pub fn last_non_positive(
             replaced_lo_last = Some(false);
         }
     }
-    lo
+    [lo, hi]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A jump at 1/3 from a slight slope below to a large value (as the trim's utilisation
+    /// jumps where the drive starts to spin the rotating masses up): the secant creeps
+    /// towards it from below (200 secant steps do not bring the bracket to 1e-9), the
+    /// bisection after every three such steps does in under 100 (halving alone takes 30).
+    #[test]
+    fn the_narrowing_finds_a_jump_by_bisection() {
+        let step = |x: f64| {
+            if x < 1.0 / 3.0 {
+                1e-6 * (x - 0.5)
+            } else {
+                1.0 + x
+            }
+        };
+        let calls = std::cell::Cell::new(0);
+        let counted = |x: f64| {
+            calls.set(calls.get() + 1);
+            step(x)
+        };
+        let [lo, hi] = narrow_sign_change(counted, [0.0, 1.0], [step(0.0), step(1.0)], 1e-9, 200);
+        assert!(lo < 1.0 / 3.0 && hi >= 1.0 / 3.0 && hi - lo <= 1e-9);
+        assert!(calls.get() < 100, "{} evaluations", calls.get());
+    }
+
+    /// A smooth root (x² = 2 on [1, 2]) to 1e-12 in far fewer steps than bisection's 40.
+    #[test]
+    fn the_narrowing_is_fast_on_a_smooth_root() {
+        let calls = std::cell::Cell::new(0);
+        let f = |x: f64| {
+            calls.set(calls.get() + 1);
+            x * x - 2.0
+        };
+        let [lo, hi] = narrow_sign_change(f, [1.0, 2.0], [-1.0, 2.0], 1e-12, 200);
+        assert!((lo - 2f64.sqrt()).abs() <= 1e-12 && hi - lo <= 1e-12);
+        assert!(calls.get() <= 12, "{} evaluations", calls.get());
+    }
 
     #[test]
     fn interpolation_is_linear_inside_and_level_outside() {

@@ -1,13 +1,17 @@
 //! The largest acceleration of the quasi-steady car in one direction of the (aₓ, a_y) plane at
-//! one speed: bisection on the magnitude between a feasible and an infeasible trim.
+//! one speed: the magnitude where the trim's utilisation reaches 1, narrowed between a feasible
+//! and an infeasible trim (regula falsi, `numeric::narrow_sign_change`).
 
 use super::trim::{Car, Limiter};
 use crate::derived::G;
+use crate::numeric::narrow_sign_change;
 
 /// The magnitude is narrowed to this share of itself.
-const RELATIVE_TOLERANCE: f64 = 1e-6;
+const RELATIVE_TOLERANCE: f64 = 1e-8;
 /// No car is looked for beyond this acceleration, m/s².
 const LARGEST_MPS2: f64 = 64.0 * G;
+/// Steps of the narrowing at most (it takes about six).
+const MAX_STEPS: usize = 200;
 /// The first bracket is this share either side of the estimate.
 const BRACKET_SHARE: f64 = 0.01;
 
@@ -42,27 +46,26 @@ pub fn largest_acceleration(car: &Car, v_mps: f64, cos: f64, sin: f64) -> Result
             a
         }
     };
+    // The utilisation, less 1, is continuous in |a|: its sign change is the limit.
+    let excess = |a: f64| trim(a).limit().1 - 1.0;
     let estimate = rescale(rescale(G));
     let mut lo = (1.0 - BRACKET_SHARE) * estimate;
-    if !trim(lo).feasible() {
-        lo = 0.0;
+    let mut f_lo = excess(lo);
+    if f_lo > 0.0 {
+        (lo, f_lo) = (0.0, standing.limit().1 - 1.0);
     }
     let mut hi = (1.0 + BRACKET_SHARE) * estimate;
-    while trim(hi).feasible() {
-        lo = hi;
+    let mut f_hi = excess(hi);
+    while f_hi <= 0.0 {
+        (lo, f_lo) = (hi, f_hi);
         hi *= 2.0;
         if hi > LARGEST_MPS2 {
             return Err("no limit below 64 g".into());
         }
+        f_hi = excess(hi);
     }
-    while hi - lo > RELATIVE_TOLERANCE * hi {
-        let mid = 0.5 * (lo + hi);
-        if trim(mid).feasible() {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let tolerance = RELATIVE_TOLERANCE * 0.5 * (lo + hi);
+    let [lo, hi] = narrow_sign_change(excess, [lo, hi], [f_lo, f_hi], tolerance, MAX_STEPS);
     Ok(Limit {
         magnitude_mps2: lo,
         limited_by: trim(hi).limit().0,

@@ -18,7 +18,9 @@
 
 use rayon::prelude::*;
 
-use super::search::{held_top_speed_mps, steady_speed_mps, tyre_limited_ax};
+use super::search::{
+    Foretold, Stages, held_top_speed_mps, steady_speed_mps, tyre_limited_ax, tyre_limited_stages,
+};
 use crate::car::Car;
 use crate::car::search::largest_acceleration;
 
@@ -87,26 +89,100 @@ struct SideRow {
 }
 
 /// The row of the table at `v_mps`, left turns then right, or why the car has none there.
+/// Along a side the levels are searched in order, each search foretold from the levels
+/// before it ([`Trail`]).
 fn speed_row(car: &Car, v_mps: f64) -> Result<[SideRow; 2], String> {
     let at = car.at_speed(v_mps);
     let side = |sign: f64| -> Result<SideRow, String> {
         let lateral = largest_acceleration(car, v_mps, 0.0, sign)
             .map_err(|e| format!("at {v_mps:.2} m/s: {e}"))?
             .magnitude_mps2;
-        let ays: Vec<f64> = (0..=LEVELS).map(|l| sign * level(l) * lateral).collect();
+        let along = |direction: f64| {
+            let mut trail = Trail::default();
+            (0..=LEVELS)
+                .map(|l| {
+                    let u = level(l);
+                    let found =
+                        tyre_limited_stages(&at, sign * u * lateral, direction, trail.foretell(u));
+                    trail.push(u, found);
+                    found.ax()
+                })
+                .collect()
+        };
         Ok(SideRow {
             lateral,
-            drive: ays
-                .iter()
-                .map(|&ay| tyre_limited_ax(&at, ay, 1.0))
-                .collect(),
-            brake: ays
-                .iter()
-                .map(|&ay| tyre_limited_ax(&at, ay, -1.0))
-                .collect(),
+            drive: along(1.0),
+            brake: along(-1.0),
         })
     };
     Ok([side(1.0)?, side(-1.0)?])
+}
+
+/// The searches of one side of a speed row so far, level by level: each stage's limit at the
+/// last three levels that had it, to foretell the next level's by the parabola through them
+/// in the fraction u of the lateral limit (a line through two, the last one alone), and how
+/// far off the last foretelling was, to size the bracket about the next. However far off, the
+/// search finds the same limit to its tolerance (`tests/suite/lap.rs` checks the table's
+/// nodes against searches from nothing); a close foretelling spares it about a third of its
+/// trims.
+#[derive(Default)]
+struct Trail {
+    stages: [Stage; 2],
+}
+
+/// One stage of the searches along a side.
+#[derive(Default, Clone, Copy)]
+struct Stage {
+    /// (u, limit) at the last three levels that had the stage, the last first.
+    had: [Option<(f64, f64)>; 3],
+    /// The foretold limit of the level being searched, and how far off the last one was.
+    foretold: Option<f64>,
+    missed: Option<f64>,
+}
+
+/// The bracket about a foretold limit is twice the last foretelling's miss wide, at least
+/// this, m/s²; the first foretelling (the level before, unchanged) this much.
+const FORETOLD_WITHIN_MPS2: f64 = 1e-4;
+const FIRST_WITHIN_MPS2: f64 = 0.1;
+
+/// The parabola through three points (x, y), at `x`.
+fn quadratic_through(points: [(f64, f64); 3], x: f64) -> f64 {
+    let [(x0, y0), (x1, y1), (x2, y2)] = points;
+    y0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2))
+        + y1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2))
+        + y2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1))
+}
+
+impl Trail {
+    fn foretell(&mut self, u: f64) -> [Option<Foretold>; 2] {
+        self.stages.each_mut().map(|stage| {
+            let at = match stage.had {
+                [Some(p2), Some(p1), Some(p0)] => quadratic_through([p0, p1, p2], u),
+                [Some((u1, a1)), Some((u0, a0)), None] => a1 + (a1 - a0) * (u - u1) / (u1 - u0),
+                [Some((_, a1)), None, None] => a1,
+                _ => return None,
+            };
+            stage.foretold = Some(at);
+            let within = stage
+                .missed
+                .map_or(FIRST_WITHIN_MPS2, |m| (2.0 * m).max(FORETOLD_WITHIN_MPS2));
+            Some(Foretold { at, within })
+        })
+    }
+
+    fn push(&mut self, u: f64, found: Stages) {
+        for (stage, limit) in self
+            .stages
+            .iter_mut()
+            .zip([Some(found.split), found.spinning])
+        {
+            if let Some(a) = limit {
+                stage.missed = stage.foretold.map(|f| (f - a).abs());
+                stage.had = [Some((u, a)), stage.had[0], stage.had[1]];
+            }
+            stage.foretold = None;
+        }
+    }
 }
 
 /// The car's envelope tabulated over speed and lateral acceleration.

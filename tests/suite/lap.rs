@@ -313,6 +313,37 @@ fn the_tabulated_envelope_keeps_to_the_direct_search() {
     }
 }
 
+/// At the table's own speeds and levels of a_y, where its searches were foretold from the
+/// levels below, the table holds what the car's limit search finds from nothing, to the
+/// search's tolerance (1e-7 m/s², twice that between two searches), on the three shipped
+/// setups (one with an axle that spins under drive at speed, fs-ev, and one with no spinning
+/// stage, fs-combustion).
+#[test]
+fn the_tables_nodes_are_the_limit_searches_from_nothing() {
+    for name in ["fs-ev.toml", "fs-combustion.toml", "audi-r8-ride.toml"] {
+        let setup = setup_with(name, &[]);
+        let (car, table) = car_and_table(&setup);
+        let direct = DirectSearch(&car);
+        let mut worst: f64 = 0.0;
+        let mut v = 0.0;
+        while v < table.top_speed_mps() {
+            for side in [1.0, -1.0] {
+                let lateral = table.lateral_mps2(v, side);
+                for l in 0..=trackside::lap::envelope::LEVELS {
+                    let t = 1.0 - l as f64 / trackside::lap::envelope::LEVELS as f64;
+                    let ay = side * (1.0 - t * t) * lateral;
+                    worst = worst
+                        .max((table.drive_mps2(v, ay) - direct.drive_mps2(v, ay)).abs())
+                        .max((table.brake_mps2(v, ay) - direct.brake_mps2(v, ay)).abs());
+                }
+            }
+            v += trackside::lap::envelope::SPEED_STEP_MPS;
+        }
+        eprintln!("{name}: worst difference at the nodes {worst:e} m/s²");
+        assert!(worst <= 2e-7, "{name}: {worst}");
+    }
+}
+
 /// Halving the resolution (0.5 → 0.25 m) changes the autocross lap by less than 0.1 %.
 #[test]
 fn halving_the_resolution_changes_the_autocross_lap_by_less_than_a_tenth_of_a_percent() {
