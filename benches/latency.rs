@@ -49,6 +49,7 @@ fn runs(solver: &Solver) -> Vec<(&'static str, u64)> {
         ("handling", solver.handling.runs),
         ("tangent speeds", solver.tangent_speeds.runs),
         ("roll study", solver.handling_roll.runs),
+        ("wheel envelopes", solver.wheel_envelopes.runs),
         ("limits", solver.limits.runs),
         ("lap envelope", solver.lap_envelope.runs),
         ("laps", solver.laps.runs),

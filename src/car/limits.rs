@@ -18,7 +18,12 @@ pub struct Limits {
 
 impl Limits {
     pub fn of(inputs: &CarInputs) -> Limits {
-        let car = Car::new(inputs);
+        Limits::on(inputs, Car::new(inputs))
+    }
+
+    /// The analysis of `car`, built from `inputs` (its wheel envelopes kept from an earlier
+    /// car, [`Car::with_envelopes`]).
+    pub fn on(inputs: &CarInputs, car: Car) -> Limits {
         let mut limits = Limits {
             ggv: Ggv::of(&car),
             skidpad: Skidpad::of(&car, inputs.skidpad_radius_m),

@@ -31,6 +31,7 @@ use super::loads::{LEFT, LoadModel, RIGHT, WheelLoads};
 use super::powertrain::{Gear, Powertrain};
 use super::resistance::Resistance;
 use super::roll::roll_stiffness_nm_per_rad;
+use crate::tyre::Tyre;
 
 /// What stops the car at a limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,6 +130,58 @@ impl Trim {
 /// speed: the envelope tables reach that far.
 const LOAD_TABLE_SPEED_MARGIN: f64 = 1.1;
 
+/// What the two axles' wheel envelopes are built from: each axle's tyre and static camber,
+/// the pressure, the grip scale and the largest load a wheel can carry. Most setup keys the
+/// car reads (the CG, the springs and bars, the brake balance) leave them as they are, so the
+/// solver keeps the envelopes as their own stage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvelopeInputs {
+    tyres: [Tyre; 2],
+    static_camber_rad: [f64; 2],
+    pressure_pa: f64,
+    grip_scale: f64,
+    max_load_n: f64,
+}
+
+impl EnvelopeInputs {
+    pub fn of(inputs: &CarInputs) -> EnvelopeInputs {
+        let resistance = Resistance::of(inputs);
+        let top_speed_mps = Powertrain::of(inputs).top_speed_mps(|v| resistance.at(v));
+        let fastest = top_speed_mps * LOAD_TABLE_SPEED_MARGIN;
+        EnvelopeInputs {
+            tyres: inputs.tyres.clone(),
+            static_camber_rad: inputs.static_camber_rad,
+            pressure_pa: inputs.pressure_pa(),
+            grip_scale: inputs.grip_scale,
+            max_load_n: inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest,
+        }
+    }
+}
+
+/// The front and rear wheels' envelopes.
+pub fn axle_envelopes(inputs: &EnvelopeInputs) -> [WheelEnvelope; 2] {
+    let envelope = |i: usize| {
+        WheelEnvelope::new(
+            &inputs.tyres[i],
+            // ISO-W inclination of the left wheel: its top inward is a positive γ.
+            -inputs.static_camber_rad[i],
+            inputs.pressure_pa,
+            inputs.grip_scale,
+            inputs.max_load_n,
+        )
+    };
+    // Axles on the same tyre at the same camber share one table; two are built side by side.
+    let shared = inputs.tyres[1] == inputs.tyres[0]
+        && inputs.static_camber_rad[1] == inputs.static_camber_rad[0];
+    if shared {
+        let front = envelope(0);
+        [front.clone(), front]
+    } else {
+        let (front, rear) = rayon::join(|| envelope(0), || envelope(1));
+        [front, rear]
+    }
+}
+
 /// The quasi-steady four-wheel car.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Car {
@@ -154,6 +207,12 @@ pub struct Car {
 
 impl Car {
     pub fn new(inputs: &CarInputs) -> Car {
+        Car::with_envelopes(inputs, axle_envelopes(&EnvelopeInputs::of(inputs)))
+    }
+
+    /// The car of `inputs` on wheel envelopes already built from them
+    /// ([`EnvelopeInputs::of`], [`axle_envelopes`]).
+    pub fn with_envelopes(inputs: &CarInputs, envelopes: [WheelEnvelope; 2]) -> Car {
         let (a, b) = inputs.cg_to_axles_m();
         let l = inputs.wheelbase_m;
         let [r_front, r_rear] = inputs.wheel_radius_m;
@@ -163,29 +222,6 @@ impl Car {
         let resistance = Resistance::of(inputs);
         let powertrain = Powertrain::of(inputs);
         let top_speed_mps = powertrain.top_speed_mps(|v| resistance.at(v));
-        let fastest = top_speed_mps * LOAD_TABLE_SPEED_MARGIN;
-        let max_load_n = inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest;
-        let envelope = |i: usize| {
-            WheelEnvelope::new(
-                &inputs.tyres[i],
-                // ISO-W inclination of the left wheel: its top inward is a positive γ.
-                -inputs.static_camber_rad[i],
-                inputs.pressure_pa(),
-                inputs.grip_scale,
-                max_load_n,
-            )
-        };
-        // Axles on the same tyre at the same camber share one table; two are built side by
-        // side.
-        let shared = inputs.tyres[1] == inputs.tyres[0]
-            && inputs.static_camber_rad[1] == inputs.static_camber_rad[0];
-        let envelopes = if shared {
-            let front = envelope(0);
-            [front.clone(), front]
-        } else {
-            let (front, rear) = rayon::join(|| envelope(0), || envelope(1));
-            [front, rear]
-        };
         Car {
             loads: LoadModel::of(inputs),
             resistance,

@@ -37,7 +37,9 @@ pub use second::Part;
 use second::SecondWave;
 
 use crate::accel::{Accel, AccelStudies, StudyInputs};
-use crate::car::{CarInputs, Limits};
+use crate::car::envelope::WheelEnvelope;
+use crate::car::trim::{EnvelopeInputs, axle_envelopes};
+use crate::car::{Car, CarInputs, Limits};
 use crate::derived::Derived;
 use crate::events::{
     EventTimes, Events, EventsSensitivity, EventsSettings, SensitivityInputs, SensitivityRuns,
@@ -200,6 +202,7 @@ pub struct Solver {
     pub tangent_speeds: Cached<HandlingInputs, Vec<TangentSpeed>>,
     pub handling_whole: Cached<HandlingParts, Handling>,
     pub handling_roll: Cached<HandlingInputs, RollStudy>,
+    pub wheel_envelopes: Cached<EnvelopeInputs, [WheelEnvelope; 2]>,
     pub limits: Cached<CarInputs, Limits>,
     pub lap_envelope: Cached<Same<Limits>, Result<GgvTable, String>>,
     pub laps: Cached<LapParts, Laps>,
@@ -277,8 +280,16 @@ impl Solver {
                     )
                 });
                 let limits = fork(s, runs.4, || {
-                    self.limits
-                        .get_if(needs.has(Analysis::Limits), car_inputs, Limits::of)
+                    let wanted = needs.has(Analysis::Limits);
+                    // The wheel envelopes outlast most edits of the car (the CG, the springs).
+                    let envelopes = self.wheel_envelopes.get_if(
+                        wanted,
+                        EnvelopeInputs::of(&car_inputs),
+                        axle_envelopes,
+                    );
+                    self.limits.get_if(wanted, car_inputs, |i| {
+                        Limits::on(i, Car::with_envelopes(i, (*envelopes).clone()))
+                    })
                 });
                 let steady = fork(s, runs.3, || {
                     self.tyre_steady.get_if(
