@@ -3,7 +3,8 @@
 //! and points. Each key is moved in the setup itself, through the field table as `--set`
 //! moves it, and everything an event time comes from is solved again from that setup (the
 //! axle tyres, the acceleration run, the quasi-steady car with its skidpad and g-g-V, the
-//! autocross and endurance laps), the keys in parallel, then scored against the setup's own
+//! autocross and endurance laps; the car's wheel envelopes are the setup's own where the key
+//! leaves them as they are), the keys in parallel, then scored against the setup's own
 //! solved events. Nothing is linearised, and a key's couplings come with it (a mass at a
 //! given ride frequency stiffens the springs; a CG height moves the drag's line of action
 //! when the setup gives none).
@@ -15,14 +16,18 @@
 //! The front roll-stiffness share is derived (springs, bars, tracks and tyres): the table
 //! varies the front anti-roll bar, a key, and says how far its step moves the share.
 
+use std::sync::OnceLock;
+
 use rayon::prelude::*;
 
 use super::analysis::{EventTimes, Events, Scores};
 use super::keys;
 use super::settings::{EventsSettings, kwh};
 use crate::accel::{AccelInputs, splits_of};
+use crate::car::envelope::WheelEnvelope;
 use crate::car::roll::{front_roll_stiffness_share, roll_stiffness_nm_per_rad};
 use crate::car::skidpad::Skidpad;
+use crate::car::trim::{EnvelopeInputs, axle_envelopes};
 use crate::car::{Car, CarInputs};
 use crate::lap::{GgvTable, LapInputs, Laps};
 use crate::setup::fields::{Kind, Value, field};
@@ -139,6 +144,7 @@ impl SensitivityRuns {
             .iter()
             .map(|(key, _)| moved(key, setup))
             .collect();
+        let kept = KeptEnvelopes::of(setup);
         let times: Vec<Option<Result<EventTimes, String>>> = PARAMETERS
             .par_iter()
             .zip(&moved)
@@ -151,7 +157,7 @@ impl SensitivityRuns {
                 field(key)?.apply(&mut edited, Value::Real(v));
                 Some(match rules::check(&edited).first() {
                     Some((key, message)) => Err(format!("the moved setup breaks {key}: {message}")),
-                    None => Ok(solve_times(&edited)),
+                    None => Ok(solve_times(&edited, &kept)),
                 })
             })
             .collect();
@@ -228,13 +234,13 @@ fn label(key: &str, name: &str, setup: &Setup, moved: Option<(f64, f64)>) -> Str
 }
 
 /// The event times of the edited setup, solved as the solve graph solves them.
-fn solve_times(setup: &Setup) -> EventTimes {
+fn solve_times(setup: &Setup, kept: &KeptEnvelopes) -> EventTimes {
     let tyres = AxleSet::of(&TyreInputs::of(setup)).chosen();
     let acceleration_s = splits_of(&AccelInputs::of(setup, tyres.clone()))
         .0
         .t_75m_event_s;
     let inputs = CarInputs::with_tyres(setup, tyres);
-    let car = Car::new(&inputs);
+    let car = Car::with_envelopes(&inputs, kept.for_car(&inputs));
     let skidpad = Skidpad::of(&car, inputs.skidpad_radius_m);
     let table = GgvTable::of(&car);
     let laps = Laps::of(&car, &table, &LapInputs::of(setup));
@@ -244,6 +250,36 @@ fn solve_times(setup: &Setup) -> EventTimes {
         &laps,
         &EventsSettings::of(setup).source(),
     )
+}
+
+/// The setup's own wheel envelopes, built once (by the first re-solve that asks) for the moved
+/// setups that leave them as they are (a CG height, aero balance or anti-roll bar step): the
+/// same tables as building them anew, a few milliseconds fewer per such key.
+struct KeptEnvelopes {
+    inputs: EnvelopeInputs,
+    envelopes: OnceLock<[WheelEnvelope; 2]>,
+}
+
+impl KeptEnvelopes {
+    fn of(setup: &Setup) -> KeptEnvelopes {
+        let tyres = AxleSet::of(&TyreInputs::of(setup)).chosen();
+        KeptEnvelopes {
+            inputs: EnvelopeInputs::of(&CarInputs::with_tyres(setup, tyres)),
+            envelopes: OnceLock::new(),
+        }
+    }
+
+    /// The wheel envelopes of the car of `inputs`: the kept ones when they are its.
+    fn for_car(&self, inputs: &CarInputs) -> [WheelEnvelope; 2] {
+        let wanted = EnvelopeInputs::of(inputs);
+        if wanted == self.inputs {
+            self.envelopes
+                .get_or_init(|| axle_envelopes(&self.inputs))
+                .clone()
+        } else {
+            axle_envelopes(&wanted)
+        }
+    }
 }
 
 /// One event's change over one step; `None` where either side has no time or score.
