@@ -102,9 +102,9 @@ fn speed_row(car: &Car, v_mps: f64) -> Result<[SideRow; 2], String> {
             (0..=LEVELS)
                 .map(|l| {
                     let u = level(l);
-                    let found =
-                        tyre_limited_stages(&at, sign * u * lateral, direction, trail.foretell(u));
-                    trail.push(u, found);
+                    let foretold = trail.foretell(u);
+                    let found = tyre_limited_stages(&at, sign * u * lateral, direction, foretold);
+                    trail.push(u, foretold, found);
                     found.ax()
                 })
                 .collect()
@@ -135,8 +135,7 @@ struct Trail {
 struct Stage {
     /// (u, limit) at the last three levels that had the stage, the last first.
     had: [Option<(f64, f64)>; 3],
-    /// The foretold limit of the level being searched, and how far off the last one was.
-    foretold: Option<f64>,
+    /// How far off the last foretelling was.
     missed: Option<f64>,
 }
 
@@ -154,15 +153,14 @@ fn quadratic_through(points: [(f64, f64); 3], x: f64) -> f64 {
 }
 
 impl Trail {
-    fn foretell(&mut self, u: f64) -> [Option<Foretold>; 2] {
-        self.stages.each_mut().map(|stage| {
+    fn foretell(&self, u: f64) -> [Option<Foretold>; 2] {
+        self.stages.map(|stage| {
             let at = match stage.had {
                 [Some(p2), Some(p1), Some(p0)] => quadratic_through([p0, p1, p2], u),
                 [Some((u1, a1)), Some((u0, a0)), None] => a1 + (a1 - a0) * (u - u1) / (u1 - u0),
                 [Some((_, a1)), None, None] => a1,
                 _ => return None,
             };
-            stage.foretold = Some(at);
             let within = stage
                 .missed
                 .map_or(FIRST_WITHIN_MPS2, |m| (2.0 * m).max(FORETOLD_WITHIN_MPS2));
@@ -170,17 +168,14 @@ impl Trail {
         })
     }
 
-    fn push(&mut self, u: f64, found: Stages) {
-        for (stage, limit) in self
-            .stages
-            .iter_mut()
-            .zip([Some(found.split), found.spinning])
-        {
+    /// What the level at `u` found, and what was foretold of it.
+    fn push(&mut self, u: f64, foretold: [Option<Foretold>; 2], found: Stages) {
+        let limits = [Some(found.split), found.spinning];
+        for ((stage, limit), foretold) in self.stages.iter_mut().zip(limits).zip(foretold) {
             if let Some(a) = limit {
-                stage.missed = stage.foretold.map(|f| (f - a).abs());
+                stage.missed = foretold.map(|f| (f.at - a).abs());
                 stage.had = [Some((u, a)), stage.had[0], stage.had[1]];
             }
-            stage.foretold = None;
         }
     }
 }
