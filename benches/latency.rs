@@ -1,13 +1,16 @@
 //! `cargo bench --bench latency`: what a nudge costs in the workbench. For each shipped setup,
 //! every numeric field is nudged by its step 30 times (`LATENCY_NUDGES`) on a warm `Solver`
-//! (up, back, up, …, so the value stays by the setup's), each edit done as the workbench does
-//! it: the rules between keys, the files attached, the first wave (every screen's headline
-//! figures but the Lap screen's), then the second wave part by part as the worker solves it,
-//! the laps first (the Lap screen's). Prints p50, p99 and the maximum of the headline figures
-//! (until the laps have landed) per field and per analysis group (the stages that edit
-//! re-runs), the p99 of the first wave alone and of the whole answer, against the budgets, and
-//! each setup's cold solve. With 30 samples p99 is the second-largest time. Budgets are
-//! reported, not asserted.
+//! (up, back, up, …, so the value stays by the setup's) on each screen that shows the field
+//! (the Setup screen shows them all; it is timed with a baseline pinned too, whose line
+//! compares scores), each edit done as the workbench does it: the rules
+//! between keys, the files attached, the shown screen's analyses and parts in its default
+//! view (its `Focus`), then the other screens' analyses, the laps and, after the field's
+//! first screen, the rest of the second wave part by part as the worker solves it. Prints,
+//! per field and per analysis group (the stages the edit re-runs), p50, p99 and the maximum
+//! of the time to the shown screen's numbers (the slowest of the field's screens at each
+//! nudge), against the budgets; the time to every screen's headline figures, the laps' among
+//! them, and to every part (p99); the same per screen; and each setup's cold solve. With 30
+//! samples p99 is the second-largest time. Budgets are reported, not asserted.
 //!
 //! Last, an edit made while a costly part runs on the workbench's worker (the acceleration
 //! studies, the events sensitivity): the mass nudged, and nudged back once that part has run
@@ -19,7 +22,8 @@ use std::time::{Duration, Instant};
 
 use trackside::setup::fields::{Field, Kind, Value, fields};
 use trackside::setup::{self, Setup, files, rules};
-use trackside::solve::{Part, Solver};
+use trackside::solve::{Focus, Needs, Part, Results, Solver};
+use trackside::tui::screens::registry;
 use trackside::tui::worker::Worker;
 
 /// Nudges per field; `LATENCY_NUDGES` takes fewer (or more) on a busy machine.
@@ -73,33 +77,46 @@ fn group(before: &[(&'static str, u64)], after: &[(&'static str, u64)]) -> Strin
     }
 }
 
-/// The edit as the workbench makes it: (until the first wave, until every screen's headline
-/// figures, the laps' among them, until every part);
-/// `None` when the new value breaks a rule (the analyses then wait, so there is nothing to
-/// time) or the field has no nudge here.
+/// What one edit took, from the key: until the shown screen's numbers, until every screen's
+/// headline figures (the laps' among them), until every part (when they were solved).
+struct Took {
+    screen: Duration,
+    headline: Duration,
+    whole: Option<Duration>,
+}
+
+/// The edit as the workbench makes it on a screen that reads `focus`; the rest of the second
+/// wave too when `whole`. `None` when the new value breaks a rule (the analyses then wait, so
+/// there is nothing to time).
 fn edit(
     solver: &mut Solver,
     setup: &mut Setup,
     base_dir: &Path,
-    field: &Field,
-    value: Value,
-) -> Option<[Duration; 3]> {
+    (field, value): (&Field, Value),
+    focus: Focus,
+    whole: bool,
+) -> Option<Took> {
     let start = Instant::now();
     field.apply(setup, value);
     let broken = !rules::check(setup).is_empty() || !files::attach(setup, base_dir).is_empty();
     if broken {
         return None;
     }
+    std::hint::black_box(solver.solve_focused(setup, focus));
+    let screen = start.elapsed();
     let mut results = solver.solve_headline(setup);
-    let first = start.elapsed();
-    let mut headline = first;
-    while let Some(part) = solver.solve_next(&mut results) {
-        if part == Part::Laps {
-            headline = start.elapsed();
-        }
-    }
+    solver.solve_parts(&mut results, &[Part::Laps]);
+    let headline = start.elapsed();
+    let whole = whole.then(|| {
+        while solver.solve_next(&mut results).is_some() {}
+        start.elapsed()
+    });
     std::hint::black_box(results);
-    Some([first, headline, start.elapsed()])
+    Some(Took {
+        screen,
+        headline,
+        whole,
+    })
 }
 
 /// p50, p99 and the maximum of `times`, ms.
@@ -116,10 +133,13 @@ struct Row {
     setup: &'static str,
     key: &'static str,
     group: String,
-    /// Until the first wave, until every headline figure, until every part.
-    first: Vec<Duration>,
-    times: Vec<Duration>,
+    /// Per nudge: until the slowest of the field's screens had its numbers, until every
+    /// screen's headline figures, until every part.
+    screen: Vec<Duration>,
+    headline: Vec<Duration>,
     whole: Vec<Duration>,
+    /// Until each screen's numbers, by screen.
+    screens: Vec<(&'static str, Vec<Duration>)>,
 }
 
 fn budget(group: &str) -> f64 {
@@ -135,10 +155,10 @@ fn verdict(p99: f64, budget: f64) -> &'static str {
 }
 
 /// Until the worker's latest answer to `id` passes `wanted`; `None` when it went past.
-fn poll(worker: &Worker, id: u64, wanted: impl Fn(&[Part]) -> bool) -> Option<Instant> {
+fn poll(worker: &Worker, id: u64, wanted: impl Fn(&Results) -> bool) -> Option<Instant> {
     loop {
         if let Some(answer) = worker.answer(id) {
-            if wanted(&answer.results.solving) {
+            if wanted(&answer.results) {
                 return Some(Instant::now());
             }
             if answer.is_whole() {
@@ -152,8 +172,10 @@ fn poll(worker: &Worker, id: u64, wanted: impl Fn(&[Part]) -> bool) -> Option<In
 /// An edit while `part` runs on a worker: the time from the edit to its first answer.
 fn edit_during(setup: &Setup, part: Part) -> Vec<Duration> {
     let worker = Worker::start(Box::default());
+    // The workbench opens on the Setup screen.
+    let focus = registry()[0].focus(false);
     let mut id = 1;
-    worker.request(id, setup.clone());
+    worker.request(id, setup.clone(), focus);
     worker.wait(id);
     let mut times = Vec::new();
     let mut heavier = false;
@@ -164,22 +186,172 @@ fn edit_during(setup: &Setup, part: Part) -> Vec<Duration> {
             edited.vehicle.mass_kg += 1.0;
         }
         id += 1;
-        worker.request(id, edited.clone());
+        worker.request(id, edited.clone(), focus);
         // The part has just begun (every part before it is in).
-        if poll(&worker, id, |solving| solving.first() == Some(&part)).is_none() {
+        let begun = |r: &Results| r.current == Needs::ALL && r.solving.first() == Some(&part);
+        if poll(&worker, id, begun).is_none() {
             continue;
         }
         std::thread::sleep(Duration::from_millis(10));
         id += 1;
         let start = Instant::now();
         edited.vehicle.mass_kg -= if heavier { 1.0 } else { -1.0 };
-        worker.request(id, edited);
+        worker.request(id, edited, focus);
         if let Some(answered) = poll(&worker, id, |_| true) {
             times.push(answered - start);
         }
         worker.wait(id);
     }
     times
+}
+
+/// The Setup screen with a baseline pinned: its baseline line compares scores.
+const SETUP_AGAINST: &str = "Setup, with a baseline";
+
+/// The views `field` is edited on, each with what it reads: every screen that shows it, in
+/// its default view, and the Setup screen with a baseline.
+fn views(field: &Field) -> Vec<(&'static str, Focus)> {
+    let screens = registry();
+    let mut views: Vec<_> = screens
+        .iter()
+        .filter(|s| s.fields().shows(field.key))
+        .map(|s| (s.title(), s.focus(false)))
+        .collect();
+    views.push((SETUP_AGAINST, screens[0].focus(true)));
+    views
+}
+
+/// The field nudged `nudges()` times on each screen that shows it, in the screens' default
+/// views; `None` when a nudge breaks a rule between keys.
+fn nudge_field(
+    solver: &mut Solver,
+    file: &setup::SetupFile,
+    (name, field): (&'static str, &'static Field),
+    [up, base]: [Value; 2],
+) -> Option<Row> {
+    let screens = views(field);
+    let base_dir = file.base_dir();
+    let mut setup = file.setup.clone();
+    let mut row = Row {
+        setup: name,
+        key: field.key,
+        group: String::new(),
+        screen: Vec::new(),
+        headline: Vec::new(),
+        whole: Vec::new(),
+        screens: screens.iter().map(|(v, _)| (*v, Vec::new())).collect(),
+    };
+    let mut edits = 0;
+    for _ in 0..nudges() {
+        let mut slowest = Duration::ZERO;
+        for (k, (_, focus)) in screens.iter().enumerate() {
+            let value = if edits % 2 == 0 { &up } else { &base };
+            edits += 1;
+            let before = runs(solver);
+            let first = k == 0;
+            let took = edit(
+                solver,
+                &mut setup,
+                &base_dir,
+                (field, value.clone()),
+                *focus,
+                first,
+            )?;
+            if row.group.is_empty() {
+                row.group = group(&before, &runs(solver));
+            }
+            slowest = slowest.max(took.screen);
+            row.screens[k].1.push(took.screen);
+            if let Some(whole) = took.whole {
+                row.headline.push(took.headline);
+                row.whole.push(whole);
+            }
+        }
+        row.screen.push(slowest);
+    }
+    Some(row)
+}
+
+fn print_fields(rows: &mut [Row]) {
+    println!(
+        "\nper field (ms; {} nudges on each screen that shows it; the shown screen's numbers (the slowest screen) p50 p99 max, budget p99 {ONE_ANALYSIS_MS} ms for one analysis, {HEADLINE_MS} ms otherwise; every screen's headline figures p99; every part p99, budget {ANYTHING_MS} ms):",
+        nudges()
+    );
+    println!(
+        "  {:<18} {:<44} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  group",
+        "setup", "key", "p50", "p99", "max", "budget", "all", "whole"
+    );
+    for row in rows {
+        let [p50, p99, max] = percentiles(&mut row.screen);
+        let [_, headline, _] = percentiles(&mut row.headline);
+        let [_, whole, _] = percentiles(&mut row.whole);
+        let b = budget(&row.group);
+        println!(
+            "  {:<18} {:<44} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {headline:6.2} {whole:6.2}  {}",
+            row.setup,
+            row.key,
+            verdict(p99, b),
+            row.group
+        );
+    }
+}
+
+/// Every sample of `pick` in `rows`, together.
+fn pooled<'r>(rows: impl Iterator<Item = &'r Row>, pick: fn(&Row) -> &[Duration]) -> Vec<Duration> {
+    rows.flat_map(|r| pick(r).iter().copied()).collect()
+}
+
+fn print_groups(rows: &[Row]) {
+    println!("\nper analysis group (every nudge of its fields, all setups):");
+    println!(
+        "  {:>6} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  {:<7} group",
+        "fields", "p50", "p99", "max", "budget", "all", "whole", "50 ms"
+    );
+    let mut groups: Vec<&str> = rows.iter().map(|r| r.group.as_str()).collect();
+    groups.sort_unstable();
+    groups.dedup();
+    let line = |members: &[&Row], budget: f64, name: &str| {
+        let [p50, p99, max] = percentiles(&mut pooled(members.iter().copied(), |r| &r.screen));
+        let [_, all, _] = percentiles(&mut pooled(members.iter().copied(), |r| &r.headline));
+        let [_, whole, _] = percentiles(&mut pooled(members.iter().copied(), |r| &r.whole));
+        println!(
+            "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {all:6.2} {whole:6.2}  {:<7} {name}",
+            members.len(),
+            verdict(p99, budget),
+            verdict(whole, ANYTHING_MS)
+        );
+    };
+    for g in groups {
+        let members: Vec<&Row> = rows.iter().filter(|r| r.group == g).collect();
+        line(&members, budget(g), g);
+    }
+    let all: Vec<&Row> = rows.iter().collect();
+    line(&all, HEADLINE_MS, "every nudge");
+}
+
+fn print_screens(rows: &[Row]) {
+    println!("\nper screen (every nudge of the fields it shows, all setups), to its numbers:");
+    println!(
+        "  {:>6} {:>6} {:>6} {:>6}  screen",
+        "fields", "p50", "p99", "max"
+    );
+    let titles = registry().iter().map(|s| s.title()).collect::<Vec<_>>();
+    for title in titles.into_iter().chain([SETUP_AGAINST]) {
+        let mut times: Vec<Duration> = rows
+            .iter()
+            .flat_map(|r| r.screens.iter().filter(|(t, _)| *t == title))
+            .flat_map(|(_, times)| times.iter().copied())
+            .collect();
+        if times.is_empty() {
+            continue;
+        }
+        let fields = rows
+            .iter()
+            .filter(|r| r.screens.iter().any(|(t, _)| *t == title))
+            .count();
+        let [p50, p99, max] = percentiles(&mut times);
+        println!("  {fields:>6} {p50:6.2} {p99:6.2} {max:6.2}  {title}");
+    }
 }
 
 fn main() {
@@ -212,7 +384,6 @@ fn main() {
         );
     }
     for (name, file) in &setups {
-        let base_dir = file.base_dir();
         let mut solver = Solver::default();
         solver.solve(&file.setup);
         for field in fields() {
@@ -223,109 +394,22 @@ fn main() {
             let Some(up) = field.nudged(&file.setup, 1.0, false) else {
                 continue;
             };
-            let mut setup = file.setup.clone();
-            let (mut first, mut times, mut whole) = (Vec::new(), Vec::new(), Vec::new());
-            let mut group_name = String::new();
-            for i in 0..nudges() {
-                let value = if i % 2 == 0 { up.clone() } else { base.clone() };
-                let before = runs(&solver);
-                let Some([wave, headline, all]) =
-                    edit(&mut solver, &mut setup, &base_dir, field, value)
-                else {
-                    break;
-                };
-                if i == 0 {
-                    group_name = group(&before, &runs(&solver));
+            match nudge_field(&mut solver, file, (name, field), [up, base]) {
+                Some(row) => rows.push(row),
+                None => {
+                    println!(
+                        "  {name}: {} skipped: a nudge breaks a rule between keys",
+                        field.key
+                    );
+                    // Back to a setup the analyses accept.
+                    solver.solve(&file.setup);
                 }
-                first.push(wave);
-                times.push(headline);
-                whole.push(all);
             }
-            if times.len() < nudges() {
-                println!(
-                    "  {name}: {} skipped: a nudge breaks a rule between keys",
-                    field.key
-                );
-                // Back to a setup the analyses accept.
-                solver.solve(&file.setup);
-                continue;
-            }
-            rows.push(Row {
-                setup: name,
-                key: field.key,
-                group: group_name,
-                first,
-                times,
-                whole,
-            });
         }
     }
-    println!(
-        "\nper field (ms; {} nudges; headline figures p50 p99 max, budget p99 {ONE_ANALYSIS_MS} ms for one analysis, {HEADLINE_MS} ms otherwise; the first wave (every screen but Lap) p99; every part p99, budget {ANYTHING_MS} ms):",
-        nudges()
-    );
-    println!(
-        "  {:<18} {:<44} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  group",
-        "setup", "key", "p50", "p99", "max", "budget", "first", "whole"
-    );
-    for row in &mut rows {
-        let [p50, p99, max] = percentiles(&mut row.times);
-        let [_, first, _] = percentiles(&mut row.first);
-        let [_, whole, _] = percentiles(&mut row.whole);
-        let b = budget(&row.group);
-        println!(
-            "  {:<18} {:<44} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {}",
-            row.setup,
-            row.key,
-            verdict(p99, b),
-            row.group
-        );
-    }
-    println!("\nper analysis group (every nudge of its fields, all setups):");
-    println!(
-        "  {:>6} {:>6} {:>6} {:>6}  {:<7} {:>6} {:>6}  {:<7} group",
-        "fields", "p50", "p99", "max", "budget", "first", "whole", "50 ms"
-    );
-    let mut groups: Vec<String> = rows.iter().map(|r| r.group.clone()).collect();
-    groups.sort();
-    groups.dedup();
-    let (mut all, mut all_first, mut all_whole) = (Vec::new(), Vec::new(), Vec::new());
-    for g in &groups {
-        let members: Vec<&Row> = rows.iter().filter(|r| &r.group == g).collect();
-        let mut times: Vec<Duration> = members
-            .iter()
-            .flat_map(|r| r.times.iter().copied())
-            .collect();
-        let mut first: Vec<Duration> = members
-            .iter()
-            .flat_map(|r| r.first.iter().copied())
-            .collect();
-        let mut whole: Vec<Duration> = members
-            .iter()
-            .flat_map(|r| r.whole.iter().copied())
-            .collect();
-        all.extend(times.iter().copied());
-        all_first.extend(first.iter().copied());
-        all_whole.extend(whole.iter().copied());
-        let [p50, p99, max] = percentiles(&mut times);
-        let [_, first, _] = percentiles(&mut first);
-        let [_, whole, _] = percentiles(&mut whole);
-        println!(
-            "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {:<7} {g}",
-            members.len(),
-            verdict(p99, budget(g)),
-            verdict(whole, ANYTHING_MS)
-        );
-    }
-    let [p50, p99, max] = percentiles(&mut all);
-    let [_, first, _] = percentiles(&mut all_first);
-    let [_, whole, _] = percentiles(&mut all_whole);
-    println!(
-        "  {:>6} {p50:6.2} {p99:6.2} {max:6.2}  {:<7} {first:6.2} {whole:6.2}  {:<7} every nudge",
-        rows.len(),
-        verdict(p99, HEADLINE_MS),
-        verdict(whole, ANYTHING_MS)
-    );
+    print_fields(&mut rows);
+    print_groups(&rows);
+    print_screens(&rows);
     println!(
         "\nan edit while a costly part runs on the worker (the mass nudged back 10 ms into it; {} edits), to its first answer, ms:",
         nudges()

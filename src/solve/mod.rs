@@ -32,7 +32,7 @@ use std::sync::Arc;
 pub use cached::Cached;
 use cached::Same;
 use fork::fork;
-pub use needs::{Analysis, Needs};
+pub use needs::{Analysis, Focus, Needs};
 pub use second::Part;
 use second::SecondWave;
 
@@ -77,6 +77,9 @@ pub struct Results {
     pub events_sensitivity: Option<Arc<EventsSensitivity>>,
     /// The second-wave parts still being solved, in the order they will be.
     pub solving: Vec<Part>,
+    /// The first-wave analyses solved for this setup; the others hold the last setup's they
+    /// ran for (a solve of some: [`Solver::solve_focused`], [`Solver::solve_needed`]).
+    pub current: Needs,
 }
 
 impl Results {
@@ -99,6 +102,11 @@ impl Results {
     /// `part` is still being solved.
     pub fn is_solving(&self, part: Part) -> bool {
         self.solving.contains(&part)
+    }
+
+    /// Every analysis and every part is solved for this setup.
+    pub fn is_whole(&self) -> bool {
+        self.current == Needs::ALL && self.solving.is_empty()
     }
 }
 
@@ -224,6 +232,16 @@ impl Solver {
     /// [`Solver::solve_next`], [`Solver::solve_parts`] or [`Solver::solve_rest`].
     pub fn solve_headline(&mut self, setup: &Setup) -> Results {
         self.solve_needed(setup, Needs::ALL)
+    }
+
+    /// What one screen shows first: the first wave of the analyses `focus` names, then its
+    /// parts; the other analyses keep the output of the last setup they ran for
+    /// ([`Results::current`] says which are this setup's) until [`Solver::solve_headline`]
+    /// solves them, which re-runs nothing this solved.
+    pub fn solve_focused(&mut self, setup: &Setup, focus: Focus) -> Results {
+        let mut results = self.solve_needed(setup, focus.needs);
+        self.solve_parts(&mut results, focus.parts);
+        results
     }
 
     /// The first wave with only the analyses `needs` names made current: the others keep
@@ -361,6 +379,7 @@ impl Solver {
             events,
             events_sensitivity: None,
             solving: Part::ALL.to_vec(),
+            current: needs,
         };
         // A solve of some analyses takes only the parts it asks for (`solve_parts`): a part
         // current on analyses it left as they were would land the events scored again.

@@ -1,7 +1,10 @@
-//! Which of the first wave's analyses a solve needs. A screen or a report needs them all; a
-//! sweep's outputs name a few sections of the report, and the analyses none of them is
-//! written from are not re-run: they keep the output of the last setup they ran for, which
-//! nothing of the sweep reads.
+//! Which of the first wave's analyses a solve needs. A report needs them all; a sweep's
+//! outputs name a few sections of the report, and the analyses none of them is written from
+//! are not re-run: they keep the output of the last setup they ran for, which nothing of the
+//! sweep reads. A screen's [`Focus`] names what it shows, solved first and answered at once
+//! ([`super::Solver::solve_focused`]); the other screens' analyses follow.
+
+use super::Part;
 
 /// A first-wave analysis that a solve may leave out; the derived quantities and the axle
 /// tyres never are (microseconds, and most analyses read the tyres).
@@ -24,7 +27,35 @@ pub enum Analysis {
 pub struct Needs(u8);
 
 impl Needs {
-    pub const ALL: Needs = Needs(u8::MAX);
+    pub const ALL: Needs = Needs::of(&[
+        Analysis::Accel,
+        Analysis::Ride,
+        Analysis::Handling,
+        Analysis::Limits,
+        Analysis::Events,
+        Analysis::Tyres,
+    ]);
+
+    /// Just these analyses.
+    pub const fn of(analyses: &[Analysis]) -> Needs {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < analyses.len() {
+            bits |= 1 << analyses[i] as u8;
+            i += 1;
+        }
+        Needs(bits)
+    }
+
+    /// Both sets of analyses.
+    pub const fn and(self, other: Needs) -> Needs {
+        Needs(self.0 | other.0)
+    }
+
+    /// Every analysis `other` names is in this set.
+    pub fn covers(self, other: Needs) -> bool {
+        other.0 & !self.0 == 0
+    }
 
     /// What the report sections `sections` ([`crate::report::SECTIONS`]) are written from:
     /// each its own analysis; the laps and events also the car's limits and the acceleration
@@ -51,5 +82,34 @@ impl Needs {
 
     fn bit(analysis: Analysis) -> u8 {
         1 << analysis as u8
+    }
+}
+
+/// What one screen shows: the first-wave analyses its header and view read and the
+/// second-wave parts its view shows, each part with the analyses it is solved from (the laps
+/// with the car's limits and the acceleration run their events are timed by), so that a
+/// focused solve never puts a part on a stale analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Focus {
+    pub needs: Needs,
+    pub parts: &'static [Part],
+}
+
+impl Focus {
+    /// Everything: no screen in particular (the baseline, a screen that shows no analysis).
+    pub const ALL: Focus = Focus {
+        needs: Needs::ALL,
+        parts: &[],
+    };
+
+    /// The analyses `needs` and the `parts`, with what the parts are solved from.
+    pub const fn on(needs: Needs, parts: &'static [Part]) -> Focus {
+        let mut all = needs;
+        let mut i = 0;
+        while i < parts.len() {
+            all = all.and(parts[i].needs());
+            i += 1;
+        }
+        Focus { needs: all, parts }
     }
 }

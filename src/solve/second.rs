@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use super::cached::{Cached, Same};
 use super::fork::fork;
+use super::needs::{Analysis, Needs};
 use super::{
     EventParts, HandlingParts, LapParts, LapsWave, Results, SensitivityParts, Solver, TyreParts,
     score_events,
@@ -63,6 +64,22 @@ impl Part {
             Part::CleatRuns => "cleat runs",
             Part::AccelStudies => "acceleration studies",
             Part::EventsSensitivity => "events sensitivity",
+        }
+    }
+
+    /// The first-wave analyses the part is solved from: a focused solve makes them current
+    /// before it solves the part.
+    pub const fn needs(self) -> Needs {
+        match self {
+            // The laps drive the limits' car; the events they are scored in also time the
+            // acceleration run; the sensitivity table compares against those events.
+            Part::Laps | Part::EventsSensitivity => {
+                Needs::of(&[Analysis::Accel, Analysis::Limits, Analysis::Events])
+            }
+            Part::TangentSpeeds => Needs::of(&[Analysis::Handling]),
+            Part::CleatRuns => Needs::of(&[Analysis::Tyres]),
+            // Their inputs are the setup's own values and the axle tyres.
+            Part::AccelStudies => Needs::of(&[]),
         }
     }
 

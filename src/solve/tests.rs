@@ -359,3 +359,117 @@ fn a_part_stopped_during_its_re_solves_is_left_to_solve_and_nothing_of_it_is_kep
     };
     assert_eq!(report(&results), report(&solve(&setup)));
 }
+
+/// An analysis's tables in `results` (the Tyres analysis's, the events' with the laps').
+fn analysis_tables(results: &Results, analysis: Analysis) -> Vec<&Table> {
+    match analysis {
+        Analysis::Accel => results.accel.tables.iter().collect(),
+        Analysis::Ride => results.ride.tables.iter().collect(),
+        Analysis::Handling => {
+            let mut tables: Vec<&Table> = results.handling.tables.iter().collect();
+            tables.push(&results.handling_roll.table);
+            tables
+        }
+        Analysis::Limits => results.limits.tables.iter().collect(),
+        Analysis::Events => results.events.tables.iter().collect(),
+        Analysis::Tyres => results.tyres.tables.iter().map(|t| &**t).collect(),
+    }
+}
+
+const ANALYSES: [Analysis; 6] = [
+    Analysis::Accel,
+    Analysis::Ride,
+    Analysis::Handling,
+    Analysis::Limits,
+    Analysis::Events,
+    Analysis::Tyres,
+];
+
+/// What each screen shows (in every view of its) comes first and is this setup's, the same
+/// as a solve from nothing; the other analyses are the last setup's, and solving them after
+/// re-runs nothing the focused solve ran. The mass is read by every analysis.
+#[test]
+fn a_screens_focus_is_solved_first_and_the_rest_re_runs_none_of_it() {
+    let setup = crate::setup::builtin(&[]).unwrap().setup;
+    let mut heavier = setup.clone();
+    heavier.vehicle.mass_kg += 15.0;
+    let before = solve(&setup);
+    let before_first = Solver::default().solve_headline(&setup);
+    let whole = solve(&heavier);
+    let mut foci = vec![
+        Focus::on(Needs::of(&[Analysis::Ride]), &[]),
+        Focus::on(Needs::of(&[Analysis::Accel]), &[Part::AccelStudies]),
+        Focus::on(Needs::of(&[Analysis::Handling]), &[Part::TangentSpeeds]),
+        Focus::on(Needs::of(&[Analysis::Tyres]), &[Part::CleatRuns]),
+        Focus::on(Needs::of(&[]), &[Part::Laps, Part::EventsSensitivity]),
+    ];
+    for baseline in [false, true] {
+        for screen in crate::tui::screens::registry() {
+            let focus = screen.focus(baseline);
+            if !foci.contains(&focus) {
+                foci.push(focus);
+            }
+        }
+    }
+    for focus in foci {
+        let mut solver = Solver::default();
+        solver.solve(&setup);
+        let focused = solver.solve_focused(&heavier, focus);
+        assert_eq!(focused.current, focus.needs, "{focus:?}");
+        assert!(focus.parts.iter().all(|p| !focused.is_solving(*p)));
+        // From nothing: the first wave, then the focus's parts.
+        let mut reference = Solver::default();
+        let mut fresh = reference.solve_headline(&heavier);
+        reference.solve_parts(&mut fresh, focus.parts);
+        for analysis in ANALYSES {
+            let tables = analysis_tables(&focused, analysis);
+            if focus.needs.has(analysis) {
+                assert_eq!(tables, analysis_tables(&fresh, analysis), "{focus:?}");
+            } else {
+                // The last setup's, as its first wave or its whole solve left them.
+                let last = [&before_first, &before].map(|r| analysis_tables(r, analysis));
+                assert!(last.contains(&tables), "{focus:?}: {analysis:?}");
+            }
+        }
+        if focus.parts.contains(&Part::Laps) {
+            assert_eq!(focused.laps.tables, whole.laps.tables, "{focus:?}");
+        }
+        let runs = |s: &Solver| {
+            [
+                s.accel.runs,
+                s.ride.runs,
+                s.handling.runs,
+                s.limits.runs,
+                s.tyre_steady.runs,
+                s.lap_envelope.runs,
+                s.laps.runs,
+            ]
+        };
+        let ran = runs(&solver);
+        let mut rest = solver.solve_headline(&heavier);
+        assert_eq!(rest.current, Needs::ALL);
+        let stages = [
+            Analysis::Accel,
+            Analysis::Ride,
+            Analysis::Handling,
+            Analysis::Limits,
+            Analysis::Tyres,
+        ];
+        let again = runs(&solver);
+        for (k, analysis) in stages.into_iter().enumerate() {
+            assert_eq!(again[k] == ran[k], focus.needs.has(analysis), "{focus:?}");
+        }
+        // The laps a focus solved are kept (the car they drive is the same).
+        if focus.parts.contains(&Part::Laps) {
+            assert_eq!(again[5..], ran[5..], "{focus:?}");
+            assert!(!rest.is_solving(Part::Laps));
+        }
+        while solver.solve_next(&mut rest).is_some() {}
+        let report = |r: &Results| {
+            let file = crate::setup::builtin(&[]).unwrap();
+            crate::report::json(&file, r).to_string()
+        };
+        assert!(rest.is_whole());
+        assert_eq!(report(&rest), report(&whole), "{focus:?}");
+    }
+}

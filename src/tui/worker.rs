@@ -1,6 +1,7 @@
 //! Solving off the drawing thread: the screen stays live while the analyses run, a burst of
 //! edits (a held arrow key) is solved once, for the latest setup, and the results come in
-//! waves: the headline figures first, then each costly view as it lands. A newer request
+//! waves: what the shown screen reads first (its [`Focus`]), then the other screens' headline
+//! figures, then each costly view as it lands. A newer request
 //! supersedes the rest of an older one's second wave: the worker looks for one before each
 //! part and, when there is one, leaves the old results and solves the new setup. The parts
 //! made of many re-solves (the events sensitivity, the acceleration studies) also look
@@ -14,7 +15,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::setup::Setup;
-use crate::solve::{Results, Solver};
+use crate::solve::{Focus, Needs, Results, Solver};
 
 /// Results for one request: after its first wave, then after each second-wave part.
 pub struct Answer {
@@ -28,12 +29,15 @@ pub struct Answer {
 impl Answer {
     /// Every part of the results is in (the request's last answer).
     pub fn is_whole(&self) -> bool {
-        self.results.solving.is_empty()
+        self.results.is_whole()
     }
 }
 
+/// A request: its number, the setup and what the shown screen reads.
+type Request = (u64, Setup, Focus);
+
 pub struct Worker {
-    requests: Sender<(u64, Setup)>,
+    requests: Sender<Request>,
     /// The number of the newest request sent: a part being solved for another one stops.
     newest: Arc<AtomicU64>,
     answers: Receiver<Answer>,
@@ -43,7 +47,7 @@ pub struct Worker {
 impl Worker {
     /// A worker that goes on from `solver` (warm: what it has solved is not solved again).
     pub fn start(mut solver: Box<Solver>) -> Worker {
-        let (requests, inbox) = channel::<(u64, Setup)>();
+        let (requests, inbox) = channel::<Request>();
         let (outbox, answers) = channel();
         let newest = Arc::new(AtomicU64::new(0));
         let newest_seen = Arc::clone(&newest);
@@ -56,7 +60,7 @@ impl Worker {
                 }
                 let start = Instant::now();
                 let superseded = || newest_seen.load(Ordering::Relaxed) != request.0;
-                let mut results = solver.solve_headline(&request.1);
+                let mut results = solver.solve_focused(&request.1, request.2);
                 loop {
                     let answer = Answer {
                         request: request.0,
@@ -70,7 +74,10 @@ impl Worker {
                         newer = Some(later);
                         break;
                     }
-                    if solver.solve_next_until(&mut results, &superseded).is_none() {
+                    if results.current != Needs::ALL {
+                        // The other screens' analyses, re-running nothing solved for this one.
+                        results = solver.solve_headline(&request.1);
+                    } else if solver.solve_next_until(&mut results, &superseded).is_none() {
                         break;
                     }
                 }
@@ -84,10 +91,11 @@ impl Worker {
         }
     }
 
-    /// Asks for `setup` to be solved; false when the worker has stopped.
-    pub fn request(&self, id: u64, setup: Setup) -> bool {
+    /// Asks for `setup` to be solved, what `focus` names first; false when the worker has
+    /// stopped.
+    pub fn request(&self, id: u64, setup: Setup, focus: Focus) -> bool {
         self.newest.store(id, Ordering::Relaxed);
-        self.requests.send((id, setup)).is_ok()
+        self.requests.send((id, setup, focus)).is_ok()
     }
 
     /// The latest answer to request `id` that has come; older requests' answers are dropped.
@@ -115,7 +123,9 @@ mod tests {
         newer.vehicle.mass_kg += 1.0;
         let worker = Worker::start(Box::default());
         // The second request is queued long before the first one's first wave is solved.
-        assert!(worker.request(1, older) && worker.request(2, newer.clone()));
+        assert!(
+            worker.request(1, older, Focus::ALL) && worker.request(2, newer.clone(), Focus::ALL)
+        );
         let mut answers = Vec::new();
         for answer in worker.answers.iter() {
             let last = answer.request == 2 && answer.is_whole();
@@ -144,5 +154,29 @@ mod tests {
             crate::report::json(&file, r).to_string()
         };
         assert_eq!(report(whole), report(&solve(&newer)));
+    }
+
+    #[test]
+    fn a_focused_request_answers_the_screens_analyses_before_the_others() {
+        use crate::solve::{Analysis, Needs};
+        let setup = crate::setup::builtin(&[]).unwrap().setup;
+        let worker = Worker::start(Box::default());
+        assert!(worker.request(1, setup.clone(), Focus::ALL));
+        worker.wait(1).expect("the setup's whole answer");
+        let mut heavier = setup;
+        heavier.vehicle.mass_kg += 1.0;
+        let ride = Focus::on(Needs::of(&[Analysis::Ride]), &[]);
+        assert!(worker.request(2, heavier.clone(), ride));
+        let answers: Vec<Answer> = worker
+            .answers
+            .iter()
+            .take_while(|a| !(a.request == 2 && a.is_whole()))
+            .collect();
+        // The ride alone first, then every analysis, then the parts one by one.
+        let first = &answers[0].results;
+        assert_eq!(first.current, ride.needs);
+        assert_eq!(first.ride, solve(&heavier).ride);
+        assert!(answers[1..].iter().all(|a| a.results.current == Needs::ALL));
+        assert_eq!(answers.len(), 1 + Part::ALL.len());
     }
 }

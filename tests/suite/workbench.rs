@@ -500,6 +500,26 @@ fn on_the_worker_an_edit_shows_as_solving_until_its_own_results_arrive() {
     assert!(screen(&app, 80, 24).contains("solved in"));
 }
 
+/// The worker answers the shown screen's analyses first: until the others come, a screen
+/// that reads them says its numbers are the last setup's.
+#[test]
+fn a_screen_whose_analyses_are_still_to_come_says_its_numbers_are_the_last_setups() {
+    let mut app = builtin_app();
+    show::<RideScreen>(&mut app);
+    let mut heavier = app.setup.clone();
+    heavier.vehicle.mass_kg += 10.0;
+    let mut solver = trackside::solve::Solver::default();
+    solver.solve(&app.setup);
+    app.results = Some(solver.solve_focused(&heavier, app.focus()));
+    assert!(!app.is_solving());
+    assert!(screen(&app, 120, 40).contains("solving: other screens"));
+    show::<HandlingScreen>(&mut app);
+    assert!(app.is_solving());
+    assert!(screen(&app, 120, 40).contains("the numbers shown are the last setup's"));
+    app.results = Some(solver.solve_headline(&heavier));
+    assert!(!app.is_solving());
+}
+
 #[test]
 fn a_rule_on_ride_keys_only_stops_the_ride_screen_alone() {
     let mut app = builtin_app();

@@ -9,7 +9,7 @@ use super::App;
 use crate::compare::{self, Figure, changed_keys};
 use crate::report::headline_json;
 use crate::setup::Setup;
-use crate::solve::Results;
+use crate::solve::{Focus, Results};
 use crate::table::Table;
 
 /// The setup compared against, its results once solved and every headline figure of both.
@@ -54,7 +54,7 @@ impl Baseline {
 
     /// Some of it is still being solved: its first wave or a second-wave part.
     pub fn is_partial(&self) -> bool {
-        self.results.as_ref().is_none_or(|r| !r.solving.is_empty())
+        self.results.as_ref().is_none_or(|r| !r.is_whole())
     }
 
     /// A figure missing on either side may still come: a part of the baseline's or of the
@@ -98,7 +98,7 @@ impl App {
         let results = self
             .results
             .clone()
-            .filter(|r| r.solving.is_empty() && !self.is_waiting());
+            .filter(|r| r.is_whole() && !self.is_waiting());
         let edits = changed_keys(&self.file.setup, &self.setup).len();
         let state = match edits {
             0 => format!("{} as saved", self.file.display_name()),
@@ -133,7 +133,8 @@ impl App {
             }
             None => {
                 let setup = self.baseline.as_ref().map(|b| b.setup.clone());
-                if let Some(solved) = setup.and_then(|s| self.baseline_engine.solve(&s)) {
+                if let Some(solved) = setup.and_then(|s| self.baseline_engine.solve(&s, Focus::ALL))
+                {
                     self.accept_baseline(solved.0);
                 }
             }
@@ -176,6 +177,6 @@ impl App {
             b.figures = compare::figures(base, &headline_json(results));
             b.compared = Some(now);
         }
-        b.pending = b.is_partial() || !results.solving.is_empty();
+        b.pending = b.is_partial() || !results.is_whole();
     }
 }

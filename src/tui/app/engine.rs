@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 
 use super::App;
 use crate::setup::{Setup, files, rules};
-use crate::solve::{Results, Solver};
+use crate::solve::{Focus, Results, Solver};
 use crate::tui::worker::Worker;
 
 /// One solve's results and how long it took.
@@ -53,12 +53,13 @@ impl Engine {
         self.solving
     }
 
-    /// Asks for `setup`'s results: solved here at once (`Some`), or sent to the worker
-    /// (`None`: they come through [`Engine::receive`]).
-    pub fn solve(&mut self, setup: &Setup) -> Option<Solved> {
+    /// Asks for `setup`'s results: solved here at once and whole (`Some`), or sent to the
+    /// worker, which answers what `focus` names first (`None`: they come through
+    /// [`Engine::receive`]).
+    pub fn solve(&mut self, setup: &Setup, focus: Focus) -> Option<Solved> {
         self.requested += 1;
         if let Place::Worker(worker) = &self.place
-            && worker.request(self.requested, setup.clone())
+            && worker.request(self.requested, setup.clone(), focus)
         {
             self.solving = true;
             self.waiting = true;
@@ -139,9 +140,19 @@ impl App {
         self
     }
 
-    /// A solve was asked for and its results have not come yet.
+    /// What the shown screen reads of the results, its baseline line's figures among them.
+    pub fn focus(&self) -> Focus {
+        self.screen().focus(self.baseline().is_some())
+    }
+
+    /// A solve was asked for and the results the shown screen reads have not come yet (the
+    /// first answer, or, after a screen change, the other screens' analyses).
     pub fn is_solving(&self) -> bool {
         self.engine.is_solving()
+            || self
+                .results
+                .as_ref()
+                .is_some_and(|r| !r.current.covers(self.focus().needs))
     }
 
     /// An answer to the last request is still to come (its first wave or a second-wave part),
@@ -188,7 +199,7 @@ impl App {
         self.problems_stop_ride_only =
             !self.problems.is_empty() && ride_only && self.last_good_ride.is_some();
         if self.problems.is_empty() || self.problems_stop_ride_only {
-            if let Some(solved) = self.engine.solve(&self.solvable()) {
+            if let Some(solved) = self.engine.solve(&self.solvable(), self.focus()) {
                 self.accept(solved);
             }
         } else {

@@ -27,6 +27,7 @@ use super::theme::Theme;
 use super::widgets::against::Shown;
 use super::widgets::editor::Input;
 use crate::setup::Setup;
+use crate::solve::Focus;
 
 /// The screens in tab order. A screen is listed once its analysis exists.
 pub fn registry() -> Vec<Box<dyn Screen>> {
@@ -50,6 +51,11 @@ pub trait Screen: Any {
     /// The setup fields the screen shows, which the field keys (move, nudge, type a value)
     /// reach while it is shown.
     fn fields(&self) -> Fields;
+
+    /// What the screen reads of the results in its current view, with its baseline line
+    /// when a `baseline` is pinned: solved first after an edit, and answered before the other
+    /// screens' analyses.
+    fn focus(&self, baseline: bool) -> Focus;
 
     /// The headline figures its header shows, compared with the baseline's when there is one
     /// (none: the screen has no headline figure).

@@ -13,6 +13,7 @@ use crate::tui::app::App;
 use crate::tui::screens::{Fields, Screen};
 use crate::tui::theme::Theme;
 
+use crate::solve::{Analysis, Focus, Needs, Part};
 use crate::tui::widgets::against::{
     self,
     Digits::{Decimals, Significant},
@@ -28,6 +29,21 @@ pub struct SetupScreen;
 impl Screen for SetupScreen {
     fn title(&self) -> &'static str {
         "Setup"
+    }
+
+    /// The derived quantities (always solved); with a baseline, the figures its line
+    /// compares: the points and the lap (the laps and the events scored with them), the
+    /// acceleration event, the skidpad (the limits) and the ride's cost.
+    fn focus(&self, baseline: bool) -> Focus {
+        const AGAINST: Focus = Focus::on(
+            Needs::of(&[Analysis::Accel, Analysis::Ride, Analysis::Limits]),
+            &[Part::Laps],
+        );
+        if baseline {
+            AGAINST
+        } else {
+            Focus::on(Needs::of(&[]), &[])
+        }
     }
 
     fn fields(&self) -> Fields {

@@ -16,6 +16,7 @@ use super::theme::Theme;
 use super::widgets::text::fit;
 use crate::setup::Kind;
 use crate::setup::fields::format_number;
+use crate::solve::Needs;
 
 /// The smallest terminal every screen is drawn for.
 pub const MIN_WIDTH: u16 = 80;
@@ -174,8 +175,12 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
                     theme.error(),
                 ));
             }
-            if !results.solving.is_empty() {
-                let parts: Vec<&str> = results.solving.iter().map(|p| p.name()).collect();
+            if !results.is_whole() {
+                let others = (results.current != Needs::ALL).then_some("other screens");
+                let parts: Vec<&str> = others
+                    .into_iter()
+                    .chain(results.solving.iter().map(|p| p.name()))
+                    .collect();
                 spans.push(Span::styled(
                     format!(" · solving: {}", parts.join(", ")),
                     theme.changed(),

@@ -6,6 +6,7 @@ use ratatui::widgets::Widget;
 
 use super::Page;
 use crate::setup::Setup;
+use crate::solve::{Analysis, Focus, Needs, Part};
 use crate::tui::app::{Action, App, Found};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -82,6 +83,16 @@ static QUICKEST_SLIP: Binding = bind(
 impl Screen for AccelScreen {
     fn title(&self) -> &'static str {
         "Acceleration"
+    }
+
+    /// The run; the studies too while a table of theirs is shown.
+    fn focus(&self, _baseline: bool) -> Focus {
+        let parts: &'static [Part] = if self.table == 0 {
+            &[]
+        } else {
+            &[Part::AccelStudies]
+        };
+        Focus::on(Needs::of(&[Analysis::Accel]), parts)
     }
 
     fn fields(&self) -> Fields {

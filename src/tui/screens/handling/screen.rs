@@ -6,6 +6,7 @@ use ratatui::widgets::Widget;
 
 use super::Page;
 use crate::setup::Setup;
+use crate::solve::{Analysis, Focus, Needs, Part};
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -96,6 +97,17 @@ static SPEED: Binding = bind(
 impl Screen for HandlingScreen {
     fn title(&self) -> &'static str {
         "Handling"
+    }
+
+    /// The handling analysis and its roll study; the tangent-speed simulations too while
+    /// their table is shown.
+    fn focus(&self, _baseline: bool) -> Focus {
+        let parts: &'static [Part] = if self.table % Self::TABLES.len() == 2 {
+            &[Part::TangentSpeeds]
+        } else {
+            &[]
+        };
+        Focus::on(Needs::of(&[Analysis::Handling]), parts)
     }
 
     fn fields(&self) -> Fields {

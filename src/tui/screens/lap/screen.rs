@@ -7,6 +7,7 @@ use ratatui::widgets::Widget;
 
 use super::Page;
 use crate::setup::Setup;
+use crate::solve::{Focus, Needs, Part};
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -94,6 +95,16 @@ static COLOURING: Binding = bind(
 impl Screen for LapScreen {
     fn title(&self) -> &'static str {
         "Lap"
+    }
+
+    /// The laps and the events scored with them; the sensitivity too while a table of its
+    /// is shown.
+    fn focus(&self, _baseline: bool) -> Focus {
+        let parts: &'static [Part] = match self.table % Self::TABLES.len() {
+            1 | 2 => &[Part::Laps, Part::EventsSensitivity],
+            _ => &[Part::Laps],
+        };
+        Focus::on(Needs::of(&[]), parts)
     }
 
     fn fields(&self) -> Fields {

@@ -7,6 +7,7 @@ use ratatui::widgets::Widget;
 use super::Page;
 use crate::car::ggv::SPEEDS;
 use crate::setup::Setup;
+use crate::solve::{Analysis, Focus, Needs};
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -98,6 +99,10 @@ static PREVIOUS_SPEED: Binding = bind(
 impl Screen for LimitsScreen {
     fn title(&self) -> &'static str {
         "Limits"
+    }
+
+    fn focus(&self, _baseline: bool) -> Focus {
+        Focus::on(Needs::of(&[Analysis::Limits]), &[])
     }
 
     fn fields(&self) -> Fields {

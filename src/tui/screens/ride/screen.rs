@@ -6,6 +6,7 @@ use ratatui::widgets::Widget;
 
 use super::Page;
 use crate::setup::Setup;
+use crate::solve::{Analysis, Focus, Needs};
 use crate::tui::app::{Action, App, Found};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -87,6 +88,10 @@ static OPTIMUM: Binding = bind(
 impl Screen for RideScreen {
     fn title(&self) -> &'static str {
         "Ride"
+    }
+
+    fn focus(&self, _baseline: bool) -> Focus {
+        Focus::on(Needs::of(&[Analysis::Ride]), &[])
     }
 
     fn fields(&self) -> Fields {

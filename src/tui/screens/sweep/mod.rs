@@ -16,6 +16,7 @@ use ratatui::widgets::Widget;
 
 use crate::headline::{HEADLINES, Headline};
 use crate::setup::{Field, Kind, Setup, Value, field};
+use crate::solve::{Focus, Needs};
 use crate::table::format_significant;
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
@@ -153,6 +154,11 @@ impl Screen for SweepScreen {
 
     fn fields(&self) -> Fields {
         Fields::All
+    }
+
+    /// Nothing of the results: the sweep is solved by the sweep worker.
+    fn focus(&self, _baseline: bool) -> Focus {
+        Focus::on(Needs::of(&[]), &[])
     }
 
     fn keys(&self) -> Vec<&'static Binding> {

@@ -7,6 +7,7 @@ use ratatui::widgets::Widget;
 
 use super::Page;
 use crate::setup::Setup;
+use crate::solve::{Analysis, Focus, Needs, Part};
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
 use crate::tui::screens::{Fields, Screen, ViewAction};
@@ -151,6 +152,16 @@ static RING: Binding = bind(
 impl Screen for TyresScreen {
     fn title(&self) -> &'static str {
         "Tyres"
+    }
+
+    /// The tyre comparison and step responses; the cleat runs too while their view is shown.
+    fn focus(&self, _baseline: bool) -> Focus {
+        let parts: &'static [Part] = if self.transient == TyreTransient::CleatRun {
+            &[Part::CleatRuns]
+        } else {
+            &[]
+        };
+        Focus::on(Needs::of(&[Analysis::Tyres]), parts)
     }
 
     /// The Tyres screen shows no field: its loads, pressure and files follow the setup, which
