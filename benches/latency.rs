@@ -54,6 +54,7 @@ fn runs(solver: &Solver) -> Vec<(&'static str, u64)> {
         ("tangent speeds", solver.tangent_speeds.runs),
         ("roll study", solver.handling_roll.runs),
         ("wheel envelopes", solver.wheel_envelopes.runs),
+        ("car", solver.car.runs),
         ("limits", solver.limits.runs),
         ("lap envelope", solver.lap_envelope.runs),
         ("laps", solver.laps.runs),

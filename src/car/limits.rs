@@ -18,16 +18,23 @@ pub struct Limits {
 
 impl Limits {
     pub fn of(inputs: &CarInputs) -> Limits {
-        Limits::on(inputs, Car::new(inputs))
+        let car = Car::new(inputs);
+        let skidpad = Skidpad::of(&car, inputs.skidpad_radius_m);
+        Limits::with_skidpad(car, skidpad, inputs.skidpad_radius_m)
     }
 
-    /// The analysis of `car`, built from `inputs` (its wheel envelopes kept from an earlier
-    /// car, [`Car::with_envelopes`]).
-    pub fn on(inputs: &CarInputs, car: Car) -> Limits {
+    /// The analysis of `car` (its wheel envelopes may be kept from an earlier car,
+    /// [`Car::with_envelopes`]) with its `skidpad` run on a circle of `skidpad_radius_m`,
+    /// solved before (the solver's skidpad stage, which the events read too).
+    pub fn with_skidpad(
+        car: Car,
+        skidpad: Result<Skidpad, String>,
+        skidpad_radius_m: f64,
+    ) -> Limits {
         let mut limits = Limits {
             ggv: Ggv::of(&car),
-            skidpad: Skidpad::of(&car, inputs.skidpad_radius_m),
-            skidpad_radius_m: inputs.skidpad_radius_m,
+            skidpad,
+            skidpad_radius_m,
             car,
             tables: Vec::new(),
         };

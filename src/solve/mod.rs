@@ -38,6 +38,7 @@ use second::SecondWave;
 
 use crate::accel::{Accel, AccelStudies, StudyInputs};
 use crate::car::envelope::WheelEnvelope;
+use crate::car::skidpad::Skidpad;
 use crate::car::trim::{EnvelopeInputs, axle_envelopes};
 use crate::car::{Car, CarInputs, Limits};
 use crate::derived::Derived;
@@ -121,11 +122,27 @@ pub struct TyreParts {
     speed_mps: f64,
 }
 
-/// What the laps are solved from: the car (the limits stage's), its envelope (by identity)
-/// and the tracks and lap settings.
+/// The skidpad run of the car (by identity) on a circle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkidpadParts {
+    car: Same<Car>,
+    radius_m: f64,
+}
+
+/// What the limits are put together from: the car and its skidpad run (by identity), and the
+/// circle's radius.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LimitsParts {
+    car: Same<Car>,
+    skidpad: Same<Result<Skidpad, String>>,
+    radius_m: f64,
+}
+
+/// What the laps are solved from: the car, its envelope (by identity) and the tracks and lap
+/// settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LapParts {
-    limits: Same<Limits>,
+    car: Same<Car>,
     table: Same<Result<GgvTable, String>>,
     inputs: LapInputs,
 }
@@ -135,7 +152,7 @@ pub struct LapParts {
 #[derive(Debug, Clone, PartialEq)]
 pub struct EventParts {
     accel: Same<Accel>,
-    limits: Same<Limits>,
+    skidpad: Same<Result<Skidpad, String>>,
     laps: Same<Laps>,
     settings: EventsSettings,
 }
@@ -155,11 +172,12 @@ pub struct HandlingParts {
     tangent: Same<Vec<TangentSpeed>>,
 }
 
-/// What the laps and the events with them are solved from: the car of the limits, the
+/// What the laps and the events with them are solved from: the car and its skidpad run, the
 /// tracks and lap settings, the acceleration run and the `[events]` settings.
 #[derive(Debug, Clone)]
 pub struct LapsWave {
-    limits: Arc<Limits>,
+    car: Arc<Car>,
+    skidpad: Arc<Result<Skidpad, String>>,
     inputs: LapInputs,
     accel: Arc<Accel>,
     settings: EventsSettings,
@@ -175,14 +193,14 @@ fn score_events(
 ) -> Arc<Events> {
     let parts = EventParts {
         accel: Same(Arc::clone(&w.accel)),
-        limits: Same(Arc::clone(&w.limits)),
+        skidpad: Same(Arc::clone(&w.skidpad)),
         laps: Same(Arc::clone(laps)),
         settings: w.settings.clone(),
     };
     cache.get_if(wanted, parts, |p| {
         let times = EventTimes::of(
             p.accel.0.splits.t_75m_event_s,
-            &p.limits.0.skidpad,
+            &p.skidpad.0,
             &p.laps.0,
             &p.settings.source(),
         );
@@ -211,8 +229,10 @@ pub struct Solver {
     pub handling_whole: Cached<HandlingParts, Handling>,
     pub handling_roll: Cached<HandlingInputs, RollStudy>,
     pub wheel_envelopes: Cached<EnvelopeInputs, [WheelEnvelope; 2]>,
-    pub limits: Cached<CarInputs, Limits>,
-    pub lap_envelope: Cached<Same<Limits>, Result<GgvTable, String>>,
+    pub car: Cached<CarInputs, Car>,
+    pub skidpad: Cached<SkidpadParts, Result<Skidpad, String>>,
+    pub limits: Cached<LimitsParts, Limits>,
+    pub lap_envelope: Cached<Same<Car>, Result<GgvTable, String>>,
     pub laps: Cached<LapParts, Laps>,
     pub events: Cached<EventParts, Events>,
     pub sensitivity_runs: Cached<SensitivityInputs, SensitivityRuns>,
@@ -247,6 +267,7 @@ impl Solver {
     /// The first wave with only the analyses `needs` names made current: the others keep
     /// the output of the last setup they ran for (a sweep reads none of them).
     pub fn solve_needed(&mut self, setup: &Setup, needs: Needs) -> Results {
+        let needs = needs.with_car();
         self.generation += 1;
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
         let derived = self.derived.get(setup.clone(), Derived::new);
@@ -258,6 +279,9 @@ impl Solver {
         let ride_inputs = RideInputs::of(setup);
         let lap_inputs = LapInputs::of(setup);
         let transient = TransientInputs::of(setup, &axles);
+        // The car (its wheel envelopes, its skidpad run) is the limits', the laps' and the
+        // events'.
+        let car_wanted = needs.has(Analysis::Car);
         let runs = (
             self.accel.would_run(needs.has(Analysis::Accel), &study.run),
             self.ride.would_run(needs.has(Analysis::Ride), &ride_inputs),
@@ -265,14 +289,13 @@ impl Solver {
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steady
                 .would_run(needs.has(Analysis::Tyres), &axles),
-            self.limits
-                .would_run(needs.has(Analysis::Limits), &car_inputs),
+            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs),
             self.handling_roll
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steps
                 .would_run(needs.has(Analysis::Tyres), &transient),
         );
-        let (accel, ride, (handling, handling_roll), limits, steady, steps) =
+        let (accel, ride, (handling, handling_roll), (car, skidpad, limits), steady, steps) =
             std::thread::scope(|s| {
                 let accel = fork(s, runs.0, || {
                     self.accel
@@ -298,16 +321,32 @@ impl Solver {
                     )
                 });
                 let limits = fork(s, runs.4, || {
-                    let wanted = needs.has(Analysis::Limits);
                     // The wheel envelopes outlast most edits of the car (the CG, the springs).
                     let envelopes = self.wheel_envelopes.get_if(
-                        wanted,
+                        car_wanted,
                         EnvelopeInputs::of(&car_inputs),
                         axle_envelopes,
                     );
-                    self.limits.get_if(wanted, car_inputs, |i| {
-                        Limits::on(i, Car::with_envelopes(i, (*envelopes).clone()))
-                    })
+                    let radius_m = car_inputs.skidpad_radius_m;
+                    let car = self.car.get_if(car_wanted, car_inputs, |i| {
+                        Car::with_envelopes(i, (*envelopes).clone())
+                    });
+                    let at = SkidpadParts {
+                        car: Same(Arc::clone(&car)),
+                        radius_m,
+                    };
+                    let skidpad = self
+                        .skidpad
+                        .get_if(car_wanted, at, |p| Skidpad::of(&p.car.0, p.radius_m));
+                    let parts = LimitsParts {
+                        car: Same(Arc::clone(&car)),
+                        skidpad: Same(Arc::clone(&skidpad)),
+                        radius_m,
+                    };
+                    let limits = self.limits.get_if(needs.has(Analysis::Limits), parts, |p| {
+                        Limits::with_skidpad((*p.car.0).clone(), (*p.skidpad.0).clone(), p.radius_m)
+                    });
+                    (car, skidpad, limits)
                 });
                 let steady = fork(s, runs.3, || {
                     self.tyre_steady.get_if(
@@ -333,7 +372,8 @@ impl Solver {
                 )
             });
         let laps = LapsWave {
-            limits: Arc::clone(&limits),
+            car,
+            skidpad,
             inputs: lap_inputs,
             accel: Arc::clone(&accel),
             settings: EventsSettings::of(setup),
@@ -388,6 +428,29 @@ impl Solver {
         }
         self.second = Some((self.generation, second));
         results
+    }
+}
+
+impl Solver {
+    /// Whether the car's stages (the car, its skidpad run, the limits on them) would run for
+    /// `inputs`, the car's when `car_wanted` and the limits' when `limits_wanted`.
+    fn car_would_run(&self, car_wanted: bool, limits_wanted: bool, inputs: &CarInputs) -> bool {
+        let Some(car) = self.car.current(inputs) else {
+            return self.car.would_run(car_wanted, inputs);
+        };
+        let at = SkidpadParts {
+            car: Same(car),
+            radius_m: inputs.skidpad_radius_m,
+        };
+        let Some(skidpad) = self.skidpad.current(&at) else {
+            return self.skidpad.would_run(car_wanted, &at);
+        };
+        let parts = LimitsParts {
+            car: at.car,
+            skidpad: Same(skidpad),
+            radius_m: at.radius_m,
+        };
+        self.limits.would_run(limits_wanted, &parts)
     }
 }
 

@@ -14,6 +14,10 @@ pub enum Analysis {
     Ride,
     /// The handling analysis and its roll-stiffness study.
     Handling,
+    /// The quasi-steady car: its wheel envelopes and its skidpad run, which the limits, the
+    /// laps and the events read.
+    Car,
+    /// The car's g-g-V diagram and the limits' tables (on the car).
     Limits,
     /// The event scores (in the first wave, without the laps until they land).
     Events,
@@ -31,6 +35,7 @@ impl Needs {
         Analysis::Accel,
         Analysis::Ride,
         Analysis::Handling,
+        Analysis::Car,
         Analysis::Limits,
         Analysis::Events,
         Analysis::Tyres,
@@ -57,9 +62,18 @@ impl Needs {
         other.0 & !self.0 == 0
     }
 
+    /// These analyses and the car when the limits are among them (they are solved on it).
+    pub const fn with_car(self) -> Needs {
+        if self.0 & Needs::of(&[Analysis::Limits]).0 != 0 {
+            self.and(Needs::of(&[Analysis::Car]))
+        } else {
+            self
+        }
+    }
+
     /// What the report sections `sections` ([`crate::report::SECTIONS`]) are written from:
-    /// each its own analysis; the laps and events also the car's limits and the acceleration
-    /// run (the lap envelope is the limits', the acceleration event's time the run's).
+    /// each its own analysis; the laps and events also the car and the acceleration run (the
+    /// lap envelope is the car's, the acceleration event's time the run's).
     pub fn of_sections(sections: &[&str]) -> Needs {
         let has = |s: &str| sections.contains(&s);
         let laps = has("lap") || has("events");
@@ -67,7 +81,8 @@ impl Needs {
             (Analysis::Accel, has("accel") || laps),
             (Analysis::Ride, has("ride")),
             (Analysis::Handling, has("handling")),
-            (Analysis::Limits, has("limits") || laps),
+            (Analysis::Car, has("limits") || laps),
+            (Analysis::Limits, has("limits")),
             (Analysis::Events, has("events")),
         ]
         .into_iter()
@@ -110,6 +125,9 @@ impl Focus {
             all = all.and(parts[i].needs());
             i += 1;
         }
-        Focus { needs: all, parts }
+        Focus {
+            needs: all.with_car(),
+            parts,
+        }
     }
 }

@@ -15,7 +15,7 @@ use super::{
     score_events,
 };
 use crate::accel::{AccelStudies, StudyInputs};
-use crate::car::Limits;
+use crate::car::Car;
 use crate::events::{Events, EventsSensitivity, SensitivityInputs, SensitivityRuns};
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs};
@@ -71,10 +71,10 @@ impl Part {
     /// before it solves the part.
     pub const fn needs(self) -> Needs {
         match self {
-            // The laps drive the limits' car; the events they are scored in also time the
-            // acceleration run; the sensitivity table compares against those events.
+            // The laps drive the car; the events they are scored in also time its skidpad
+            // run and the acceleration run; the sensitivity table compares against them.
             Part::Laps | Part::EventsSensitivity => {
-                Needs::of(&[Analysis::Accel, Analysis::Limits, Analysis::Events])
+                Needs::of(&[Analysis::Accel, Analysis::Car, Analysis::Events])
             }
             Part::TangentSpeeds => Needs::of(&[Analysis::Handling]),
             Part::CleatRuns => Needs::of(&[Analysis::Tyres]),
@@ -151,7 +151,7 @@ impl Results {
 
 /// The cache slots of the second wave, borrowed apart so that parts run side by side.
 struct Slots<'a> {
-    lap_envelope: &'a mut Cached<Same<Limits>, Result<GgvTable, String>>,
+    lap_envelope: &'a mut Cached<Same<Car>, Result<GgvTable, String>>,
     laps: &'a mut Cached<LapParts, Laps>,
     events: &'a mut Cached<EventParts, Events>,
     accel_studies: &'a mut Cached<StudyInputs, AccelStudies>,
@@ -381,13 +381,13 @@ fn cleat_part(
 
 /// The laps of `w` when the lap envelope and the laps are kept.
 pub(super) fn current_laps(
-    envelope: &Cached<Same<Limits>, Result<GgvTable, String>>,
+    envelope: &Cached<Same<Car>, Result<GgvTable, String>>,
     laps: &Cached<LapParts, Laps>,
     w: &LapsWave,
 ) -> Option<Arc<Laps>> {
-    let table = envelope.current(&Same(Arc::clone(&w.limits)))?;
+    let table = envelope.current(&Same(Arc::clone(&w.car)))?;
     let parts = LapParts {
-        limits: Same(Arc::clone(&w.limits)),
+        car: Same(Arc::clone(&w.car)),
         table: Same(table),
         inputs: w.inputs.clone(),
     };
@@ -395,18 +395,18 @@ pub(super) fn current_laps(
 }
 
 fn laps_part(
-    envelope: &mut Cached<Same<Limits>, Result<GgvTable, String>>,
+    envelope: &mut Cached<Same<Car>, Result<GgvTable, String>>,
     laps: &mut Cached<LapParts, Laps>,
     events: &mut Cached<EventParts, Events>,
     w: &LapsWave,
 ) -> Landed {
-    let table = envelope.get(Same(Arc::clone(&w.limits)), |l| GgvTable::of(&l.0.car));
+    let table = envelope.get(Same(Arc::clone(&w.car)), |c| GgvTable::of(&c.0));
     let parts = LapParts {
-        limits: Same(Arc::clone(&w.limits)),
+        car: Same(Arc::clone(&w.car)),
         table: Same(table),
         inputs: w.inputs.clone(),
     };
-    let laps = laps.get(parts, |p| Laps::of(&p.limits.0.car, &p.table.0, &p.inputs));
+    let laps = laps.get(parts, |p| Laps::of(&p.car.0, &p.table.0, &p.inputs));
     let events = score_events(events, w, &laps, true);
     Landed::Laps(laps, events)
 }

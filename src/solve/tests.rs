@@ -370,16 +370,19 @@ fn analysis_tables(results: &Results, analysis: Analysis) -> Vec<&Table> {
             tables.push(&results.handling_roll.table);
             tables
         }
+        // The car has no table of its own (`limits_car` is the limits').
+        Analysis::Car => Vec::new(),
         Analysis::Limits => results.limits.tables.iter().collect(),
         Analysis::Events => results.events.tables.iter().collect(),
         Analysis::Tyres => results.tyres.tables.iter().map(|t| &**t).collect(),
     }
 }
 
-const ANALYSES: [Analysis; 6] = [
+const ANALYSES: [Analysis; 7] = [
     Analysis::Accel,
     Analysis::Ride,
     Analysis::Handling,
+    Analysis::Car,
     Analysis::Limits,
     Analysis::Events,
     Analysis::Tyres,
