@@ -26,12 +26,8 @@ pub enum Analysis {
     Tyres,
 }
 
-/// The first wave's analyses that must be current.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Needs(u8);
-
-impl Needs {
-    pub const ALL: Needs = Needs::of(&[
+impl Analysis {
+    pub const ALL: [Analysis; 7] = [
         Analysis::Accel,
         Analysis::Ride,
         Analysis::Handling,
@@ -39,7 +35,15 @@ impl Needs {
         Analysis::Limits,
         Analysis::Events,
         Analysis::Tyres,
-    ]);
+    ];
+}
+
+/// The first wave's analyses that must be current.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Needs(u8);
+
+impl Needs {
+    pub const ALL: Needs = Needs::of(&Analysis::ALL);
 
     /// Just these analyses.
     pub const fn of(analyses: &[Analysis]) -> Needs {
@@ -102,8 +106,8 @@ impl Needs {
 
 /// What one screen shows: the first-wave analyses its header and view read and the
 /// second-wave parts its view shows, each part with the analyses it is solved from (the laps
-/// with the car's limits and the acceleration run their events are timed by), so that a
-/// focused solve never puts a part on a stale analysis.
+/// with the car and the acceleration run their events are timed by), so that a focused solve
+/// never puts a part on a stale analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Focus {
     pub needs: Needs,

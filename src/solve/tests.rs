@@ -378,16 +378,6 @@ fn analysis_tables(results: &Results, analysis: Analysis) -> Vec<&Table> {
     }
 }
 
-const ANALYSES: [Analysis; 7] = [
-    Analysis::Accel,
-    Analysis::Ride,
-    Analysis::Handling,
-    Analysis::Car,
-    Analysis::Limits,
-    Analysis::Events,
-    Analysis::Tyres,
-];
-
 /// What each screen shows (in every view of its) comes first and is this setup's, the same
 /// as a solve from nothing; the other analyses are the last setup's, and solving them after
 /// re-runs nothing the focused solve ran. The mass is read by every analysis.
@@ -424,7 +414,7 @@ fn a_screens_focus_is_solved_first_and_the_rest_re_runs_none_of_it() {
         let mut reference = Solver::default();
         let mut fresh = reference.solve_headline(&heavier);
         reference.solve_parts(&mut fresh, focus.parts);
-        for analysis in ANALYSES {
+        for analysis in Analysis::ALL {
             let tables = analysis_tables(&focused, analysis);
             if focus.needs.has(analysis) {
                 assert_eq!(tables, analysis_tables(&fresh, analysis), "{focus:?}");
