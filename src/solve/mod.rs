@@ -138,6 +138,24 @@ pub struct LimitsParts {
     radius_m: f64,
 }
 
+impl SkidpadParts {
+    fn of(car: &Arc<Car>, radius_m: f64) -> SkidpadParts {
+        SkidpadParts {
+            car: Same(Arc::clone(car)),
+            radius_m,
+        }
+    }
+
+    /// The limits on this car with its skidpad run `skidpad`.
+    fn with(&self, skidpad: &Arc<Result<Skidpad, String>>) -> LimitsParts {
+        LimitsParts {
+            car: self.car.clone(),
+            skidpad: Same(Arc::clone(skidpad)),
+            radius_m: self.radius_m,
+        }
+    }
+}
+
 /// What the laps are solved from: the car, its envelope (by identity) and the tracks and lap
 /// settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -331,18 +349,11 @@ impl Solver {
                     let car = self.car.get_if(car_wanted, car_inputs, |i| {
                         Car::with_envelopes(i, (*envelopes).clone())
                     });
-                    let at = SkidpadParts {
-                        car: Same(Arc::clone(&car)),
-                        radius_m,
-                    };
-                    let skidpad = self
-                        .skidpad
-                        .get_if(car_wanted, at, |p| Skidpad::of(&p.car.0, p.radius_m));
-                    let parts = LimitsParts {
-                        car: Same(Arc::clone(&car)),
-                        skidpad: Same(Arc::clone(&skidpad)),
-                        radius_m,
-                    };
+                    let at = SkidpadParts::of(&car, radius_m);
+                    let skidpad = self.skidpad.get_if(car_wanted, at.clone(), |p| {
+                        Skidpad::of(&p.car.0, p.radius_m)
+                    });
+                    let parts = at.with(&skidpad);
                     let limits = self.limits.get_if(needs.has(Analysis::Limits), parts, |p| {
                         Limits::with_skidpad((*p.car.0).clone(), (*p.skidpad.0).clone(), p.radius_m)
                     });
@@ -429,28 +440,18 @@ impl Solver {
         self.second = Some((self.generation, second));
         results
     }
-}
 
-impl Solver {
     /// Whether the car's stages (the car, its skidpad run, the limits on them) would run for
     /// `inputs`, the car's when `car_wanted` and the limits' when `limits_wanted`.
     fn car_would_run(&self, car_wanted: bool, limits_wanted: bool, inputs: &CarInputs) -> bool {
         let Some(car) = self.car.current(inputs) else {
             return self.car.would_run(car_wanted, inputs);
         };
-        let at = SkidpadParts {
-            car: Same(car),
-            radius_m: inputs.skidpad_radius_m,
-        };
+        let at = SkidpadParts::of(&car, inputs.skidpad_radius_m);
         let Some(skidpad) = self.skidpad.current(&at) else {
             return self.skidpad.would_run(car_wanted, &at);
         };
-        let parts = LimitsParts {
-            car: at.car,
-            skidpad: Same(skidpad),
-            radius_m: at.radius_m,
-        };
-        self.limits.would_run(limits_wanted, &parts)
+        self.limits.would_run(limits_wanted, &at.with(&skidpad))
     }
 }
 

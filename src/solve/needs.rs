@@ -121,6 +121,12 @@ impl Focus {
         parts: &[],
     };
 
+    /// Nothing beyond the derived quantities, which every solve makes current.
+    pub const DERIVED: Focus = Focus {
+        needs: Needs::of(&[]),
+        parts: &[],
+    };
+
     /// The analyses `needs` and the `parts`, with what the parts are solved from.
     pub const fn on(needs: Needs, parts: &'static [Part]) -> Focus {
         let mut all = needs;

@@ -39,11 +39,7 @@ impl Screen for SetupScreen {
             Needs::of(&[Analysis::Accel, Analysis::Ride, Analysis::Limits]),
             &[Part::Laps],
         );
-        if baseline {
-            AGAINST
-        } else {
-            Focus::on(Needs::of(&[]), &[])
-        }
+        if baseline { AGAINST } else { Focus::DERIVED }
     }
 
     fn fields(&self) -> Fields {

@@ -16,7 +16,7 @@ use ratatui::widgets::Widget;
 
 use crate::headline::{HEADLINES, Headline};
 use crate::setup::{Field, Kind, Setup, Value, field};
-use crate::solve::{Focus, Needs};
+use crate::solve::Focus;
 use crate::table::format_significant;
 use crate::tui::app::{Action, App};
 use crate::tui::keys::{Binding, Context, bind, ch};
@@ -158,7 +158,7 @@ impl Screen for SweepScreen {
 
     /// Nothing of the results: the sweep is solved by the sweep worker.
     fn focus(&self, _baseline: bool) -> Focus {
-        Focus::on(Needs::of(&[]), &[])
+        Focus::DERIVED
     }
 
     fn keys(&self) -> Vec<&'static Binding> {
