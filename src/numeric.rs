@@ -65,14 +65,27 @@ pub fn rk4<const N: usize>(
     std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
-/// The cubic Hermite segment through `f0` and `f1` with end slopes `m0`, `m1` (per unit of
-/// `t`), at `t` in [0, 1] (Burden and Faires, *Numerical Analysis*, §3.4).
-pub fn cubic_hermite(f0: f64, f1: f64, m0: f64, m1: f64, t: f64) -> f64 {
-    let (t2, t3) = (t * t, t * t * t);
-    (2.0 * t3 - 3.0 * t2 + 1.0) * f0
-        + (t3 - 2.0 * t2 + t) * m0
-        + (-2.0 * t3 + 3.0 * t2) * f1
-        + (t3 - t2) * m1
+/// The cubic Hermite segment's weights at one `t` in [0, 1] (Burden and Faires, *Numerical
+/// Analysis*, §3.4): worked out once, they serve every segment looked up at that `t`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HermiteWeights([f64; 4]);
+
+impl HermiteWeights {
+    pub fn at(t: f64) -> HermiteWeights {
+        let (t2, t3) = (t * t, t * t * t);
+        HermiteWeights([
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + t,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        ])
+    }
+
+    /// The segment through `f0` and `f1` with end slopes `m0`, `m1` (per unit of `t`).
+    pub fn of(&self, f0: f64, f1: f64, m0: f64, m1: f64) -> f64 {
+        let [w0, w1, w2, w3] = self.0;
+        w0 * f0 + w1 * m0 + w2 * f1 + w3 * m1
+    }
 }
 
 /// Where on [0, reach] `f` is largest and its value there, (x, f(x)): a scan of `points`
@@ -229,7 +242,7 @@ mod tests {
     #[test]
     fn the_cubic_hermite_segment_reproduces_a_cubic() {
         // x³ on [1, 2]: values 1 and 8, slopes 3 and 12; at x = 1.5, 3.375.
-        assert!((cubic_hermite(1.0, 8.0, 3.0, 12.0, 0.5) - 3.375).abs() < 1e-12);
+        assert!((HermiteWeights::at(0.5).of(1.0, 8.0, 3.0, 12.0) - 3.375).abs() < 1e-12);
     }
 
     #[test]

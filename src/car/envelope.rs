@@ -19,10 +19,11 @@
 //! tyre analysis' curve speed (its speed dependence is a low-speed effect).
 
 use std::f64::consts::TAU;
+use std::sync::LazyLock;
 
 use rayon::prelude::*;
 
-use crate::numeric::{cubic_hermite, maximise};
+use crate::numeric::{HermiteWeights, maximise};
 use crate::tyre::axle::CURVE_SPEED_MPS;
 use crate::tyre::{Operating, Tyre};
 
@@ -30,6 +31,16 @@ use crate::tyre::{Operating, Tyre};
 pub const DIRECTIONS: usize = 72;
 /// The angle between two directions of the table, rad.
 pub const DIRECTION_STEP_RAD: f64 = TAU / DIRECTIONS as f64;
+/// The sine and cosine of each of the table's directions, worked out once for the trims' walks
+/// along the boundary.
+static DIRECTION_SIN_COS: LazyLock<[(f64, f64); DIRECTIONS]> =
+    LazyLock::new(|| std::array::from_fn(|k| (k as f64 * DIRECTION_STEP_RAD).sin_cos()));
+
+/// The sine and cosine of the table's direction `k` (taken round the turn).
+pub fn direction_sin_cos(k: usize) -> (f64, f64) {
+    DIRECTION_SIN_COS[k % DIRECTIONS]
+}
+
 /// Rays of combined slip searched at each load.
 const RAYS: usize = 36;
 /// Loads of the table, 0 included.
@@ -132,9 +143,10 @@ fn periodic_interpolate(points: &[(f64, f64)], angle: f64) -> f64 {
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheelEnvelope {
     load_step_n: f64,
-    /// Capacity, N, and its slope over load, per load node and direction: `[load][direction]`.
+    /// Capacity, N, and its slope over load times the load step (its rise over one step,
+    /// N), per load node and direction: `[load][direction]`.
     capacity_n: Vec<[f64; DIRECTIONS]>,
-    slope: Vec<[f64; DIRECTIONS]>,
+    rise_per_step: Vec<[f64; DIRECTIONS]>,
 }
 
 impl WheelEnvelope {
@@ -162,7 +174,7 @@ impl WheelEnvelope {
                 _ => boundary_at(&wheel, load_step_n * j as f64, fiala).map(|r| r * grip_scale),
             })
             .collect();
-        let slope = (0..LOADS)
+        let rise_per_step = (0..LOADS)
             .map(|j| {
                 std::array::from_fn(|k| {
                     let c = |j: usize| capacity_n[j][k];
@@ -171,14 +183,15 @@ impl WheelEnvelope {
                         j if j == LOADS - 1 => 3.0 * c(j) - 4.0 * c(j - 1) + c(j - 2),
                         j => c(j + 1) - c(j - 1),
                     };
-                    difference / (2.0 * load_step_n)
+                    // The slope by differences, times the step the segments span.
+                    difference / (2.0 * load_step_n) * load_step_n
                 })
             })
             .collect();
         WheelEnvelope {
             load_step_n,
             capacity_n,
-            slope,
+            rise_per_step,
         }
     }
 
@@ -193,22 +206,36 @@ impl WheelEnvelope {
     pub fn at_load(&self, fz_n: f64) -> EnvelopeAtLoad<'_> {
         let u = fz_n / self.load_step_n;
         let j = (u as usize).min(LOADS - 2);
+        let t = u - j as f64;
         EnvelopeAtLoad {
             envelope: self,
             j,
-            t: u - j as f64,
+            place: if t > 1.0 {
+                LoadPlace::Beyond(t - 1.0)
+            } else {
+                LoadPlace::Within(HermiteWeights::at(t))
+            },
             on_ground: fz_n > 0.0,
         }
     }
+}
+
+/// Where a load falls in its interval of the table.
+#[derive(Debug, Clone, Copy)]
+enum LoadPlace {
+    /// Within it: the cubic Hermite segment's weights at its place.
+    Within(HermiteWeights),
+    /// Beyond the largest load, by this many load steps: the last slope carries on.
+    Beyond(f64),
 }
 
 /// One wheel's envelope at one load: where the load falls in the table, worked out once.
 #[derive(Debug, Clone, Copy)]
 pub struct EnvelopeAtLoad<'a> {
     envelope: &'a WheelEnvelope,
-    /// The load interval and the place in it (beyond 1 above the largest load).
+    /// The load interval (the last below the largest load) and the place in it.
     j: usize,
-    t: f64,
+    place: LoadPlace,
     /// False for a wheel off the ground (or a load that is not a number): it gives nothing.
     on_ground: bool,
 }
@@ -237,20 +264,19 @@ impl EnvelopeAtLoad<'_> {
 
     fn node(&self, k: usize) -> f64 {
         let WheelEnvelope {
-            load_step_n: h,
             capacity_n,
-            slope,
+            rise_per_step: rise,
+            ..
         } = self.envelope;
-        let (j, t) = (self.j, self.t);
-        if t > 1.0 {
-            return capacity_n[j + 1][k] + slope[j + 1][k] * h * (t - 1.0);
+        let j = self.j;
+        match self.place {
+            LoadPlace::Beyond(steps) => capacity_n[j + 1][k] + rise[j + 1][k] * steps,
+            LoadPlace::Within(weights) => weights.of(
+                capacity_n[j][k],
+                capacity_n[j + 1][k],
+                rise[j][k],
+                rise[j + 1][k],
+            ),
         }
-        cubic_hermite(
-            capacity_n[j][k],
-            capacity_n[j + 1][k],
-            slope[j][k] * h,
-            slope[j + 1][k] * h,
-            t,
-        )
     }
 }

@@ -26,7 +26,7 @@
 //! way, inward or outward, on both), each at the axle's static camber.
 
 use super::CarInputs;
-use super::envelope::{DIRECTION_STEP_RAD, DIRECTIONS, WheelEnvelope};
+use super::envelope::{DIRECTION_STEP_RAD, DIRECTIONS, WheelEnvelope, direction_sin_cos};
 use super::loads::{LEFT, LoadModel, RIGHT, WheelLoads};
 use super::powertrain::{Gear, Powertrain};
 use super::resistance::Resistance;
@@ -492,7 +492,7 @@ impl AtSpeed<'_> {
         let radius = |k: i64| left.node_capacity_n(k) + right.node_capacity_n(-k);
         let lateral = (DIRECTIONS / 4) as i64;
         let node = |k: i64| {
-            let (sin, cos) = (k as f64 * DIRECTION_STEP_RAD).sin_cos();
+            let (sin, cos) = direction_sin_cos(k as usize);
             BoundaryNode {
                 radius_n: radius(k),
                 sin,
