@@ -134,7 +134,10 @@ pub fn maximise(
 /// with `f` ≤ 0: regula falsi, Illinois variant (Dowell and Jarratt 1971), where the end
 /// that stays twice running has its value halved so that both ends close in; a step whose
 /// secant leaves the bracket bisects, and so does one after three that moved the same end
-/// (where `f` jumps, the secant only creeps towards the jump).
+/// (where `f` jumps, the secant only creeps towards the jump). Every point is at least half
+/// the tolerance inside the bracket (as Brent's method steps at least its tolerance): a secant
+/// that would land by an end, the root just beyond it, lands past the root and closes the
+/// bracket instead of creeping up on it.
 pub fn narrow_sign_change(
     f: impl Fn(f64) -> f64,
     [mut lo, mut hi]: [f64; 2],
@@ -156,6 +159,7 @@ pub fn narrow_sign_change(
         } else {
             0.5 * (lo + hi)
         };
+        let x = x.clamp(lo + 0.5 * tolerance, hi - 0.5 * tolerance);
         let fx = f(x);
         let replaced_lo = fx <= 0.0;
         same_end = if replaced_lo_last == Some(replaced_lo) {

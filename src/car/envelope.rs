@@ -13,9 +13,15 @@
 //! does: F_g(κ, α) = g·F(κ/g, α/g), so the set of forces, and with it the envelope, is g times
 //! the tyre's.
 //!
-//! Tabulated over 72 directions (linear between them) and 16 loads from 0 to the largest load
-//! a wheel can carry (cubic Hermite, slopes by finite differences, exact for a capacity
-//! quadratic in load), in the tyre's own ISO-W axes, at one camber. The MF is evaluated at the
+//! Tabulated over 72 directions (linear between them) and loads every [`LOAD_STEP_N`] from 0 to
+//! the largest load a wheel can carry (cubic Hermite, slopes by central differences, exact for
+//! a capacity quadratic in load), in the tyre's own ISO-W axes, at one camber. The load grid
+//! is the tyre's ([`LoadGrid`]), the same for every car: a wheel's capacity at a load is its
+//! tyre's alone, and a car only sets how far the table reaches, so an edit of the mass or the
+//! downforce changes a lap smoothly and leaves the table as it is until the reach grows a
+//! step. The MF takes no load above its FZMAX (its forces are FZMAX's): there the grid ends,
+//! on a node, and the table holds the clip's forces above it, as the model does, instead of
+//! smoothing over the kink. The MF is evaluated at the
 //! tyre analysis' curve speed (its speed dependence is a low-speed effect).
 
 use std::f64::consts::TAU;
@@ -43,8 +49,10 @@ pub fn direction_sin_cos(k: usize) -> (f64, f64) {
 
 /// Rays of combined slip searched at each load.
 const RAYS: usize = 36;
-/// Loads of the table, 0 included.
-const LOADS: usize = 16;
+/// The spacing of the table's loads at most, N: under a sixteenth of the largest load a
+/// Formula Student wheel is tabulated to (some 5 kN: the whole car's weight and its downforce
+/// beyond its top speed), under an eighth of its MF's FZMAX (2.5 kN for the team's slick).
+pub const LOAD_STEP_N: f64 = 300.0;
 /// Each ray is searched out to this multiple of the pure-slip peaks.
 const RAY_REACH: f64 = 3.0;
 /// Points of the coarse scan along a ray (then golden-section search around the best).
@@ -119,6 +127,45 @@ fn boundary_at(wheel: &Wheel, fz_n: f64, fiala: bool) -> [f64; DIRECTIONS] {
     std::array::from_fn(|k| periodic_interpolate(&points, direction(k)))
 }
 
+/// The loads a tyre's table is spread over: the same for every car on the tyre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadGrid {
+    step_n: f64,
+    /// The load the tyre's model takes no more of (the MF's FZMAX: its forces are the same at
+    /// any load above), a node of the grid; `None` for a model that takes any load.
+    clip_n: Option<f64>,
+}
+
+impl LoadGrid {
+    /// Every [`LOAD_STEP_N`], or for a tyre that clips its load a whole number of steps of at
+    /// most that to the clip.
+    pub fn of(tyre: &Tyre) -> LoadGrid {
+        let clip_n = match tyre {
+            Tyre::Mf(mf) => Some(mf.coefficients.fzmax).filter(|f| f.is_finite() && *f > 0.0),
+            _ => None,
+        };
+        LoadGrid {
+            step_n: clip_n.map_or(LOAD_STEP_N, |c| c / (c / LOAD_STEP_N).ceil()),
+            clip_n,
+        }
+    }
+
+    /// The last node of a table that covers `max_load_n` (at least the second), or the clip's.
+    fn last_node(&self, max_load_n: f64) -> usize {
+        // A reach of whole steps is its own last node, whatever the rounding of the division.
+        let covering = ((max_load_n / self.step_n - 1e-9).ceil() as usize).max(2);
+        match self.clip_n {
+            Some(clip) => covering.min((clip / self.step_n).round() as usize),
+            None => covering,
+        }
+    }
+
+    /// How far a table that covers `max_load_n` reaches, N: its last node's load.
+    pub fn reach_n(&self, max_load_n: f64) -> f64 {
+        self.last_node(max_load_n) as f64 * self.step_n
+    }
+}
+
 /// The table's direction `k`, rad.
 fn direction(k: usize) -> f64 {
     TAU * k as f64 / DIRECTIONS as f64
@@ -142,7 +189,7 @@ fn periodic_interpolate(points: &[(f64, f64)], angle: f64) -> f64 {
 /// One wheel's envelope over direction and load.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheelEnvelope {
-    load_step_n: f64,
+    grid: LoadGrid,
     /// Capacity, N, and its slope over load times the load step (its rise over one step,
     /// N), per load node and direction: `[load][direction]`.
     capacity_n: Vec<[f64; DIRECTIONS]>,
@@ -151,7 +198,8 @@ pub struct WheelEnvelope {
 
 impl WheelEnvelope {
     /// The envelope of `tyre` at camber `gamma_rad` (ISO-W) and `pressure_pa`, for loads up to
-    /// `max_load_n`, its forces scaled by `grip_scale`.
+    /// `max_load_n` (on the tyre's [`LoadGrid`], to its [`LoadGrid::reach_n`]), its forces
+    /// scaled by `grip_scale`.
     pub fn new(
         tyre: &Tyre,
         gamma_rad: f64,
@@ -165,47 +213,53 @@ impl WheelEnvelope {
             pressure_pa,
         };
         let fiala = matches!(tyre, Tyre::Fiala(_));
-        let load_step_n = max_load_n / (LOADS - 1) as f64;
+        let grid = LoadGrid::of(tyre);
+        let (h, last) = (grid.step_n, grid.last_node(max_load_n));
+        // The clip is the model's last load: its slope is the one below it. Any other last
+        // node has its central difference from a load beyond it.
+        let clipped = grid.clip_n.is_some_and(|c| last as f64 * h >= c - 0.5 * h);
+        let beyond = usize::from(!clipped);
         // Each load's boundary is its own search: side by side on the solve's rayon threads.
-        let capacity_n: Vec<[f64; DIRECTIONS]> = (0..LOADS)
+        let mut capacity_n: Vec<[f64; DIRECTIONS]> = (0..=last + beyond)
             .into_par_iter()
             .map(|j| match j {
                 0 => [0.0; DIRECTIONS],
-                _ => boundary_at(&wheel, load_step_n * j as f64, fiala).map(|r| r * grip_scale),
+                _ => boundary_at(&wheel, h * j as f64, fiala).map(|r| r * grip_scale),
             })
             .collect();
-        let rise_per_step = (0..LOADS)
+        let rise_per_step = (0..=last)
             .map(|j| {
                 std::array::from_fn(|k| {
                     let c = |j: usize| capacity_n[j][k];
                     let difference = match j {
                         0 => -3.0 * c(0) + 4.0 * c(1) - c(2),
-                        j if j == LOADS - 1 => 3.0 * c(j) - 4.0 * c(j - 1) + c(j - 2),
+                        j if j == last && clipped => 3.0 * c(j) - 4.0 * c(j - 1) + c(j - 2),
                         j => c(j + 1) - c(j - 1),
                     };
-                    // The slope by differences, times the step the segments span.
-                    difference / (2.0 * load_step_n) * load_step_n
+                    difference / 2.0
                 })
             })
             .collect();
+        capacity_n.truncate(last + 1);
         WheelEnvelope {
-            load_step_n,
+            grid,
             capacity_n,
             rise_per_step,
         }
     }
 
     /// The largest force the wheel gives in direction `angle_rad` (ISO-W, from +x towards +y)
-    /// at load `fz_n`, N; zero for a wheel off the ground. Beyond the table's largest load the
-    /// last slope carries on.
+    /// at load `fz_n`, N; zero for a wheel off the ground. Above the tyre's clip it is the
+    /// clip's; beyond the table's largest load otherwise the last slope carries on.
     pub fn capacity_n(&self, angle_rad: f64, fz_n: f64) -> f64 {
         self.at_load(fz_n).capacity_n(angle_rad)
     }
 
     /// The envelope at load `fz_n`, for look-ups in several directions at one load.
     pub fn at_load(&self, fz_n: f64) -> EnvelopeAtLoad<'_> {
-        let u = fz_n / self.load_step_n;
-        let j = (u as usize).min(LOADS - 2);
+        let fz = self.grid.clip_n.map_or(fz_n, |clip| fz_n.min(clip));
+        let u = fz / self.grid.step_n;
+        let j = (u as usize).min(self.capacity_n.len() - 2);
         let t = u - j as f64;
         EnvelopeAtLoad {
             envelope: self,

@@ -75,17 +75,22 @@ impl Ggv {
         let speeds = speeds_mps(car.top_speed_mps())?;
         // The speeds are independent searches: side by side on the solve's rayon threads,
         // collected in order.
+        // The car is its own mirror image (`car::trim`): the directions from +aₓ through +a_y
+        // to −aₓ are searched, the rest take the limits of their mirror images.
+        let half = DIRECTIONS / 2;
         let envelope: Vec<EnvelopePoint> = speeds
             .par_iter()
             .flat_map_iter(|&v| {
-                (0..DIRECTIONS).map(move |k| {
-                    let direction_rad = TAU * k as f64 / DIRECTIONS as f64;
-                    let (sin, cos) = direction_rad.sin_cos();
-                    EnvelopePoint {
-                        speed_mps: v,
-                        direction_rad,
-                        limit: largest_acceleration(car, v, cos, sin),
-                    }
+                let left: Vec<Result<Limit, String>> = (0..=half)
+                    .map(|k| {
+                        let (sin, cos) = direction_rad(k).sin_cos();
+                        largest_acceleration(car, v, cos, sin)
+                    })
+                    .collect();
+                (0..DIRECTIONS).map(move |k| EnvelopePoint {
+                    speed_mps: v,
+                    direction_rad: direction_rad(k),
+                    limit: left[k.min(DIRECTIONS - k)].clone(),
                 })
             })
             .collect();
@@ -109,6 +114,11 @@ impl Ggv {
             envelope,
         })
     }
+}
+
+/// The envelope's direction `k`, from +aₓ towards +a_y, rad.
+fn direction_rad(k: usize) -> f64 {
+    TAU * k as f64 / DIRECTIONS as f64
 }
 
 /// The smaller of two limits; a missing one is the answer (it says why).

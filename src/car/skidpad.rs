@@ -1,7 +1,7 @@
 //! The skidpad (FS rules D5): the car at its steady-state limit on the circle of
 //! `events.skidpad_radius_m`, a_y = v²/R at aₓ = 0 with the drive force holding the speed
 //! against drag and rolling resistance. The timed lap is one full circle, 2πR/v; the FS time
-//! is the mean of the left and the right lap (equal for a symmetric car).
+//! is the mean of the left and the right lap (equal: the car is its own mirror image).
 
 use std::f64::consts::TAU;
 
@@ -32,10 +32,12 @@ pub struct Skidpad {
 impl Skidpad {
     /// Both laps on the circle of `radius_m`, or why there is none.
     pub fn of(car: &Car, radius_m: f64) -> Result<Skidpad, String> {
+        // The car is its own mirror image (`car::trim`): the right lap is the left's.
+        let left = lap(car, radius_m)?;
         Ok(Skidpad {
             radius_m,
-            left: lap(car, radius_m, 1.0)?,
-            right: lap(car, radius_m, -1.0)?,
+            left,
+            right: left,
         })
     }
 
@@ -45,9 +47,9 @@ impl Skidpad {
     }
 }
 
-/// The fastest steady lap turning left (`side` 1) or right (−1).
-fn lap(car: &Car, radius_m: f64, side: f64) -> Result<Lap, String> {
-    let trim = |v: f64| car.trim(v, 0.0, side * v * v / radius_m);
+/// The fastest steady lap turning left.
+fn lap(car: &Car, radius_m: f64) -> Result<Lap, String> {
+    let trim = |v: f64| car.trim(v, 0.0, v * v / radius_m);
     if !trim(CRAWL_MPS).feasible() {
         return Err(format!("the car cannot hold {CRAWL_MPS} m/s on the circle"));
     }

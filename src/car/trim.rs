@@ -23,10 +23,13 @@
 //! axle can give the force when its magnitude is at most the sum of the two capacities. Its
 //! utilisation is that magnitude over the sum. The left wheel is the tyre as its model
 //! describes it, the right its mirror image (so a conicity or camber thrust points the same
-//! way, inward or outward, on both), each at the axle's static camber.
+//! way, inward or outward, on both), each at the axle's static camber. So the car is its own
+//! mirror image: a right turn asks of each axle what the left turn asks, the wheels swapped,
+//! to the last bit (`tests/suite/limits.rs`), and the limit searches (the g-g-V, the skidpad,
+//! the lap's envelope) work the left turns out and take the right turns as theirs.
 
 use super::CarInputs;
-use super::envelope::{DIRECTION_STEP_RAD, DIRECTIONS, WheelEnvelope, direction_sin_cos};
+use super::envelope::{DIRECTION_STEP_RAD, DIRECTIONS, LoadGrid, WheelEnvelope, direction_sin_cos};
 use super::loads::{LEFT, LoadModel, RIGHT, WheelLoads};
 use super::powertrain::{Gear, Powertrain};
 use super::resistance::Resistance;
@@ -131,7 +134,9 @@ impl Trim {
 const LOAD_TABLE_SPEED_MARGIN: f64 = 1.1;
 
 /// What the two axles' wheel envelopes are built from: each axle's tyre and static camber,
-/// the pressure, the grip scale and the largest load a wheel can carry. Most setup keys the
+/// the pressure, the grip scale and how far each axle's table reaches: the largest load a wheel
+/// can carry rounded up on its tyre's load grid, or its clip ([`LoadGrid::reach_n`]). Most setup
+/// keys the
 /// car reads (the CG, the springs and bars, the brake balance) leave them as they are, so the
 /// solver keeps the envelopes as their own stage.
 #[derive(Debug, Clone, PartialEq)]
@@ -140,7 +145,7 @@ pub struct EnvelopeInputs {
     static_camber_rad: [f64; 2],
     pressure_pa: f64,
     grip_scale: f64,
-    max_load_n: f64,
+    reach_n: [f64; 2],
 }
 
 impl EnvelopeInputs {
@@ -153,7 +158,11 @@ impl EnvelopeInputs {
             static_camber_rad: inputs.static_camber_rad,
             pressure_pa: inputs.pressure_pa(),
             grip_scale: inputs.grip_scale,
-            max_load_n: inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest,
+            reach_n: inputs.tyres.each_ref().map(|tyre| {
+                LoadGrid::of(tyre).reach_n(
+                    inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest,
+                )
+            }),
         }
     }
 }
@@ -167,7 +176,7 @@ pub fn axle_envelopes(inputs: &EnvelopeInputs) -> [WheelEnvelope; 2] {
             -inputs.static_camber_rad[i],
             inputs.pressure_pa,
             inputs.grip_scale,
-            inputs.max_load_n,
+            inputs.reach_n[i],
         )
     };
     // Axles on the same tyre at the same camber share one table; two are built side by side.

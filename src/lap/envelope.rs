@@ -5,14 +5,16 @@
 //! time (what the table is checked against).
 //!
 //! The table: speeds from 0 in steps of [`SPEED_STEP_MPS`] and the top speed, and at each the
-//! lateral limit at aₓ = 0 (`car::search::largest_acceleration`, left and right turns apart)
-//! and the tyre-limited driving and braking aₓ ([`search::tyre_limited_ax`]) at
+//! lateral limit at aₓ = 0 (`car::search::largest_acceleration`) and the tyre-limited driving
+//! and braking aₓ ([`search::tyre_limited_ax`]) at
 //! [`LEVELS`] + 1 fractions u of that lateral limit, closer together towards u = 1 where the
 //! envelope bends fastest (u_l = 1 − (1 − l/L)²). A look-up is linear in speed and in u; the
 //! apex speed solves v²·|κ| = a_y,max(v) exactly on the table's linear a_y,max(v). The
 //! powertrain's limit, (drive force − drag − rolling resistance)/m_eff, and its gear are
 //! tabulated apart, every [`POWER_STEP_MPS`], so that "power" and "drive grip" are told apart
-//! by the powertrain's own curve, not by an interpolated minimum of the two.
+//! by the powertrain's own curve, not by an interpolated minimum of the two. The car is its own
+//! mirror image (`car::trim`: a right turn asks of each axle what the left turn asks, the
+//! wheels swapped), so the table holds the left turns and a right turn reads them at |a_y|.
 //! Agreement with the direct search: `tests/suite/lap.rs` (the error bound is stated there and in
 //! the README's Lap section).
 
@@ -75,50 +77,41 @@ fn level_place(u: f64) -> (usize, f64) {
     (l, ((u - a) / (b - a)).clamp(0.0, 1.0))
 }
 
-/// Left and right turns: index 0 for a_y ≥ 0.
-fn side(ay_mps2: f64) -> usize {
-    usize::from(ay_mps2 < 0.0)
-}
-
-/// One side of one speed row of the table: the lateral limit, and the driving and braking
-/// limits at each level of it.
-struct SideRow {
+/// One speed row of the table: the lateral limit, and the driving and braking limits at each
+/// level of it.
+struct SpeedRow {
     lateral: f64,
     drive: Vec<f64>,
     brake: Vec<f64>,
 }
 
-/// The row of the table at `v_mps`, left turns then right, or why the car has none there.
-/// Along a side the levels are searched in order, each search foretold from the levels
-/// before it ([`Trail`]).
-fn speed_row(car: &Car, v_mps: f64) -> Result<[SideRow; 2], String> {
+/// The row of the table at `v_mps` (turning left), or why the car has none there. The levels
+/// are searched in order, each search foretold from the levels before it ([`Trail`]).
+fn speed_row(car: &Car, v_mps: f64) -> Result<SpeedRow, String> {
     let at = car.at_speed(v_mps);
-    let side = |sign: f64| -> Result<SideRow, String> {
-        let lateral = largest_acceleration(car, v_mps, 0.0, sign)
-            .map_err(|e| format!("at {v_mps:.2} m/s: {e}"))?
-            .magnitude_mps2;
-        let along = |direction: f64| {
-            let mut trail = Trail::default();
-            (0..=LEVELS)
-                .map(|l| {
-                    let u = level(l);
-                    let foretold = trail.foretell(u);
-                    let found = tyre_limited_stages(&at, sign * u * lateral, direction, foretold);
-                    trail.push(u, foretold, found);
-                    found.ax()
-                })
-                .collect()
-        };
-        Ok(SideRow {
-            lateral,
-            drive: along(1.0),
-            brake: along(-1.0),
-        })
+    let lateral = largest_acceleration(car, v_mps, 0.0, 1.0)
+        .map_err(|e| format!("at {v_mps:.2} m/s: {e}"))?
+        .magnitude_mps2;
+    let along = |direction: f64| {
+        let mut trail = Trail::default();
+        (0..=LEVELS)
+            .map(|l| {
+                let u = level(l);
+                let foretold = trail.foretell(u);
+                let found = tyre_limited_stages(&at, u * lateral, direction, foretold);
+                trail.push(u, foretold, found);
+                found.ax()
+            })
+            .collect()
     };
-    Ok([side(1.0)?, side(-1.0)?])
+    Ok(SpeedRow {
+        lateral,
+        drive: along(1.0),
+        brake: along(-1.0),
+    })
 }
 
-/// The searches of one side of a speed row so far, level by level: each stage's limit at the
+/// The searches of one direction (driving or braking) along a speed row so far, level by level: each stage's limit at the
 /// last three levels that had it, to foretell the next level's by the parabola through them
 /// in the fraction u of the lateral limit (a line through two, the last one alone), and how
 /// far off the last foretelling was, to size the bracket about the next. However far off, the
@@ -130,7 +123,7 @@ struct Trail {
     stages: [Stage; 2],
 }
 
-/// One stage of the searches along a side.
+/// One stage of the searches along a speed row.
 #[derive(Default, Clone, Copy)]
 struct Stage {
     /// (u, limit) at the last three levels that had the stage, the last first.
@@ -186,11 +179,11 @@ pub struct GgvTable {
     top_speed_mps: f64,
     /// Intervals of speed: the table has one more row.
     intervals: usize,
-    /// The lateral limit at aₓ = 0 per side and speed, m/s² (a magnitude).
-    lateral: [Vec<f64>; 2],
-    /// Per side, speed by speed, [`LEVELS`] + 1 values each, m/s².
-    drive: [Vec<f64>; 2],
-    brake: [Vec<f64>; 2],
+    /// The lateral limit at aₓ = 0 per speed, m/s² (a magnitude).
+    lateral: Vec<f64>,
+    /// Speed by speed, [`LEVELS`] + 1 values each, m/s².
+    drive: Vec<f64>,
+    brake: Vec<f64>,
     /// The powertrain's limit and its gear every [`POWER_STEP_MPS`] from 0 to the top speed.
     power: Vec<f64>,
     gears: Vec<Option<usize>>,
@@ -209,9 +202,9 @@ impl GgvTable {
         let mut table = GgvTable {
             top_speed_mps: top,
             intervals,
-            lateral: [Vec::new(), Vec::new()],
-            drive: [Vec::new(), Vec::new()],
-            brake: [Vec::new(), Vec::new()],
+            lateral: Vec::new(),
+            drive: Vec::new(),
+            brake: Vec::new(),
             power: Vec::new(),
             gears: Vec::new(),
         };
@@ -233,11 +226,10 @@ impl GgvTable {
         );
         (table.power, table.gears) = power;
         for row in rows {
-            for (s, side) in row?.into_iter().enumerate() {
-                table.lateral[s].push(side.lateral);
-                table.drive[s].extend(side.drive);
-                table.brake[s].extend(side.brake);
-            }
+            let row = row?;
+            table.lateral.push(row.lateral);
+            table.drive.extend(row.drive);
+            table.brake.extend(row.brake);
         }
         Ok(table)
     }
@@ -259,19 +251,18 @@ impl GgvTable {
         (k, ((v - a) / (b - a)).clamp(0.0, 1.0))
     }
 
-    /// The lateral limit at aₓ = 0 at `v_mps` on the side of `ay_mps2`, m/s².
-    pub fn lateral_mps2(&self, v_mps: f64, ay_mps2: f64) -> f64 {
+    /// The lateral limit at aₓ = 0 at `v_mps`, either way, m/s².
+    pub fn lateral_mps2(&self, v_mps: f64) -> f64 {
         let (k, t) = self.speed_place(v_mps);
-        let lateral = &self.lateral[side(ay_mps2)];
+        let lateral = &self.lateral;
         lateral[k] + t * (lateral[k + 1] - lateral[k])
     }
 
     /// A tabulated acceleration at (`v_mps`, `ay_mps2`), bilinear in speed and in the fraction
     /// of the lateral limit.
-    fn look_up(&self, values: &[Vec<f64>; 2], v_mps: f64, ay_mps2: f64) -> f64 {
-        let s = side(ay_mps2);
+    fn look_up(&self, values: &[f64], v_mps: f64, ay_mps2: f64) -> f64 {
         let (k, t) = self.speed_place(v_mps);
-        let lateral = self.lateral_mps2(v_mps, ay_mps2);
+        let lateral = self.lateral_mps2(v_mps);
         let u = if lateral > 0.0 {
             (ay_mps2.abs() / lateral).min(1.0)
         } else {
@@ -279,7 +270,7 @@ impl GgvTable {
         };
         let (l, w) = level_place(u);
         let row = |k: usize| {
-            let r = &values[s][k * (LEVELS + 1)..];
+            let r = &values[k * (LEVELS + 1)..];
             r[l] + w * (r[l + 1] - r[l])
         };
         let (a, b) = (row(k), row(k + 1));
@@ -297,7 +288,7 @@ impl Envelope for GgvTable {
         if c == 0.0 {
             return self.top_speed_mps;
         }
-        let lateral = &self.lateral[side(curvature_per_m)];
+        let lateral = &self.lateral;
         // The first interval where v²·c overtakes the limit, solved on its linear a_y,max(v).
         for k in 0..self.intervals {
             let (v0, v1) = (self.row_speed_mps(k), self.row_speed_mps(k + 1));

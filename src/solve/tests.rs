@@ -62,8 +62,9 @@ fn a_roll_stiffness_edit_re_runs_the_car_and_handling_on_it_only() {
     assert_eq!(runs(&solver), (2, 2, 3, 1, 1));
 }
 
-/// The wheel envelopes are read from the tyres, camber, pressure, grip and the largest wheel
-/// load: an anti-roll bar or CG edit keeps them, a mass or camber edit builds them anew, and
+/// The wheel envelopes are read from the tyres, camber, pressure, grip and how far the tables
+/// reach (the largest wheel load rounded up to their load step): an anti-roll bar, CG or small
+/// mass edit keeps them, a mass edit beyond the reach or a camber edit builds them anew, and
 /// the car on kept envelopes is the car built from nothing.
 #[test]
 fn the_wheel_envelopes_outlast_the_car_edits_that_leave_them_as_they_are() {
@@ -71,20 +72,23 @@ fn the_wheel_envelopes_outlast_the_car_edits_that_leave_them_as_they_are() {
     let mut solver = Solver::default();
     solver.solve(&setup);
     let runs = |s: &Solver| (s.wheel_envelopes.runs, s.limits.runs);
+    let from_nothing = |setup: &Setup| crate::car::Limits::of(&crate::car::CarInputs::of(setup));
     setup.suspension.front.anti_roll_bar_nm_per_rad += 1000.0;
     setup.vehicle.cg_height_m += 0.01;
     let kept = solver.solve(&setup);
     assert_eq!(runs(&solver), (1, 2));
-    assert_eq!(
-        *kept.limits,
-        crate::car::Limits::of(&crate::car::CarInputs::of(&setup))
-    );
-    setup.vehicle.mass_kg += 5.0;
+    assert_eq!(*kept.limits, from_nothing(&setup));
+    // 1 kg is 9.8 N of a reach of thousands in steps of 300 N.
+    setup.vehicle.mass_kg += 1.0;
+    let kept = solver.solve(&setup);
+    assert_eq!(runs(&solver), (1, 3));
+    assert_eq!(*kept.limits, from_nothing(&setup));
+    setup.vehicle.mass_kg += 100.0;
     solver.solve(&setup);
-    assert_eq!(runs(&solver), (2, 3));
+    assert_eq!(runs(&solver), (2, 4));
     setup.suspension.rear.static_camber_rad -= 0.005;
     solver.solve(&setup);
-    assert_eq!(runs(&solver), (3, 4));
+    assert_eq!(runs(&solver), (3, 5));
 }
 
 #[test]

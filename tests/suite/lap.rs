@@ -280,7 +280,7 @@ fn the_tabulated_envelope_keeps_to_the_direct_search() {
             let scale = direct.brake_mps2(v, 0.0);
             for u in [0.0, 0.17, 0.41, 0.63, 0.78, 0.87, 0.93, 0.97, 0.995] {
                 for side in [1.0, -1.0] {
-                    let ay = side * u * table.lateral_mps2(v, side);
+                    let ay = side * u * table.lateral_mps2(v);
                     for (t, d) in [
                         (table.drive_mps2(v, ay), direct.drive_mps2(v, ay)),
                         (table.brake_mps2(v, ay), direct.brake_mps2(v, ay)),
@@ -328,7 +328,7 @@ fn the_tables_nodes_are_the_limit_searches_from_nothing() {
         let mut v = 0.0;
         while v < table.top_speed_mps() {
             for side in [1.0, -1.0] {
-                let lateral = table.lateral_mps2(v, side);
+                let lateral = table.lateral_mps2(v);
                 for l in 0..=trackside::lap::envelope::LEVELS {
                     let t = 1.0 - l as f64 / trackside::lap::envelope::LEVELS as f64;
                     let ay = side * (1.0 - t * t) * lateral;

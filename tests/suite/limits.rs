@@ -774,6 +774,106 @@ proptest::proptest! {
     }
 }
 
+/// At its steady speed the skidpad asks the powertrain only for the drive that holds drag and
+/// rolling resistance, which every final drive here gives: the gearing moves the top speed
+/// (and with it how far the wheel envelopes reach, the largest load a wheel can carry) but
+/// not the skidpad time, to the skidpad search's tolerance (1e-9 m/s).
+#[test]
+fn the_skidpad_time_does_not_depend_on_the_gearing() {
+    let time = |ratio: &str| {
+        let sets = [format!("powertrain.final_drive_ratio={ratio}")];
+        let skidpad = limits(&sets).skidpad.unwrap();
+        (skidpad.left.time_s, skidpad.right.time_s)
+    };
+    let base = time("11.5");
+    for ratio in ["9", "11.6", "14"] {
+        let other = time(ratio);
+        assert!(
+            relative(other.0, base.0) < 1e-9 && relative(other.1, base.1) < 1e-9,
+            "final drive {ratio}: {other:?} against {base:?}"
+        );
+    }
+}
+
+/// The car is its own mirror image: the right wheel is the left's mirror (an asymmetric
+/// tyre's shifts point the same way, inward or outward, on both) at the same camber, and the
+/// load transfer is the same either way, so a right turn asks of each axle what the left turn
+/// asks, the wheels swapped. On the MF 6.1 reference tyre (horizontal and vertical shifts:
+/// a side force at zero slip) with static camber, every trim at (v, aₓ, −a_y) is the one at
+/// (v, aₓ, a_y) exactly, and so is the lateral limit: the lap envelope and the g-g-V work out
+/// the left turns and take the right turns as theirs.
+#[test]
+fn a_right_turn_is_the_left_turn_mirrored_even_on_an_asymmetric_tyre() {
+    let Some(tir) = common::shared("reference/tyre/MagicFormula61_Parameters.tir") else {
+        return;
+    };
+    let tir = tir.to_str().unwrap();
+    let setup = setup_with(
+        "fs-ev.toml",
+        &[
+            &format!("tyres.front.tir={tir}"),
+            &format!("tyres.rear.tir={tir}"),
+            "suspension.front.static_camber_rad=-0.02",
+            "suspension.rear.static_camber_rad=-0.01",
+        ],
+    );
+    let tyre = AxleTyres::new(&setup, Axle::Front).chosen();
+    let [_, fy] = wheel_force(&tyre, 1000.0, 0.0, setup.tyres.pressure_bar * 1e5, 0.0, 0.0);
+    assert!(fy.abs() > 1.0, "the tyre's side force at zero slip, {fy} N");
+    let car = Car::new(&CarInputs::of(&setup));
+    for v in [3.0, 12.0, 25.0] {
+        for ax in [-12.0, -3.0, 0.0, 2.0, 8.0] {
+            for ay in [0.5, 5.0, 12.0, 18.0, 30.0] {
+                let (left, right) = (car.trim(v, ax, ay), car.trim(v, ax, -ay));
+                assert_eq!(left.limit(), right.limit(), "{v} m/s, ({ax}, {ay}) m/s²");
+                assert_eq!(left.grip_utilisation(), right.grip_utilisation());
+                assert_eq!(left.spinning, right.spinning);
+            }
+        }
+        assert_eq!(
+            largest_acceleration(&car, v, 0.0, 1.0),
+            largest_acceleration(&car, v, 0.0, -1.0)
+        );
+    }
+}
+
+/// The MF takes no load above its FZMAX (the team's slick: 2.5 kN): its forces there are
+/// FZMAX's, and so is the envelope, whose load grid ends on FZMAX instead of smoothing over the
+/// kink. Its lateral capacity is the tyre's pure-slip peak (a fine scan of α to 0.6 rad) to
+/// 0.1 % just below the clip, at it and above it, where a wheel of the built-in car runs at its
+/// top speed.
+#[test]
+fn above_the_mfs_largest_load_the_envelope_is_the_clips() {
+    use trackside::car::envelope::WheelEnvelope;
+    let setup = setup_with("fs-ev.toml", &[]);
+    let tyre = AxleTyres::new(&setup, Axle::Front).chosen();
+    let Tyre::Mf(mf) = &tyre else {
+        panic!("the built-in car runs on its MF slick");
+    };
+    let fz_max = mf.coefficients.fzmax;
+    assert_eq!(fz_max, 2500.0);
+    let pressure = setup.tyres.pressure_bar * 1e5;
+    let envelope = WheelEnvelope::new(&tyre, 0.0, pressure, 1.0, 6000.0);
+    let lateral_peak = |fz: f64| {
+        (1..=20000)
+            .map(|k| wheel_force(&tyre, fz, 0.0, pressure, 0.0, 0.6 * k as f64 / 20000.0)[1])
+            .fold(0.0, |a: f64, f| a.max(f.abs()))
+    };
+    for fz in [2300.0, 2450.0, 2500.0, 3000.0, 4500.0] {
+        let capacity = envelope.capacity_n(PI / 2.0, fz);
+        let peak = lateral_peak(fz);
+        assert!(
+            relative(capacity, peak) < 1e-3,
+            "{fz} N: {capacity} against the tyre's {peak}"
+        );
+    }
+    assert_eq!(lateral_peak(4500.0), lateral_peak(fz_max));
+    assert_eq!(
+        envelope.capacity_n(PI / 2.0, 4500.0),
+        envelope.capacity_n(PI / 2.0, fz_max)
+    );
+}
+
 /// Fiala has no combined slip: its envelope is the friction ellipse of its pure-slip peaks
 /// (found here by a fine scan), and the grip scale scales the whole envelope.
 #[test]
