@@ -13,11 +13,11 @@
 //! does: F_g(κ, α) = g·F(κ/g, α/g), so the set of forces, and with it the envelope, is g times
 //! the tyre's.
 //!
-//! Tabulated over 72 directions (linear between them) and loads every [`LOAD_STEP_N`] from 0 to
-//! the largest load a wheel can carry (cubic Hermite, slopes by central differences, exact for
-//! a capacity quadratic in load), in the tyre's own ISO-W axes, at one camber. The load grid
-//! is the tyre's ([`LoadGrid`]), the same for every car: a wheel's capacity at a load is its
-//! tyre's alone, and a car only sets how far the table reaches, so an edit of the mass or the
+//! Tabulated over 72 directions (linear between them) and loads from 0 to the largest load a
+//! wheel can carry (cubic Hermite, slopes by central differences, exact for a capacity
+//! quadratic in load), in the tyre's own ISO-W axes, at one camber. The load grid is the
+//! tyre's ([`LoadGrid`]), the same for every car: a wheel's capacity at a load is its tyre's
+//! alone, and a car only sets how far the table reaches, so an edit of the mass or the
 //! downforce changes a lap smoothly and leaves the table as it is until the reach grows a
 //! step. The MF takes no load above its FZMAX (its forces are FZMAX's): there the grid ends,
 //! on a node, and the table holds the clip's forces above it, as the model does, instead of
@@ -49,10 +49,15 @@ pub fn direction_sin_cos(k: usize) -> (f64, f64) {
 
 /// Rays of combined slip searched at each load.
 const RAYS: usize = 36;
-/// The spacing of the table's loads at most, N: under a sixteenth of the largest load a
+/// The spacing of an MF table's loads at most, N: under a sixteenth of the largest load a
 /// Formula Student wheel is tabulated to (some 5 kN: the whole car's weight and its downforce
 /// beyond its top speed), under an eighth of its MF's FZMAX (2.5 kN for the team's slick).
 pub const LOAD_STEP_N: f64 = 300.0;
+/// The spacing of the simple MF's and Brush's loads, N. Their capacity is quadratic or linear
+/// in load (the simple MF's peaks μ(Fz)·Fz with μ linear in Fz, Brush's μ·Fz), which the cubic
+/// segments with central differences hold exactly at any spacing. (Fiala's friction falls with
+/// the slip, and the slip at its peaks grows with the load: it takes [`LOAD_STEP_N`].)
+pub const QUADRATIC_LOAD_STEP_N: f64 = 1000.0;
 /// Each ray is searched out to this multiple of the pure-slip peaks.
 const RAY_REACH: f64 = 3.0;
 /// Points of the coarse scan along a ray (then golden-section search around the best).
@@ -137,13 +142,19 @@ pub struct LoadGrid {
 }
 
 impl LoadGrid {
-    /// Every [`LOAD_STEP_N`], or for a tyre that clips its load a whole number of steps of at
-    /// most that to the clip.
+    /// Every [`LOAD_STEP_N`], for an MF that clips its load a whole number of steps of at most
+    /// that to the clip; for the simple MF and Brush every [`QUADRATIC_LOAD_STEP_N`].
     pub fn of(tyre: &Tyre) -> LoadGrid {
-        let clip_n = match tyre {
-            Tyre::Mf(mf) => Some(mf.coefficients.fzmax).filter(|f| f.is_finite() && *f > 0.0),
-            _ => None,
+        let every = |step_n| LoadGrid {
+            step_n,
+            clip_n: None,
         };
+        let mf = match tyre {
+            Tyre::Mf(mf) => mf,
+            Tyre::Fiala(_) => return every(LOAD_STEP_N),
+            Tyre::Simple(_) | Tyre::Brush(_) => return every(QUADRATIC_LOAD_STEP_N),
+        };
+        let clip_n = Some(mf.coefficients.fzmax).filter(|f| f.is_finite() && *f > 0.0);
         LoadGrid {
             step_n: clip_n.map_or(LOAD_STEP_N, |c| c / (c / LOAD_STEP_N).ceil()),
             clip_n,

@@ -277,7 +277,8 @@ impl Solver {
     /// ([`Results::current`] says which are this setup's) until [`Solver::solve_headline`]
     /// solves them, which re-runs nothing this solved.
     pub fn solve_focused(&mut self, setup: &Setup, focus: Focus) -> Results {
-        let mut results = self.solve_needed(setup, focus.needs);
+        let laps_too = Part::Laps.needed_by(focus.parts);
+        let mut results = self.solve_first_wave(setup, focus.needs, laps_too);
         self.solve_parts(&mut results, focus.parts);
         results
     }
@@ -285,6 +286,13 @@ impl Solver {
     /// The first wave with only the analyses `needs` names made current: the others keep
     /// the output of the last setup they ran for (a sweep reads none of them).
     pub fn solve_needed(&mut self, setup: &Setup, needs: Needs) -> Results {
+        self.solve_first_wave(setup, needs, false)
+    }
+
+    /// [`Solver::solve_needed`], with the laps too when `laps_too` (and the car is needed):
+    /// they are then run on the car's thread as soon as it is built, beside the analyses
+    /// the events wait for, and the first wave's events are scored with them.
+    fn solve_first_wave(&mut self, setup: &Setup, needs: Needs, laps_too: bool) -> Results {
         let needs = needs.with_car();
         self.generation += 1;
         // Derived quantities read most of the setup and cost microseconds: keyed on all of it.
@@ -300,6 +308,7 @@ impl Solver {
         // The car (its wheel envelopes, its skidpad run) is the limits', the laps' and the
         // events'.
         let car_wanted = needs.has(Analysis::Car);
+        let lap_at = &lap_inputs;
         let runs = (
             self.accel.would_run(needs.has(Analysis::Accel), &study.run),
             self.ride.would_run(needs.has(Analysis::Ride), &ride_inputs),
@@ -357,6 +366,9 @@ impl Solver {
                     let limits = self.limits.get_if(needs.has(Analysis::Limits), parts, |p| {
                         Limits::with_skidpad((*p.car.0).clone(), (*p.skidpad.0).clone(), p.radius_m)
                     });
+                    if laps_too && car_wanted {
+                        second::solve_laps(&mut self.lap_envelope, &mut self.laps, &car, lap_at);
+                    }
                     (car, skidpad, limits)
                 });
                 let steady = fork(s, runs.3, || {

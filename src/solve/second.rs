@@ -19,7 +19,7 @@ use crate::car::Car;
 use crate::events::{Events, EventsSensitivity, SensitivityInputs, SensitivityRuns};
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs};
-use crate::lap::{GgvTable, Laps};
+use crate::lap::{GgvTable, LapInputs, Laps};
 use crate::stop::{Stop, never};
 use crate::tyre::analysis::TyreAnalysis;
 use crate::tyre::axle::AxleSet;
@@ -81,6 +81,12 @@ impl Part {
             // Their inputs are the setup's own values and the axle tyres.
             Part::AccelStudies => Needs::of(&[]),
         }
+    }
+
+    /// The part is among `parts` or solved for one of them (the laps for the events
+    /// sensitivity, which compares against the events scored with them).
+    pub fn needed_by(self, parts: &[Part]) -> bool {
+        parts.contains(&self) || self == Part::Laps && parts.contains(&Part::EventsSensitivity)
     }
 
     /// The report sections whose headline figures this part writes: until it comes, the
@@ -283,9 +289,7 @@ impl Solver {
     /// another in [`Part::ALL`]'s order, and the laps before the events sensitivity (which
     /// compares against the events scored with them); the others stay to be solved.
     pub fn solve_parts(&mut self, results: &mut Results, parts: &[Part]) {
-        let asked = |p: Part| {
-            parts.contains(&p) || p == Part::Laps && parts.contains(&Part::EventsSensitivity)
-        };
+        let asked = |p: Part| p.needed_by(parts);
         for part in Part::ALL.into_iter().filter(|p| asked(*p)) {
             if results.is_solving(part) && !self.solve_part(results, part, &never) {
                 return;
@@ -394,19 +398,30 @@ pub(super) fn current_laps(
     laps.current(&parts)
 }
 
+/// The laps of `car` on the tracks of `inputs`, through the lap envelope's and the laps'
+/// stages.
+pub(super) fn solve_laps(
+    envelope: &mut Cached<Same<Car>, Result<GgvTable, String>>,
+    laps: &mut Cached<LapParts, Laps>,
+    car: &Arc<Car>,
+    inputs: &LapInputs,
+) -> Arc<Laps> {
+    let table = envelope.get(Same(Arc::clone(car)), |c| GgvTable::of(&c.0));
+    let parts = LapParts {
+        car: Same(Arc::clone(car)),
+        table: Same(table),
+        inputs: inputs.clone(),
+    };
+    laps.get(parts, |p| Laps::of(&p.car.0, &p.table.0, &p.inputs))
+}
+
 fn laps_part(
     envelope: &mut Cached<Same<Car>, Result<GgvTable, String>>,
     laps: &mut Cached<LapParts, Laps>,
     events: &mut Cached<EventParts, Events>,
     w: &LapsWave,
 ) -> Landed {
-    let table = envelope.get(Same(Arc::clone(&w.car)), |c| GgvTable::of(&c.0));
-    let parts = LapParts {
-        car: Same(Arc::clone(&w.car)),
-        table: Same(table),
-        inputs: w.inputs.clone(),
-    };
-    let laps = laps.get(parts, |p| Laps::of(&p.car.0, &p.table.0, &p.inputs));
+    let laps = solve_laps(envelope, laps, &w.car, &w.inputs);
     let events = score_events(events, w, &laps, true);
     Landed::Laps(laps, events)
 }

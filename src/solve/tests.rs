@@ -63,9 +63,10 @@ fn a_roll_stiffness_edit_re_runs_the_car_and_handling_on_it_only() {
 }
 
 /// The wheel envelopes are read from the tyres, camber, pressure, grip and how far the tables
-/// reach (the largest wheel load rounded up to their load step): an anti-roll bar, CG or small
-/// mass edit keeps them, a mass edit beyond the reach or a camber edit builds them anew, and
-/// the car on kept envelopes is the car built from nothing.
+/// reach on the tyre's load grid: an anti-roll bar, CG or mass edit keeps them on the MF slick
+/// (its table reaches its FZMAX whatever the car), a camber edit builds them anew; on the
+/// simple MF (a table every 1 kN to the largest wheel load) a small mass edit keeps them and
+/// a large one builds them anew. The car on kept envelopes is the car built from nothing.
 #[test]
 fn the_wheel_envelopes_outlast_the_car_edits_that_leave_them_as_they_are() {
     let mut setup = crate::setup::builtin(&[]).unwrap().setup;
@@ -78,17 +79,24 @@ fn the_wheel_envelopes_outlast_the_car_edits_that_leave_them_as_they_are() {
     let kept = solver.solve(&setup);
     assert_eq!(runs(&solver), (1, 2));
     assert_eq!(*kept.limits, from_nothing(&setup));
-    // 1 kg is 9.8 N of a reach of thousands in steps of 300 N.
-    setup.vehicle.mass_kg += 1.0;
+    setup.vehicle.mass_kg += 100.0;
     let kept = solver.solve(&setup);
     assert_eq!(runs(&solver), (1, 3));
     assert_eq!(*kept.limits, from_nothing(&setup));
-    setup.vehicle.mass_kg += 100.0;
-    solver.solve(&setup);
-    assert_eq!(runs(&solver), (2, 4));
     setup.suspension.rear.static_camber_rad -= 0.005;
     solver.solve(&setup);
+    assert_eq!(runs(&solver), (2, 4));
+    setup.tyres.model = crate::setup::choice::TyreModel::Simple;
+    solver.solve(&setup);
     assert_eq!(runs(&solver), (3, 5));
+    // 1 kg is 9.8 N of a reach of some 7 kN in steps of 1 kN; 300 kg, 2.9 kN.
+    setup.vehicle.mass_kg += 1.0;
+    let kept = solver.solve(&setup);
+    assert_eq!(runs(&solver), (3, 6));
+    assert_eq!(*kept.limits, from_nothing(&setup));
+    setup.vehicle.mass_kg += 300.0;
+    solver.solve(&setup);
+    assert_eq!(runs(&solver), (4, 7));
 }
 
 #[test]
