@@ -58,6 +58,9 @@ pub const LOAD_STEP_N: f64 = 300.0;
 /// segments with central differences hold exactly at any spacing. (Fiala's friction falls with
 /// the slip, and the slip at its peaks grows with the load: it takes [`LOAD_STEP_N`].)
 pub const QUADRATIC_LOAD_STEP_N: f64 = 1000.0;
+/// A table reaches this many load steps at most (60 kN at 300 N: six tonnes on a wheel); a
+/// car whose largest wheel load is beyond is tabulated that far and extrapolated beyond.
+const MOST_LOAD_STEPS: usize = 200;
 /// Each ray is searched out to this multiple of the pure-slip peaks.
 const RAY_REACH: f64 = 3.0;
 /// Points of the coarse scan along a ray (then golden-section search around the best).
@@ -156,19 +159,29 @@ impl LoadGrid {
         };
         let clip_n = Some(mf.coefficients.fzmax).filter(|f| f.is_finite() && *f > 0.0);
         LoadGrid {
-            step_n: clip_n.map_or(LOAD_STEP_N, |c| c / (c / LOAD_STEP_N).ceil()),
+            step_n: clip_n.map_or(LOAD_STEP_N, |c| c / (c / LOAD_STEP_N).ceil().max(2.0)),
             clip_n,
         }
     }
 
-    /// The last node of a table that covers `max_load_n` (at least the second), or the clip's.
+    /// The clip's node, if the tyre clips its load.
+    fn clip_node(&self) -> Option<usize> {
+        self.clip_n
+            .map(|clip| (clip / self.step_n).round() as usize)
+    }
+
+    /// The last node of a table that covers `max_load_n` (at least the second, at most
+    /// [`MOST_LOAD_STEPS`]'s), or the clip's.
     fn last_node(&self, max_load_n: f64) -> usize {
-        // A reach of whole steps is its own last node, whatever the rounding of the division.
-        let covering = ((max_load_n / self.step_n - 1e-9).ceil() as usize).max(2);
-        match self.clip_n {
-            Some(clip) => covering.min((clip / self.step_n).round() as usize),
-            None => covering,
-        }
+        // A reach of whole steps is its own last node, whatever the rounding of the division;
+        // a load that is not a number takes the fewest steps.
+        let steps = (max_load_n / self.step_n - 1e-9).ceil();
+        let covering = if steps.is_nan() {
+            2
+        } else {
+            steps.clamp(2.0, MOST_LOAD_STEPS as f64) as usize
+        };
+        self.clip_node().map_or(covering, |clip| covering.min(clip))
     }
 
     /// How far a table that covers `max_load_n` reaches, N: its last node's load.
@@ -228,7 +241,7 @@ impl WheelEnvelope {
         let (h, last) = (grid.step_n, grid.last_node(max_load_n));
         // The clip is the model's last load: its slope is the one below it. Any other last
         // node has its central difference from a load beyond it.
-        let clipped = grid.clip_n.is_some_and(|c| last as f64 * h >= c - 0.5 * h);
+        let clipped = grid.clip_node() == Some(last);
         let beyond = usize::from(!clipped);
         // Each load's boundary is its own search: side by side on the solve's rayon threads.
         let mut capacity_n: Vec<[f64; DIRECTIONS]> = (0..=last + beyond)

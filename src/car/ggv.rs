@@ -74,9 +74,8 @@ impl Ggv {
     pub fn of(car: &Car) -> Result<Ggv, String> {
         let speeds = speeds_mps(car.top_speed_mps())?;
         // The speeds are independent searches: side by side on the solve's rayon threads,
-        // collected in order.
-        // The car is its own mirror image (`car::trim`): the directions from +aₓ through +a_y
-        // to −aₓ are searched, the rest take the limits of their mirror images.
+        // collected in order. The car is its own mirror image (`car::trim`): the directions
+        // from +aₓ through +a_y to −aₓ are searched, the rest take their mirror images' limits.
         let half = DIRECTIONS / 2;
         let envelope: Vec<EnvelopePoint> = speeds
             .par_iter()

@@ -111,13 +111,13 @@ fn speed_row(car: &Car, v_mps: f64) -> Result<SpeedRow, String> {
     })
 }
 
-/// The searches of one direction (driving or braking) along a speed row so far, level by level: each stage's limit at the
-/// last three levels that had it, to foretell the next level's by the parabola through them
-/// in the fraction u of the lateral limit (a line through two, the last one alone), and how
-/// far off the last foretelling was, to size the bracket about the next. However far off, the
-/// search finds the same limit to its tolerance (`tests/suite/lap.rs` checks the table's
-/// nodes against searches from nothing); a close foretelling spares it about a third of its
-/// trims.
+/// The searches of one direction (driving or braking) along a speed row so far, level by
+/// level: each stage's limit at the last three levels that had it, to foretell the next
+/// level's by the parabola through them in the fraction u of the lateral limit (a line through
+/// two, the last one alone), and how far off the last foretelling was, to size the bracket
+/// about the next. However far off, the search finds the same limit to its tolerance
+/// (`tests/suite/lap.rs` checks the table's nodes against searches from nothing); a close
+/// foretelling spares it about a third of its trims.
 #[derive(Default)]
 struct Trail {
     stages: [Stage; 2],

@@ -316,7 +316,9 @@ impl Solver {
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steady
                 .would_run(needs.has(Analysis::Tyres), &axles),
-            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs),
+            // The laps, when asked, run on the car's thread whether or not the car is current.
+            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs)
+                || laps_too && car_wanted,
             self.handling_roll
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steps
