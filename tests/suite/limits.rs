@@ -776,8 +776,8 @@ proptest::proptest! {
 
 /// At its steady speed the skidpad asks the powertrain only for the drive that holds drag and
 /// rolling resistance, which every final drive here gives: the gearing moves the top speed
-/// (and with it how far the wheel envelopes reach, the largest load a wheel can carry) but
-/// not the skidpad time, to the skidpad search's tolerance (1e-9 m/s).
+/// (and with it the largest load a wheel can carry, which the wheel envelopes' loads were
+/// once spread over) but not the skidpad time, to the skidpad search's tolerance (1e-9 m/s).
 #[test]
 fn the_skidpad_time_does_not_depend_on_the_gearing() {
     let time = |ratio: &str| {
