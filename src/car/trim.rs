@@ -136,9 +136,9 @@ const LOAD_TABLE_SPEED_MARGIN: f64 = 1.1;
 /// What the two axles' wheel envelopes are built from: each axle's tyre and static camber,
 /// the pressure, the grip scale and how far each axle's table reaches: the largest load a wheel
 /// can carry rounded up on its tyre's load grid, or its clip ([`LoadGrid::reach_n`]). Most setup
-/// keys the
-/// car reads (the CG, the springs and bars, the brake balance) leave them as they are, so the
-/// solver keeps the envelopes as their own stage.
+/// keys the car reads (the CG, the springs and bars, the brake balance; on the MF the mass,
+/// the aero and the gearing too) leave them as they are, so the solver keeps the envelopes as
+/// their own stage.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnvelopeInputs {
     tyres: [Tyre; 2],
