@@ -153,16 +153,16 @@ impl EnvelopeInputs {
         let resistance = Resistance::of(inputs);
         let top_speed_mps = Powertrain::of(inputs).top_speed_mps(|v| resistance.at(v));
         let fastest = top_speed_mps * LOAD_TABLE_SPEED_MARGIN;
+        let max_load_n = inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest;
         EnvelopeInputs {
             tyres: inputs.tyres.clone(),
             static_camber_rad: inputs.static_camber_rad,
             pressure_pa: inputs.pressure_pa(),
             grip_scale: inputs.grip_scale,
-            reach_n: inputs.tyres.each_ref().map(|tyre| {
-                LoadGrid::of(tyre).reach_n(
-                    inputs.weight_n() + inputs.downforce_n_per_v2.max(0.0) * fastest * fastest,
-                )
-            }),
+            reach_n: inputs
+                .tyres
+                .each_ref()
+                .map(|tyre| LoadGrid::of(tyre).reach_n(max_load_n)),
         }
     }
 }

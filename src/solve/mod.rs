@@ -165,6 +165,16 @@ pub struct LapParts {
     inputs: LapInputs,
 }
 
+impl LapParts {
+    fn of(car: &Arc<Car>, table: Arc<Result<GgvTable, String>>, inputs: &LapInputs) -> LapParts {
+        LapParts {
+            car: Same(Arc::clone(car)),
+            table: Same(table),
+            inputs: inputs.clone(),
+        }
+    }
+}
+
 /// What the events are scored from: the analyses that time them (by identity) and the
 /// `[events]` settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -308,7 +318,7 @@ impl Solver {
         // The car (its wheel envelopes, its skidpad run) is the limits', the laps' and the
         // events'.
         let car_wanted = needs.has(Analysis::Car);
-        let lap_at = &lap_inputs;
+        let laps_now = laps_too && car_wanted;
         let runs = (
             self.accel.would_run(needs.has(Analysis::Accel), &study.run),
             self.ride.would_run(needs.has(Analysis::Ride), &ride_inputs),
@@ -317,8 +327,7 @@ impl Solver {
             self.tyre_steady
                 .would_run(needs.has(Analysis::Tyres), &axles),
             // The laps, when asked, run on the car's thread whether or not the car is current.
-            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs)
-                || laps_too && car_wanted,
+            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs) || laps_now,
             self.handling_roll
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steps
@@ -368,8 +377,13 @@ impl Solver {
                     let limits = self.limits.get_if(needs.has(Analysis::Limits), parts, |p| {
                         Limits::with_skidpad((*p.car.0).clone(), (*p.skidpad.0).clone(), p.radius_m)
                     });
-                    if laps_too && car_wanted {
-                        second::solve_laps(&mut self.lap_envelope, &mut self.laps, &car, lap_at);
+                    if laps_now {
+                        second::solve_laps(
+                            &mut self.lap_envelope,
+                            &mut self.laps,
+                            &car,
+                            &lap_inputs,
+                        );
                     }
                     (car, skidpad, limits)
                 });

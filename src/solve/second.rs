@@ -390,12 +390,7 @@ pub(super) fn current_laps(
     w: &LapsWave,
 ) -> Option<Arc<Laps>> {
     let table = envelope.current(&Same(Arc::clone(&w.car)))?;
-    let parts = LapParts {
-        car: Same(Arc::clone(&w.car)),
-        table: Same(table),
-        inputs: w.inputs.clone(),
-    };
-    laps.current(&parts)
+    laps.current(&LapParts::of(&w.car, table, &w.inputs))
 }
 
 /// The laps of `car` on the tracks of `inputs`, through the lap envelope's and the laps'
@@ -407,12 +402,9 @@ pub(super) fn solve_laps(
     inputs: &LapInputs,
 ) -> Arc<Laps> {
     let table = envelope.get(Same(Arc::clone(car)), |c| GgvTable::of(&c.0));
-    let parts = LapParts {
-        car: Same(Arc::clone(car)),
-        table: Same(table),
-        inputs: inputs.clone(),
-    };
-    laps.get(parts, |p| Laps::of(&p.car.0, &p.table.0, &p.inputs))
+    laps.get(LapParts::of(car, table, inputs), |p| {
+        Laps::of(&p.car.0, &p.table.0, &p.inputs)
+    })
 }
 
 fn laps_part(
