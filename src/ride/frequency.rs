@@ -57,12 +57,10 @@ struct Node {
     delay: C64,
     /// k_t − ω²·m_u per axle.
     tyre_less_inertia: [f64; 2],
-    /// G_d(n)·(quadrature weight in n), m³·(cycles/m)… = m².
-    weight: f64,
 }
 
 impl Node {
-    fn at(car: &HalfCar, omega: f64, delay_s: f64, weight: f64) -> Node {
+    fn at(car: &HalfCar, omega: f64, delay_s: f64) -> Node {
         let omega2 = omega * omega;
         Node {
             omega,
@@ -70,10 +68,60 @@ impl Node {
             delay: C64::from_polar(1.0, -omega * delay_s),
             tyre_less_inertia: [FRONT, REAR]
                 .map(|j| car.axles[j].tyre_n_per_m - omega2 * car.axles[j].unsprung_mass_kg),
-            weight,
         }
     }
 }
+
+/// The quadrature's nodes one column per value, so that the integrand's passes over
+/// [`CHUNK`] nodes run on the processor's vector lanes.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Nodes {
+    omega: Vec<f64>,
+    omega2: Vec<f64>,
+    delay_re: Vec<f64>,
+    delay_im: Vec<f64>,
+    tyre_less_inertia: [Vec<f64>; 2],
+    /// G_d(n)·(quadrature weight in n), m³·(cycles/m)… = m².
+    weight: Vec<f64>,
+}
+
+impl Nodes {
+    fn push(&mut self, node: Node, weight: f64) {
+        self.omega.push(node.omega);
+        self.omega2.push(node.omega2);
+        self.delay_re.push(node.delay.re);
+        self.delay_im.push(node.delay.im);
+        for (column, value) in self
+            .tyre_less_inertia
+            .iter_mut()
+            .zip(node.tyre_less_inertia)
+        {
+            column.push(value);
+        }
+        self.weight.push(weight);
+    }
+
+    fn len(&self) -> usize {
+        self.weight.len()
+    }
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> Node {
+        Node {
+            omega: self.omega[i],
+            omega2: self.omega2[i],
+            delay: C64::new(self.delay_re[i], self.delay_im[i]),
+            tyre_less_inertia: [
+                self.tyre_less_inertia[FRONT][i],
+                self.tyre_less_inertia[REAR][i],
+            ],
+        }
+    }
+}
+
+/// Nodes per pass of the integrand: the contributions of a pass are worked out side by side,
+/// then added in node order, so the sums are the same as one node at a time.
+const CHUNK: usize = 16;
 
 /// m_ff, m_fr, m_rr: the body's mass terms in (u_f, u_r).
 fn body_terms(car: &HalfCar) -> [f64; 3] {
@@ -92,9 +140,9 @@ pub fn transfer(car: &HalfCar, speed_mps: f64, dampers: [f64; 2], f_hz: f64) -> 
     let solver = FrequencyDomain {
         car: *car,
         body: body_terms(car),
-        nodes: Vec::new(),
+        nodes: Nodes::default(),
     };
-    let node = Node::at(car, 2.0 * PI * f_hz, car.wheelbase_m() / speed_mps, 0.0);
+    let node = Node::at(car, 2.0 * PI * f_hz, car.wheelbase_m() / speed_mps);
     solver.response_at(&node, dampers)
 }
 
@@ -104,7 +152,7 @@ pub struct FrequencyDomain {
     car: HalfCar,
     /// Body mass terms in (u_f, u_r): m_ff, m_fr, m_rr (see [`FrequencyDomain::response`]).
     body: [f64; 3],
-    nodes: Vec<Node>,
+    nodes: Nodes,
 }
 
 /// Gauss-Legendre 4-point nodes and weights on [−1, 1] (Abramowitz & Stegun Table 25.4).
@@ -126,7 +174,7 @@ impl FrequencyDomain {
     ) -> Self {
         let l = car.wheelbase_m();
         let body = body_terms(car);
-        let mut nodes = Vec::new();
+        let mut nodes = Nodes::default();
         for (lo, hi, width) in segments(car, speed_mps, band, grid) {
             let panels = ((hi - lo) / width).ceil().max(1.0) as usize;
             let h = (hi - lo) / panels as f64;
@@ -135,12 +183,10 @@ impl FrequencyDomain {
                 for (x, w) in GL4 {
                     let n = (mid + 0.5 * h * x).exp();
                     let weight = iso8608_gd(gd_n0_m3, n) * n * 0.5 * h * w;
-                    nodes.push(Node::at(
-                        car,
-                        2.0 * PI * speed_mps * n,
-                        l / speed_mps,
+                    nodes.push(
+                        Node::at(car, 2.0 * PI * speed_mps * n, l / speed_mps),
                         weight,
-                    ));
+                    );
                 }
             }
         }
@@ -158,14 +204,31 @@ impl FrequencyDomain {
 
     /// RMS of the six outputs (order of [`super::model::OUTPUTS`]) with dampers [C_f, C_r].
     pub fn rms(&self, dampers: [f64; 2]) -> [f64; OUTPUTS] {
+        self.variances(dampers).map(f64::sqrt)
+    }
+
+    /// ∫ |H|²·G_d dn of the six outputs.
+    fn variances(&self, dampers: [f64; 2]) -> [f64; OUTPUTS] {
         let mut var = [0.0; OUTPUTS];
-        for node in &self.nodes {
-            let h = self.response_at(node, dampers);
-            for (v, h) in var.iter_mut().zip(h) {
-                *v += h.norm_sqr() * node.weight;
+        let mut start = 0;
+        while start < self.nodes.len() {
+            let len = CHUNK.min(self.nodes.len() - start);
+            let mut part = [[0.0; CHUNK]; OUTPUTS];
+            for i in 0..len {
+                let h = self.response_at(&self.nodes.get(start + i), dampers);
+                let weight = self.nodes.weight[start + i];
+                for (p, h) in part.iter_mut().zip(h) {
+                    p[i] = h.norm_sqr() * weight;
+                }
             }
+            for (v, p) in var.iter_mut().zip(&part) {
+                for p in &p[..len] {
+                    *v += p;
+                }
+            }
+            start += len;
         }
-        var.map(f64::sqrt)
+        var
     }
 
     /// Per axle j: s = k + iωc, D = s + k_t − ω²m_u, z_u = (s·u + k_t·w)/D, and the force on the

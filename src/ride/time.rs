@@ -31,14 +31,19 @@ pub const BUMP_SETTLE_S: f64 = 3.0;
 /// for the whole optimisation): 60 m of profile at 1 km/h takes about 100 000.
 pub const MAX_RUN_STEPS: usize = 500_000;
 
-/// The stepping matrices of one damper pair.
+/// The stepping matrices of one damper pair, each kept by columns so that a step works on all
+/// the rows of a column at once (the processor's vector lanes); every row's sum is still added
+/// column by column in order, as a row-by-row product would.
 #[derive(Debug, Clone, PartialEq)]
 struct Stepper {
+    /// Φ's columns: `phi[j][i]` = Φ(i, j).
     phi: [[f64; 8]; 8],
-    gamma0: [[f64; 2]; 8],
-    gamma1: [[f64; 2]; 8],
-    c: [[f64; 8]; OUTPUTS],
-    d: [[f64; 2]; OUTPUTS],
+    /// Γ₀'s and Γ₁'s columns, one per wheel input.
+    gamma0: [[f64; 8]; 2],
+    gamma1: [[f64; 8]; 2],
+    /// The outputs' C and D by columns.
+    c: [[f64; OUTPUTS]; 8],
+    d: [[f64; OUTPUTS]; 2],
     phi_matrix: Mat8,
 }
 
@@ -53,12 +58,12 @@ impl Stepper {
         let e = aug.exp();
         let phi_matrix: Mat8 = e.fixed_view::<8, 8>(0, 0).into_owned();
         Stepper {
-            phi: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, j)])),
-            gamma0: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, 8 + j)])),
+            phi: std::array::from_fn(|j| std::array::from_fn(|i| e[(i, j)])),
+            gamma0: std::array::from_fn(|j| std::array::from_fn(|i| e[(i, 8 + j)])),
             // The exponential's ẇ block multiplies (w_{k+1} − w_k)/dt; fold the 1/dt in.
-            gamma1: std::array::from_fn(|i| std::array::from_fn(|j| e[(i, 10 + j)] / dt)),
-            c: std::array::from_fn(|i| std::array::from_fn(|j| ss.c[(i, j)])),
-            d: std::array::from_fn(|i| std::array::from_fn(|j| ss.d[(i, j)])),
+            gamma1: std::array::from_fn(|j| std::array::from_fn(|i| e[(i, 10 + j)] / dt)),
+            c: std::array::from_fn(|j| std::array::from_fn(|i| ss.c[(i, j)])),
+            d: std::array::from_fn(|j| std::array::from_fn(|i| ss.d[(i, j)])),
             phi_matrix,
         }
     }
@@ -66,27 +71,32 @@ impl Stepper {
     #[inline(always)]
     fn step(&self, x: &[f64; 8], w: [f64; 2], w_next: [f64; 2]) -> [f64; 8] {
         let dw = [w_next[0] - w[0], w_next[1] - w[1]];
-        std::array::from_fn(|i| {
-            let mut v = 0.0;
-            for (p, xj) in self.phi[i].iter().zip(x) {
-                v += p * xj;
+        let mut v = [0.0; 8];
+        for (column, xj) in self.phi.iter().zip(x) {
+            for (v, p) in v.iter_mut().zip(column) {
+                *v += p * xj;
             }
-            v + self.gamma0[i][0] * w[0]
-                + self.gamma0[i][1] * w[1]
-                + self.gamma1[i][0] * dw[0]
-                + self.gamma1[i][1] * dw[1]
-        })
+        }
+        for (i, v) in v.iter_mut().enumerate() {
+            *v = *v
+                + self.gamma0[0][i] * w[0]
+                + self.gamma0[1][i] * w[1]
+                + self.gamma1[0][i] * dw[0]
+                + self.gamma1[1][i] * dw[1];
+        }
+        v
     }
 
     #[inline(always)]
     fn outputs(&self, x: &[f64; 8], w: [f64; 2]) -> [f64; OUTPUTS] {
-        std::array::from_fn(|i| {
-            let mut v = self.d[i][0] * w[0] + self.d[i][1] * w[1];
-            for (c, xj) in self.c[i].iter().zip(x) {
-                v += c * xj;
+        let mut v: [f64; OUTPUTS] =
+            std::array::from_fn(|i| self.d[0][i] * w[0] + self.d[1][i] * w[1]);
+        for (column, xj) in self.c.iter().zip(x) {
+            for (v, c) in v.iter_mut().zip(column) {
+                *v += c * xj;
             }
-            v
-        })
+        }
+        v
     }
 }
 
