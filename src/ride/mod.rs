@@ -13,7 +13,7 @@
 //!
 //! Files: [`inputs`] (what is read from the setup), [`model`] (M, C, K, state space), [`modes`],
 //! [`road`], [`contact`], [`frequency`], [`time`], [`optimise`], [`ranking`], [`travel`],
-//! [`tables`].
+//! [`travel_road`], [`tables`].
 
 pub mod contact;
 pub mod frequency;
@@ -27,6 +27,7 @@ pub mod road;
 pub mod tables;
 pub mod time;
 pub mod travel;
+pub mod travel_road;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -43,8 +44,8 @@ use crate::derived::FIRST_GUESS_ZETA;
 use crate::table::{Cell, NOT_IN_TABLE, Rows, Table, json as table_json};
 use frequency::{FrequencyDomain, GridSpec};
 use model::{HalfCar, OUTPUTS};
-use road::SynthRoad;
 use time::{TimeRoad, TimeRun};
+use travel_road::{TravelRoad, TravelRoadInputs};
 
 /// Machine keys of the six outputs (order of [`model::OUTPUTS`]).
 pub const OUTPUT_KEYS: [&str; OUTPUTS] = [
@@ -267,7 +268,13 @@ impl Evaluator {
 
 impl Ride {
     pub fn of(inputs: &RideInputs) -> Ride {
-        let solution = solve(inputs);
+        Ride::with_travel_road(inputs, None)
+    }
+
+    /// [`Ride::of`] with the travel check's synthesised road worked out before (a solver's
+    /// stage); one made for other inputs is not used.
+    pub fn with_travel_road(inputs: &RideInputs, road: Option<&TravelRoad>) -> Ride {
+        let solution = solve(inputs, road);
         let road = road_line(inputs);
         let tables = tables::tables(&solution, inputs);
         Ride {
@@ -375,28 +382,31 @@ impl Ride {
 }
 
 /// The travel check's run at the best case's `dampers` and the road it was run on, in words:
-/// the road of the time domain, or for the frequency domain an ISO 8608 road synthesised.
+/// the road of the time domain, or for the frequency domain an ISO 8608 road synthesised
+/// (`road` when it was made for these inputs).
 fn travel_run(
     inputs: &RideInputs,
     car: &HalfCar,
     evaluator: &Evaluator,
-    enveloped: Option<&[contact::AxleSteps; 2]>,
+    road: Option<&TravelRoad>,
     dampers: [f64; 2],
 ) -> Result<(TimeRun, String), String> {
     match evaluator {
         Evaluator::Frequency(_) => {
-            let RoadInput::Iso8608 { gd_n0_m3, class } = &inputs.road else {
+            let (RoadInput::Iso8608 { class, .. }, Some(wanted)) =
+                (&inputs.road, TravelRoadInputs::of(inputs))
+            else {
                 return Err("a frequency-domain road that is not ISO 8608".into());
             };
-            let dx = (0.1 / inputs.band_cycles_per_m[1]).min(0.01);
-            let road = SynthRoad::iso8608(
-                *gd_n0_m3,
-                inputs.band_cycles_per_m,
-                TRAVEL_ROAD_M,
-                dx,
-                ROAD_SEED,
-            );
-            let run = TimeRoad::synthesised(car, &road, inputs.speed_mps).run(car, dampers);
+            let made;
+            let road = match road.filter(|r| r.inputs == wanted) {
+                Some(road) => road,
+                None => {
+                    made = TravelRoad::of(&wanted);
+                    &made
+                }
+            };
+            let run = road.road.run(car, dampers);
             let described = format!(
                 "synthesised ISO 8608 class {} road, {:.0} m, seed {ROAD_SEED}",
                 crate::setup::choice::Choice::word(*class),
@@ -405,7 +415,7 @@ fn travel_run(
             Ok((run, described))
         }
         Evaluator::Time(t) => {
-            let notes = enveloped.into_iter().flat_map(contact::notes);
+            let notes = t.enveloped.iter().flat_map(contact::notes);
             let notes = notes.map(|n| format!("; {n}"));
             let described = std::iter::once(road_line(inputs)).chain(notes).collect();
             Ok((t.run(car, dampers), described))
@@ -452,7 +462,7 @@ fn road_line(inputs: &RideInputs) -> String {
         .describe_met(inputs.contact.phrase(&inputs.road))
 }
 
-fn solve(inputs: &RideInputs) -> Result<Solution, String> {
+fn solve(inputs: &RideInputs, road: Option<&TravelRoad>) -> Result<Solution, String> {
     let car = HalfCar::of(inputs)?;
     let evaluator = Evaluator::of(inputs, &car)?;
     let critical = inputs.critical();
@@ -509,7 +519,7 @@ fn solve(inputs: &RideInputs) -> Result<Solution, String> {
         },
         || {
             rayon::join(
-                || travel_run(inputs, &car, &evaluator, enveloped.as_ref(), best.dampers),
+                || travel_run(inputs, &car, &evaluator, road, best.dampers),
                 || {
                     let rms = |d| evaluator.rms(&car, d);
                     let cost = |r: &[f64; OUTPUTS]| metrics(best.dampers, *r).cost;

@@ -125,8 +125,8 @@ pub struct TimeRoad {
 impl TimeRoad {
     /// One period of a synthesised road at `speed_mps`: the front wheel on the samples, the rear
     /// wheel l behind it (point contact: a random road is not enveloped).
-    pub fn synthesised(car: &HalfCar, road: &SynthRoad, speed_mps: f64) -> TimeRoad {
-        let l = car.wheelbase_m();
+    pub fn synthesised(wheelbase_m: f64, road: &SynthRoad, speed_mps: f64) -> TimeRoad {
+        let l = wheelbase_m;
         TimeRoad {
             dt_s: road.dx_m / speed_mps,
             inputs: (0..road.heights_m.len())

@@ -48,6 +48,7 @@ use crate::events::{
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs, RollStudy};
 use crate::lap::{GgvTable, LapInputs, Laps};
+use crate::ride::travel_road::{TravelRoad, TravelRoadInputs};
 use crate::ride::{Ride, RideInputs};
 use crate::setup::Setup;
 use crate::table::Table;
@@ -251,6 +252,7 @@ pub struct Solver {
     pub tyres: Cached<TyreParts, TyreAnalysis>,
     pub accel: Cached<crate::accel::AccelInputs, Accel>,
     pub accel_studies: Cached<StudyInputs, AccelStudies>,
+    pub travel_road: Cached<Option<TravelRoadInputs>, Option<TravelRoad>>,
     pub ride: Cached<RideInputs, Ride>,
     pub handling: Cached<HandlingInputs, Handling>,
     pub tangent_speeds: Cached<HandlingInputs, Vec<TangentSpeed>>,
@@ -340,8 +342,16 @@ impl Solver {
                         .get_if(needs.has(Analysis::Accel), study.run.clone(), Accel::of)
                 });
                 let ride = fork(s, runs.1, || {
-                    self.ride
-                        .get_if(needs.has(Analysis::Ride), ride_inputs, Ride::of)
+                    let wanted = needs.has(Analysis::Ride);
+                    // The travel check's road outlasts the edits of the springs and dampers.
+                    let road =
+                        self.travel_road
+                            .get_if(wanted, TravelRoadInputs::of(&ride_inputs), |i| {
+                                i.as_ref().map(TravelRoad::of)
+                            });
+                    self.ride.get_if(wanted, ride_inputs, |i| {
+                        Ride::with_travel_road(i, (*road).as_ref())
+                    })
                 });
                 let roll_inputs = handling_inputs.clone();
                 let roll = fork(s, runs.5, || {

@@ -76,7 +76,8 @@ fn frequency_domain_agrees_with_time_domain_on_a_long_iso_road() {
         );
         // 1000 m, Δn = 0.001 cycles/m, ≥ 26 samples per shortest wavelength.
         let road = SynthRoad::iso8608(gd, r.band_cycles_per_m, 1000.0, 0.004, 11);
-        let run = TimeRoad::synthesised(&car, &road, r.speed_mps).run(&car, r.dampers());
+        let run =
+            TimeRoad::synthesised(car.wheelbase_m(), &road, r.speed_mps).run(&car, r.dampers());
         let exact = fd.rms(r.dampers());
         for i in 0..OUTPUTS {
             let err = run.rms[i] / exact[i] - 1.0;
