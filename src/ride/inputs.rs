@@ -99,6 +99,14 @@ impl RideInputs {
     }
 
     /// The setup's dampers [C_f, C_r].
+    /// These inputs with no dampers: what the damper search reads ([`super::search`]).
+    pub fn without_dampers(&self) -> RideInputs {
+        let mut inputs = self.clone();
+        inputs.front.damper_ns_per_m = 0.0;
+        inputs.rear.damper_ns_per_m = 0.0;
+        inputs
+    }
+
     pub fn dampers(&self) -> [f64; 2] {
         [self.front.damper_ns_per_m, self.rear.damper_ns_per_m]
     }

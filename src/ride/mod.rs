@@ -13,7 +13,7 @@
 //!
 //! Files: [`inputs`] (what is read from the setup), [`model`] (M, C, K, state space), [`modes`],
 //! [`road`], [`contact`], [`frequency`], [`time`], [`optimise`], [`ranking`], [`travel`],
-//! [`travel_road`], [`tables`].
+//! [`travel_road`], [`search`] (everything the setup's own dampers do not change), [`tables`].
 
 pub mod contact;
 pub mod frequency;
@@ -24,12 +24,11 @@ pub mod modes;
 pub mod optimise;
 pub mod ranking;
 pub mod road;
+pub mod search;
 pub mod tables;
 pub mod time;
 pub mod travel;
 pub mod travel_road;
-
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use serde_json::{Value as Json, json};
 
@@ -40,12 +39,11 @@ pub use ranking::{Case, Ranking};
 pub use road::RoadInput;
 pub use travel::TravelCheck;
 
-use crate::derived::FIRST_GUESS_ZETA;
 use crate::table::{Cell, NOT_IN_TABLE, Rows, Table, json as table_json};
 use frequency::{FrequencyDomain, GridSpec};
 use model::{HalfCar, OUTPUTS};
-use time::{TimeRoad, TimeRun};
-use travel_road::{TravelRoad, TravelRoadInputs};
+use search::DamperSearch;
+use time::TimeRoad;
 
 /// Machine keys of the six outputs (order of [`model::OUTPUTS`]).
 pub const OUTPUT_KEYS: [&str; OUTPUTS] = [
@@ -258,6 +256,14 @@ impl Evaluator {
         }
     }
 
+    /// What the tyres' enveloping found on each axle's road, for a time-domain road.
+    pub fn enveloped(&self) -> Option<&[contact::AxleSteps; 2]> {
+        match self {
+            Evaluator::Time(t) => t.enveloped.as_ref(),
+            Evaluator::Frequency(_) => None,
+        }
+    }
+
     pub fn method(&self) -> Method {
         match self {
             Evaluator::Frequency(_) => Method::FrequencyDomain,
@@ -268,13 +274,24 @@ impl Evaluator {
 
 impl Ride {
     pub fn of(inputs: &RideInputs) -> Ride {
-        Ride::with_travel_road(inputs, None)
+        Ride::with_search(inputs, &DamperSearch::of(inputs, None))
     }
 
-    /// [`Ride::of`] with the travel check's synthesised road worked out before (a solver's
-    /// stage); one made for other inputs is not used.
-    pub fn with_travel_road(inputs: &RideInputs, road: Option<&TravelRoad>) -> Ride {
-        let solution = solve(inputs, road);
+    /// [`Ride::of`] with the damper search worked out before (a solver's stage); one made for
+    /// other inputs (their dampers aside) is not used.
+    pub fn with_search(inputs: &RideInputs, search: &Result<DamperSearch, String>) -> Ride {
+        let made;
+        let search = match search {
+            Ok(s) if s.made_for != inputs.without_dampers() => {
+                made = DamperSearch::of(inputs, None);
+                &made
+            }
+            _ => search,
+        };
+        let solution = search
+            .as_ref()
+            .map_err(Clone::clone)
+            .and_then(|s| solve(inputs, s));
         let road = road_line(inputs);
         let tables = tables::tables(&solution, inputs);
         Ride {
@@ -381,80 +398,6 @@ impl Ride {
     }
 }
 
-/// The travel check's run at the best case's `dampers` and the road it was run on, in words:
-/// the road of the time domain, or for the frequency domain an ISO 8608 road synthesised
-/// (`road` when it was made for these inputs).
-fn travel_run(
-    inputs: &RideInputs,
-    car: &HalfCar,
-    evaluator: &Evaluator,
-    road: Option<&TravelRoad>,
-    dampers: [f64; 2],
-) -> Result<(TimeRun, String), String> {
-    match evaluator {
-        Evaluator::Frequency(_) => {
-            let (RoadInput::Iso8608 { class, .. }, Some(wanted)) =
-                (&inputs.road, TravelRoadInputs::of(inputs))
-            else {
-                return Err("a frequency-domain road that is not ISO 8608".into());
-            };
-            let made;
-            let road = match road.filter(|r| r.inputs == wanted) {
-                Some(road) => road,
-                None => {
-                    made = TravelRoad::of(&wanted);
-                    &made
-                }
-            };
-            let run = road.road.run(car, dampers);
-            let described = format!(
-                "synthesised ISO 8608 class {} road, {:.0} m, seed {ROAD_SEED}",
-                crate::setup::choice::Choice::word(*class),
-                road.length_m
-            );
-            Ok((run, described))
-        }
-        Evaluator::Time(t) => {
-            let notes = t.enveloped.iter().flat_map(contact::notes);
-            let notes = notes.map(|n| format!("; {n}"));
-            let described = std::iter::once(road_line(inputs)).chain(notes).collect();
-            Ok((t.run(car, dampers), described))
-        }
-    }
-}
-
-/// The RMS values (`rms`) and their cost (`cost`) along the search box on `axle`, the other
-/// damper held at the best case's (`best`).
-fn damper_sweep(
-    search: SearchBox,
-    best: [f64; 2],
-    axle: usize,
-    rms: impl Fn([f64; 2]) -> [f64; OUTPUTS],
-    cost: impl Fn(&[f64; OUTPUTS]) -> f64,
-) -> Sweep {
-    let dampers_ns_per_m: Vec<f64> = (0..SWEEP_POINTS)
-        .map(|k| {
-            let t = k as f64 / (SWEEP_POINTS - 1) as f64;
-            search.lo[axle] + t * (search.hi[axle] - search.lo[axle])
-        })
-        .collect();
-    let rms: Vec<[f64; OUTPUTS]> = dampers_ns_per_m
-        .iter()
-        .map(|&c| {
-            let mut d = best;
-            d[axle] = c;
-            rms(d)
-        })
-        .collect();
-    Sweep {
-        axle,
-        held_ns_per_m: best[1 - axle],
-        dampers_ns_per_m,
-        cost: rms.iter().map(cost).collect(),
-        rms,
-    }
-}
-
 /// The road and how the tyres meet it, in one line.
 fn road_line(inputs: &RideInputs) -> String {
     inputs
@@ -462,107 +405,25 @@ fn road_line(inputs: &RideInputs) -> String {
         .describe_met(inputs.contact.phrase(&inputs.road))
 }
 
-fn solve(inputs: &RideInputs, road: Option<&TravelRoad>) -> Result<Solution, String> {
-    let car = HalfCar::of(inputs)?;
-    let evaluator = Evaluator::of(inputs, &car)?;
-    let critical = inputs.critical();
-    if critical.iter().any(|c| !(c.is_finite() && *c > 0.0)) {
-        return Err("the critical damping of an axle is not positive".into());
-    }
-    let evaluations = AtomicUsize::new(0);
-    let eval = |d: [f64; 2]| {
-        evaluations.fetch_add(1, Ordering::Relaxed);
-        evaluator.rms(&car, d)
-    };
-    let search = SearchBox::of(critical, inputs.search_zeta);
-    let optima = optimise::optimise(search, eval);
-    let optimal = [0, 1].map(|axle| std::array::from_fn(|m| optima[m].dampers[axle]));
-    let ranking = Ranking::of(optimal, inputs.weights, critical, eval);
-    let best = ranking
-        .best()
-        .cloned()
-        .ok_or("the ranking has no finite cost")?;
-    let metrics = |dampers: [f64; 2], rms: [f64; OUTPUTS]| Metrics {
-        dampers,
-        rms,
-        cost: ranking::cost(
-            std::array::from_fn(|i| rms[i]),
-            ranking.minima,
-            inputs.weights,
-        ),
-        weighted_rms: weighted_rms(&rms, inputs.weights),
-    };
-    let baseline = metrics(inputs.dampers(), evaluator.rms(&car, inputs.dampers()));
-    let theory_dampers = critical.map(|c| FIRST_GUESS_ZETA * c);
-    let theory = Theory {
-        zeta: FIRST_GUESS_ZETA,
-        metrics: metrics(theory_dampers, evaluator.rms(&car, theory_dampers)),
-        difference_ns_per_m: [0, 1].map(|j| best.dampers[j] - theory_dampers[j]),
-    };
-
-    let enveloped = match &evaluator {
-        Evaluator::Time(t) => t.enveloped.clone(),
-        Evaluator::Frequency(_) => None,
-    };
-    // From the best case on, the J optimum, the travel run and the damper sweeps are
-    // independent: worked out side by side on rayon's threads.
-    let (j_optimum, (run, sweeps)) = rayon::join(
-        || {
-            let (j_dampers, _, j_bounds) =
-                optimise::minimise_from(search, best.dampers, best.cost, |d| {
-                    metrics(d, evaluator.rms(&car, d)).cost
-                });
-            JOptimum {
-                metrics: metrics(j_dampers, evaluator.rms(&car, j_dampers)),
-                on_edge: j_bounds.iter().any(Option::is_some),
-            }
-        },
-        || {
-            rayon::join(
-                || travel_run(inputs, &car, &evaluator, road, best.dampers),
-                || {
-                    let rms = |d| evaluator.rms(&car, d);
-                    let cost = |r: &[f64; OUTPUTS]| metrics(best.dampers, *r).cost;
-                    [0, 1].map(|axle| damper_sweep(search, best.dampers, axle, rms, cost))
-                },
-            )
-        },
-    );
-    let (run, described) = run?;
-    let travel = TravelCheck::of(
-        &run,
-        [inputs.front.clearance_m, inputs.rear.clearance_m],
-        best.number,
-        best.dampers,
-        described,
-    );
-
-    let f_hz: Vec<f64> = (0..TRANSFER_POINTS)
-        .map(|k| {
-            let t = k as f64 / (TRANSFER_POINTS - 1) as f64;
-            TRANSFER_HZ[0] * (TRANSFER_HZ[1] / TRANSFER_HZ[0]).powf(t)
-        })
-        .collect();
-    let magnitude = f_hz
-        .iter()
-        .map(|&f| frequency::transfer(&car, inputs.speed_mps, best.dampers, f).map(|h| h.norm()))
-        .collect();
-    let modes = modes::modes(&car, inputs.dampers(), critical)?;
-    let best_modes = modes::modes(&car, best.dampers, critical)?;
+/// The ride analysis: the damper search `search` made for `inputs` (whatever their dampers),
+/// with what the setup's own dampers give.
+fn solve(inputs: &RideInputs, search: &DamperSearch) -> Result<Solution, String> {
+    let baseline = search.metrics_at(inputs.dampers());
+    let modes = modes::modes(&search.car, inputs.dampers(), inputs.critical())?;
     Ok(Solution {
-        method: evaluator.method(),
+        method: search.evaluator.method(),
         modes,
-        best_modes,
+        best_modes: search.best_modes.clone(),
         baseline,
-        optima,
-        ranking,
-        best,
-        j_optimum,
-        theory,
-        travel,
-        sweeps,
-        transfer: Transfer { f_hz, magnitude },
-        evaluations: evaluations.into_inner(),
-        enveloped,
+        optima: search.optima.clone(),
+        ranking: search.ranking.clone(),
+        best: search.best.clone(),
+        j_optimum: search.j_optimum.clone(),
+        theory: search.theory.clone(),
+        travel: search.travel.clone(),
+        sweeps: search.sweeps.clone(),
+        transfer: search.transfer.clone(),
+        evaluations: search.evaluations,
+        enveloped: search.evaluator.enveloped().cloned(),
     })
 }

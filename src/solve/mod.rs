@@ -48,6 +48,7 @@ use crate::events::{
 use crate::handling::tangent::TangentSpeed;
 use crate::handling::{Handling, HandlingInputs, RollStudy};
 use crate::lap::{GgvTable, LapInputs, Laps};
+use crate::ride::search::DamperSearch;
 use crate::ride::travel_road::{TravelRoad, TravelRoadInputs};
 use crate::ride::{Ride, RideInputs};
 use crate::setup::Setup;
@@ -253,6 +254,7 @@ pub struct Solver {
     pub accel: Cached<crate::accel::AccelInputs, Accel>,
     pub accel_studies: Cached<StudyInputs, AccelStudies>,
     pub travel_road: Cached<Option<TravelRoadInputs>, Option<TravelRoad>>,
+    pub ride_search: Cached<RideInputs, Result<DamperSearch, String>>,
     pub ride: Cached<RideInputs, Ride>,
     pub handling: Cached<HandlingInputs, Handling>,
     pub tangent_speeds: Cached<HandlingInputs, Vec<TangentSpeed>>,
@@ -349,9 +351,14 @@ impl Solver {
                             .get_if(wanted, TravelRoadInputs::of(&ride_inputs), |i| {
                                 i.as_ref().map(TravelRoad::of)
                             });
-                    self.ride.get_if(wanted, ride_inputs, |i| {
-                        Ride::with_travel_road(i, (*road).as_ref())
-                    })
+                    // The damper search outlasts the edits of the dampers.
+                    let search =
+                        self.ride_search
+                            .get_if(wanted, ride_inputs.without_dampers(), |i| {
+                                DamperSearch::of(i, (*road).as_ref())
+                            });
+                    self.ride
+                        .get_if(wanted, ride_inputs, |i| Ride::with_search(i, &search))
                 });
                 let roll_inputs = handling_inputs.clone();
                 let roll = fork(s, runs.5, || {

@@ -99,6 +99,30 @@ fn the_wheel_envelopes_outlast_the_car_edits_that_leave_them_as_they_are() {
     assert_eq!(runs(&solver), (4, 7));
 }
 
+/// The ride's damper search does not read the setup's dampers and its travel road reads the
+/// road, band, speed and wheelbase only: a damper edit re-runs neither, a spring edit the search
+/// only, a road-class edit both. The ride on kept stages is the ride from nothing.
+#[test]
+fn the_ride_search_outlasts_damper_edits_and_its_road_spring_edits() {
+    let mut setup = crate::setup::builtin(&[]).unwrap().setup;
+    let mut solver = Solver::default();
+    solver.solve(&setup);
+    let runs = |s: &Solver| (s.travel_road.runs, s.ride_search.runs, s.ride.runs);
+    let from_nothing = |setup: &Setup| Ride::of(&RideInputs::of(setup));
+    setup.suspension.front.damper_ns_per_m += 150.0;
+    let kept = solver.solve(&setup);
+    assert_eq!(runs(&solver), (1, 1, 2));
+    assert_eq!(*kept.ride, from_nothing(&setup));
+    setup.suspension.rear.tyre_stiffness_n_per_m += 5000.0;
+    let kept = solver.solve(&setup);
+    assert_eq!(runs(&solver), (1, 2, 3));
+    assert_eq!(*kept.ride, from_nothing(&setup));
+    setup.ride.road_class = crate::setup::choice::RoadClass::C;
+    let kept = solver.solve(&setup);
+    assert_eq!(runs(&solver), (2, 3, 4));
+    assert_eq!(*kept.ride, from_nothing(&setup));
+}
+
 #[test]
 fn a_lap_setting_re_runs_the_laps_only_and_a_car_edit_the_envelope_too() {
     let mut setup = crate::setup::builtin(&[]).unwrap().setup;
