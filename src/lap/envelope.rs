@@ -72,7 +72,8 @@ fn level(l: usize) -> f64 {
 
 /// The level interval holding the fraction `u` (0..=1) and the place within it.
 fn level_place(u: f64) -> (usize, f64) {
-    let l = ((LEVELS as f64 * (1.0 - (1.0 - u).max(0.0).sqrt())).floor() as usize).min(LEVELS - 1);
+    // Not below 0 (u ≤ 1): the cast is the floor.
+    let l = ((LEVELS as f64 * (1.0 - (1.0 - u).max(0.0).sqrt())) as usize).min(LEVELS - 1);
     let (a, b) = (level(l), level(l + 1));
     (l, ((u - a) / (b - a)).clamp(0.0, 1.0))
 }
@@ -246,14 +247,19 @@ impl GgvTable {
     /// The row below `v_mps` and the place towards the next, speeds clamped to the table.
     fn speed_place(&self, v_mps: f64) -> (usize, f64) {
         let v = v_mps.clamp(0.0, self.top_speed_mps);
-        let k = ((v / SPEED_STEP_MPS).floor() as usize).min(self.intervals - 1);
+        // Not below 0: the cast is the floor.
+        let k = ((v / SPEED_STEP_MPS) as usize).min(self.intervals - 1);
         let (a, b) = (self.row_speed_mps(k), self.row_speed_mps(k + 1));
         (k, ((v - a) / (b - a)).clamp(0.0, 1.0))
     }
 
     /// The lateral limit at aₓ = 0 at `v_mps`, either way, m/s².
     pub fn lateral_mps2(&self, v_mps: f64) -> f64 {
-        let (k, t) = self.speed_place(v_mps);
+        self.lateral_at(self.speed_place(v_mps))
+    }
+
+    /// The lateral limit at the place `(k, t)` of [`GgvTable::speed_place`].
+    fn lateral_at(&self, (k, t): (usize, f64)) -> f64 {
         let lateral = &self.lateral;
         lateral[k] + t * (lateral[k + 1] - lateral[k])
     }
@@ -262,7 +268,7 @@ impl GgvTable {
     /// of the lateral limit.
     fn look_up(&self, values: &[f64], v_mps: f64, ay_mps2: f64) -> f64 {
         let (k, t) = self.speed_place(v_mps);
-        let lateral = self.lateral_mps2(v_mps);
+        let lateral = self.lateral_at((k, t));
         let u = if lateral > 0.0 {
             (ay_mps2.abs() / lateral).min(1.0)
         } else {
@@ -315,7 +321,8 @@ impl Envelope for GgvTable {
     fn power_mps2(&self, v_mps: f64) -> f64 {
         let t = (v_mps.clamp(0.0, self.top_speed_mps) / POWER_STEP_MPS)
             .min((self.power.len() - 1) as f64);
-        let k = (t.floor() as usize).min(self.power.len() - 2);
+        // Not below 0: the cast is the floor.
+        let k = (t as usize).min(self.power.len() - 2);
         let w = t - k as f64;
         self.power[k] + w * (self.power[k + 1] - self.power[k])
     }
