@@ -25,6 +25,9 @@ pub struct Engine {
     requested: u64,
     solving: bool,
     waiting: bool,
+    /// How long the last request's first answer (what the shown screen reads) took, when the
+    /// worker sent it ahead of the rest.
+    first_took: Option<Duration>,
 }
 
 impl Default for Engine {
@@ -34,6 +37,7 @@ impl Default for Engine {
             requested: 0,
             solving: false,
             waiting: false,
+            first_took: None,
         }
     }
 }
@@ -74,6 +78,11 @@ impl Engine {
         self.waiting
     }
 
+    /// How long the last request's first answer took, when the rest came after it.
+    pub fn first_took(&self) -> Option<Duration> {
+        self.first_took
+    }
+
     /// No answer is waited for any more (the setup breaks a rule, so it is not solved).
     pub fn forget(&mut self) {
         self.solving = false;
@@ -89,6 +98,9 @@ impl Engine {
             .waiting
             .then(|| worker.answer(self.requested))
             .flatten()?;
+        if self.solving {
+            self.first_took = (!answer.is_whole()).then_some(answer.took);
+        }
         self.solving = false;
         self.waiting = !answer.is_whole();
         Some((answer.results, answer.took))
@@ -103,6 +115,9 @@ impl Engine {
         if !self.waiting {
             return None;
         }
+        if self.solving {
+            self.first_took = None;
+        }
         let solved = match worker.wait(self.requested) {
             Some(answer) => (answer.results, answer.took),
             None => self.solve_inline(setup),
@@ -116,6 +131,7 @@ impl Engine {
     fn solve_inline(&mut self, setup: &Setup) -> Solved {
         self.solving = false;
         self.waiting = false;
+        self.first_took = None;
         let start = Instant::now();
         let results = match &mut self.place {
             Place::Inline(solver) => solver.solve(setup),
@@ -143,6 +159,12 @@ impl App {
     /// What the shown screen reads of the results, its baseline line's figures among them.
     pub fn focus(&self) -> Focus {
         self.screen().focus(self.baseline().is_some())
+    }
+
+    /// How long the shown screen's figures took to come, when the other parts came after them
+    /// (`last_solve` is then the latest answer's time).
+    pub fn first_answer_took(&self) -> Option<Duration> {
+        self.engine.first_took()
     }
 
     /// A solve was asked for and the results the shown screen reads have not come yet (the

@@ -165,10 +165,16 @@ fn status_line<'a>(app: &App, theme: &Theme) -> Line<'a> {
             theme.changed(),
         )),
         (Some(results), Some(t)) => {
-            spans.push(Span::raw(format!(
-                " · solved in {:.2} ms",
-                t.as_secs_f64() * 1e3
-            )));
+            let ms = |t: std::time::Duration| t.as_secs_f64() * 1e3;
+            spans.push(Span::raw(match app.first_answer_took() {
+                Some(first) if results.is_whole() => format!(
+                    " · solved: this screen in {:.2} ms, all in {:.2} ms",
+                    ms(first),
+                    ms(t)
+                ),
+                Some(first) => format!(" · this screen solved in {:.2} ms", ms(first)),
+                None => format!(" · solved in {:.2} ms", ms(t)),
+            }));
             if app.problems_stop_ride_only {
                 spans.push(Span::styled(
                     format!(" but Ride: {} problem(s)", app.problems.len()),
