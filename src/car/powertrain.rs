@@ -34,6 +34,9 @@ pub struct Gear {
 pub struct Powertrain {
     torque_rpm: Vec<f64>,
     torque_nm: Vec<f64>,
+    /// The torque curve's largest value, N·m (NaN-free: infinite when a torque is not a
+    /// number).
+    most_torque_nm: f64,
     overall_ratios: Vec<f64>,
     efficiency: f64,
     rev_limit_rpm: f64,
@@ -50,6 +53,11 @@ impl Powertrain {
         Powertrain {
             torque_rpm: inputs.torque_rpm.clone(),
             torque_nm: inputs.torque_nm.clone(),
+            most_torque_nm: inputs
+                .torque_nm
+                .iter()
+                .map(|t| if t.is_nan() { f64::INFINITY } else { *t })
+                .fold(f64::NEG_INFINITY, f64::max),
             overall_ratios: inputs.overall_ratios.clone(),
             efficiency: inputs.efficiency,
             rev_limit_rpm: inputs.rev_limit_rpm,
@@ -68,13 +76,37 @@ impl Powertrain {
     /// The gear that gives the largest drive force at `v_mps`, with its engine speed and that
     /// force (the lowest such gear when two give the same); `None` beyond the last gear's rev
     /// limit.
+    ///
+    /// A gear whose most drive force (the curve's largest torque through its ratio) is below
+    /// the best one's so far cannot be it, and is not worked out: the same gear as trying
+    /// them all.
     pub fn best_gear(&self, v_mps: f64) -> Option<Gear> {
-        (0..self.overall_ratios.len())
-            .filter_map(|index| self.in_gear(index, v_mps))
-            .fold(None, |best: Option<Gear>, g| match best {
-                Some(b) if b.drive_force_n >= g.drive_force_n => Some(b),
-                _ => Some(g),
-            })
+        let mut best: Option<Gear> = None;
+        for index in 0..self.overall_ratios.len() {
+            if let Some(b) = best
+                && self.most_drive_force_n(index) < b.drive_force_n
+            {
+                continue;
+            }
+            match (best, self.in_gear(index, v_mps)) {
+                (Some(b), Some(g)) if b.drive_force_n >= g.drive_force_n => {}
+                (_, Some(g)) => best = Some(g),
+                (_, None) => {}
+            }
+        }
+        best
+    }
+
+    /// Above any drive force gear `index` gives, N: the torque curve's largest value through
+    /// the gear (a hair over, for the interpolation's rounding); infinite when a ratio, the
+    /// efficiency or the radius is not positive, so that no gear is passed over then.
+    fn most_drive_force_n(&self, index: usize) -> f64 {
+        let ratio = self.overall_ratios[index];
+        if !(ratio > 0.0 && self.efficiency > 0.0 && self.drive_radius_m > 0.0) {
+            return f64::INFINITY;
+        }
+        let most = self.most_torque_nm * ratio * self.efficiency / self.drive_radius_m;
+        most + most.abs() * 1e-9
     }
 
     /// Gear `index` (from 0) at `v_mps`, or `None` when it is beyond its rev limit there (or
@@ -141,4 +173,52 @@ fn bisect_last_positive(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64
         }
     }
     lo
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every gear worked out, the lowest of the best kept: what `best_gear` passes gears over
+    /// to find.
+    fn every_gear_tried(p: &Powertrain, v_mps: f64) -> Option<Gear> {
+        (0..p.overall_ratios.len())
+            .filter_map(|index| p.in_gear(index, v_mps))
+            .fold(None, |best: Option<Gear>, g| match best {
+                Some(b) if b.drive_force_n >= g.drive_force_n => Some(b),
+                _ => Some(g),
+            })
+    }
+
+    /// The six-speed car as shipped, held to a power cap, and on a torque curve with a dip
+    /// (where a higher gear beats a lower one well below the rev limit): the same gear, rpm
+    /// and force as trying every gear, at every 0.05 m/s to beyond the top gear's rev limit.
+    #[test]
+    fn the_best_gear_is_the_best_of_every_gear_tried() {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/fs-combustion.toml");
+        let cases: [&[&str]; 3] = [
+            &[],
+            &["powertrain.power_cap_kw=35"],
+            &["powertrain.torque_nm=[40, 30, 55, 25, 63, 35, 58, 52]"],
+        ];
+        for sets in cases {
+            let overrides: Vec<crate::setup::Override> =
+                sets.iter().map(|s| s.parse().unwrap()).collect();
+            let setup = crate::setup::load(&path, &overrides).unwrap().setup;
+            let p = Powertrain::of(&CarInputs::of(&setup));
+            let mut gears_seen = std::collections::BTreeSet::new();
+            for k in 0..=1400 {
+                let v = k as f64 * 0.05;
+                let best = p.best_gear(v);
+                assert_eq!(best, every_gear_tried(&p, v), "{sets:?} at {v} m/s");
+                gears_seen.extend(best.map(|g| g.index));
+            }
+            assert_eq!(
+                gears_seen.len(),
+                6,
+                "{sets:?}: every gear is the best somewhere"
+            );
+        }
+    }
 }
