@@ -162,38 +162,41 @@ pub struct Transfer {
     pub magnitude: Vec<[f64; OUTPUTS]>,
 }
 
-/// Everything the ride analysis found.
+/// Everything the ride analysis found: the damper search, read through this (`Deref`: the
+/// optima, ranking, best case, J optimum, theory, travel check, sweeps, transfer functions,
+/// the best case's modes), and what the setup's own dampers give.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
-    pub method: Method,
-    /// Modes at the setup's dampers and at the winner's.
+    /// Modes at the setup's dampers (the best case's: `best_modes`).
     pub modes: Vec<Mode>,
-    pub best_modes: Vec<Mode>,
     /// The setup's dampers.
     pub baseline: Metrics,
-    /// Per metric, in the portfolio's order (rear patch, front patch, heave, pitch).
-    pub optima: [Optimum; 4],
-    pub ranking: Ranking,
-    pub best: Case,
-    pub j_optimum: JOptimum,
-    pub theory: Theory,
-    pub travel: TravelCheck,
-    pub sweeps: [Sweep; 2],
-    pub transfer: Transfer,
-    /// Model evaluations of the optimisation and ranking.
-    pub evaluations: usize,
-    /// What the tyres' enveloping found on each axle's road [front, rear] (its cams and the
-    /// steps over their ELLIPS_MAX_STEP); `None` when the wheels follow the road at a point.
-    pub enveloped: Option<[contact::AxleSteps; 2]>,
+    pub search: DamperSearch,
+}
+
+impl std::ops::Deref for Solution {
+    type Target = DamperSearch;
+
+    fn deref(&self) -> &DamperSearch {
+        &self.search
+    }
 }
 
 impl Solution {
+    pub fn method(&self) -> Method {
+        self.evaluator.method()
+    }
+
+    /// What the tyres' enveloping found on each axle's road [front, rear] (its cams and the
+    /// steps over their ELLIPS_MAX_STEP); `None` when the wheels follow the road at a point.
+    pub fn enveloped(&self) -> Option<&[contact::AxleSteps; 2]> {
+        self.evaluator.enveloped()
+    }
+
     /// The steps over ELLIPS_MAX_STEP the figures rest on, one line per axle
     /// ([`contact::notes`]); none for point contact.
     pub fn road_notes(&self) -> Vec<String> {
-        self.enveloped
-            .as_ref()
-            .map_or_else(Vec::new, contact::notes)
+        self.enveloped().map_or_else(Vec::new, contact::notes)
     }
 }
 
@@ -277,17 +280,9 @@ impl Ride {
         Ride::with_search(inputs, &DamperSearch::of(inputs, None))
     }
 
-    /// [`Ride::of`] with the damper search worked out before (a solver's stage); one made for
-    /// other inputs (their dampers aside) is not used.
+    /// [`Ride::of`] with the damper search worked out before (a solver's stage): it must be
+    /// `DamperSearch::of` these inputs (whatever their dampers).
     pub fn with_search(inputs: &RideInputs, search: &Result<DamperSearch, String>) -> Ride {
-        let made;
-        let search = match search {
-            Ok(s) if s.made_for != inputs.without_dampers() => {
-                made = DamperSearch::of(inputs, None);
-                &made
-            }
-            _ => search,
-        };
         let solution = search
             .as_ref()
             .map_err(Clone::clone)
@@ -353,7 +348,7 @@ impl Ride {
         json!({
             "road": self.road,
             "road_notes": s.road_notes(),
-            "method": s.method.describe(),
+            "method": s.method().describe(),
             "modes": table_json::objects_of(
                 table(keys::MODES_TABLE),
                 &[keys::MODE, keys::F_HZ, keys::ZETA, keys::UNDAMPED_F_HZ, keys::NOMINAL_ZETA],
@@ -411,19 +406,8 @@ fn solve(inputs: &RideInputs, search: &DamperSearch) -> Result<Solution, String>
     let baseline = search.metrics_at(inputs.dampers());
     let modes = modes::modes(&search.car, inputs.dampers(), inputs.critical())?;
     Ok(Solution {
-        method: search.evaluator.method(),
         modes,
-        best_modes: search.best_modes.clone(),
         baseline,
-        optima: search.optima.clone(),
-        ranking: search.ranking.clone(),
-        best: search.best.clone(),
-        j_optimum: search.j_optimum.clone(),
-        theory: search.theory.clone(),
-        travel: search.travel.clone(),
-        sweeps: search.sweeps.clone(),
-        transfer: search.transfer.clone(),
-        evaluations: search.evaluations,
-        enveloped: search.evaluator.enveloped().cloned(),
+        search: search.clone(),
     })
 }

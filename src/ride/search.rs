@@ -24,9 +24,9 @@ use crate::derived::FIRST_GUESS_ZETA;
 /// What the damper search found, with the model it searched.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DamperSearch {
-    /// The inputs it was made for, their dampers left out.
-    pub made_for: RideInputs,
     pub car: HalfCar,
+    /// The cost's weights (the ranking's minima are in `ranking`).
+    pub weights: [f64; 4],
     pub evaluator: Evaluator,
     /// Per metric, in the portfolio's order (rear patch, front patch, heave, pitch).
     pub optima: [Optimum; 4],
@@ -136,14 +136,14 @@ impl DamperSearch {
             best_modes,
             evaluations,
             ranking,
-            made_for: inputs,
+            weights: inputs.weights,
         })
     }
 
     /// The RMS values and cost of `dampers`.
     pub fn metrics_at(&self, dampers: [f64; 2]) -> Metrics {
         let rms = self.evaluator.rms(&self.car, dampers);
-        metrics(dampers, rms, &self.ranking, self.made_for.weights)
+        metrics(dampers, rms, &self.ranking, self.weights)
     }
 }
 

@@ -352,13 +352,19 @@ impl Solver {
                                 i.as_ref().map(TravelRoad::of)
                             });
                     // The damper search outlasts the edits of the dampers.
-                    let search =
-                        self.ride_search
-                            .get_if(wanted, ride_inputs.without_dampers(), |i| {
-                                DamperSearch::of(i, (*road).as_ref())
-                            });
-                    self.ride
-                        .get_if(wanted, ride_inputs, |i| Ride::with_search(i, &search))
+                    self.ride_search
+                        .get_if(wanted, ride_inputs.without_dampers(), |i| {
+                            DamperSearch::of(i, (*road).as_ref())
+                        });
+                    // A search kept for other inputs (the ride not wanted, none kept) is not
+                    // this ride's.
+                    let kept = &self.ride_search;
+                    self.ride.get_if(wanted, ride_inputs, |i| {
+                        match kept.current(&i.without_dampers()) {
+                            Some(search) => Ride::with_search(i, &search),
+                            None => Ride::of(i),
+                        }
+                    })
                 });
                 let roll_inputs = handling_inputs.clone();
                 let roll = fork(s, runs.5, || {

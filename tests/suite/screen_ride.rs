@@ -171,13 +171,14 @@ fn degenerate_numbers_show_as_missing_and_never_panic() {
     let mut app = ride_app();
     with_ride(&mut app, |ride| {
         let s = ride.solution.as_mut().unwrap();
+        s.modes[0].zeta = f64::INFINITY;
+        let s = &mut s.search;
         s.ranking.minima = [0.0; 4];
         s.ranking.cases.truncate(2);
         s.ranking.cases.iter_mut().for_each(|c| c.cost = f64::NAN);
         s.best.cost = f64::NAN;
         s.best.rms = [f64::NAN; 6];
         s.best_modes.clear();
-        s.modes[0].zeta = f64::INFINITY;
         s.travel.front.largest_m = f64::NAN;
         s.sweeps[0].rms.iter_mut().for_each(|r| *r = [f64::NAN; 6]);
         s.transfer.magnitude.iter_mut().for_each(|h| *h = [0.0; 6]);

@@ -628,7 +628,7 @@ fn the_ride_keys_apply_the_winner_or_the_optimum_as_one_undo_step() {
     show::<RideScreen>(&mut app);
     let solution = |app: &App| app.results.as_ref().unwrap().ride.solution.clone().unwrap();
     let before = solution(&app);
-    let (setup_dampers, optimum) = (before.baseline.dampers, before.j_optimum.metrics);
+    let (setup_dampers, optimum) = (before.baseline.dampers, before.j_optimum.metrics.clone());
     key(&mut app, KeyCode::Char('o'));
     let after = solution(&app);
     assert_eq!(after.baseline.dampers, optimum.dampers.map(f64::round));

@@ -167,7 +167,7 @@ impl Page<'_> {
         let speed = format!("{} km/h", format_number(self.app.setup.ride.speed_kmh));
         let (middle, verdict) = match s {
             Some(s) => {
-                let method = match (s.method, &s.enveloped) {
+                let method = match (s.method(), s.enveloped()) {
                     (Method::FrequencyDomain, _) => "frequency domain",
                     (Method::TimeDomain, None) => "time domain",
                     (Method::TimeDomain, Some(_)) => "time domain, enveloped",
@@ -225,7 +225,7 @@ impl Page<'_> {
             format!("{short}{notes}"),
             short,
         ];
-        if s.is_some_and(|s| s.enveloped.is_some()) {
+        if s.is_some_and(|s| s.enveloped().is_some()) {
             options.push(format!("{kind}, enveloped"));
         }
         let road = first_fitting(&options, room, theme.ellipsis());
