@@ -98,7 +98,6 @@ impl RideInputs {
         }
     }
 
-    /// The setup's dampers [C_f, C_r].
     /// These inputs with no dampers: what the damper search reads ([`super::search`]).
     pub fn without_dampers(&self) -> RideInputs {
         let mut inputs = self.clone();
@@ -107,6 +106,7 @@ impl RideInputs {
         inputs
     }
 
+    /// The setup's dampers [C_f, C_r].
     pub fn dampers(&self) -> [f64; 2] {
         [self.front.damper_ns_per_m, self.rear.damper_ns_per_m]
     }
