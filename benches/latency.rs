@@ -233,6 +233,12 @@ fn nudge_field(
     let screens = views(field);
     let base_dir = file.base_dir();
     let mut setup = file.setup.clone();
+    // The field before may have been left a step up (an odd number of edits): the setup is
+    // solved as it is first, untimed, so that every timed edit moves this field alone and its
+    // group is the stages this field's edit re-runs.
+    if files::attach(&mut setup, &base_dir).is_empty() {
+        solver.solve(&setup);
+    }
     let mut row = Row {
         setup: name,
         key: field.key,
