@@ -322,7 +322,7 @@ impl Solver {
         // The car (its wheel envelopes, its skidpad run) is the limits', the laps' and the
         // events'.
         let car_wanted = needs.has(Analysis::Car);
-        let laps_now = laps_too && car_wanted;
+        let laps_on_car_thread = laps_too && car_wanted;
         let runs = (
             self.accel.would_run(needs.has(Analysis::Accel), &study.run),
             self.ride.would_run(needs.has(Analysis::Ride), &ride_inputs),
@@ -331,7 +331,8 @@ impl Solver {
             self.tyre_steady
                 .would_run(needs.has(Analysis::Tyres), &axles),
             // The laps, when asked, run on the car's thread whether or not the car is current.
-            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs) || laps_now,
+            self.car_would_run(car_wanted, needs.has(Analysis::Limits), &car_inputs)
+                || laps_on_car_thread,
             self.handling_roll
                 .would_run(needs.has(Analysis::Handling), &handling_inputs),
             self.tyre_steps
@@ -344,27 +345,19 @@ impl Solver {
                         .get_if(needs.has(Analysis::Accel), study.run.clone(), Accel::of)
                 });
                 let ride = fork(s, runs.1, || {
-                    let wanted = needs.has(Analysis::Ride);
-                    // The travel check's road outlasts the edits of the springs and dampers.
-                    let road =
-                        self.travel_road
-                            .get_if(wanted, TravelRoadInputs::of(&ride_inputs), |i| {
-                                i.as_ref().map(TravelRoad::of)
+                    // The damper search outlasts the dampers' edits, its travel road the springs'
+                    // and masses' too: each a stage of its own, asked for when what reads it runs.
+                    let (search, road) = (&mut self.ride_search, &mut self.travel_road);
+                    self.ride
+                        .get_if(needs.has(Analysis::Ride), ride_inputs, |i| {
+                            let search = search.get(i.without_dampers(), |key| {
+                                let road = road.get(TravelRoadInputs::of(key), |r| {
+                                    r.as_ref().map(TravelRoad::of)
+                                });
+                                DamperSearch::of(key, (*road).as_ref())
                             });
-                    // The damper search outlasts the edits of the dampers.
-                    self.ride_search
-                        .get_if(wanted, ride_inputs.without_dampers(), |i| {
-                            DamperSearch::of(i, (*road).as_ref())
-                        });
-                    // A search kept for other inputs (the ride not wanted, none kept) is not
-                    // this ride's.
-                    let kept = &self.ride_search;
-                    self.ride.get_if(wanted, ride_inputs, |i| {
-                        match kept.current(&i.without_dampers()) {
-                            Some(search) => Ride::with_search(i, &search),
-                            None => Ride::of(i),
-                        }
-                    })
+                            Ride::with_search(i, &search)
+                        })
                 });
                 let roll_inputs = handling_inputs.clone();
                 let roll = fork(s, runs.5, || {
@@ -400,7 +393,7 @@ impl Solver {
                     let limits = self.limits.get_if(needs.has(Analysis::Limits), parts, |p| {
                         Limits::with_skidpad((*p.car.0).clone(), (*p.skidpad.0).clone(), p.radius_m)
                     });
-                    if laps_now {
+                    if laps_on_car_thread {
                         second::solve_laps(
                             &mut self.lap_envelope,
                             &mut self.laps,
