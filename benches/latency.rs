@@ -9,8 +9,10 @@
 //! per field and per analysis group (the stages the edit re-runs), p50, p99 and the maximum
 //! of the time to the shown screen's numbers (the slowest of the field's screens at each
 //! nudge), against the budgets; the time to every screen's headline figures, the laps' among
-//! them, and to every part (p99); the same per screen; and each setup's cold solve. With 30
-//! samples p99 is the second-largest time. Budgets are reported, not asserted.
+//! them, and to every part (p99); the same per screen; and each setup's cold solve. A
+//! percentile is by nearest rank (the ⌈q·n⌉-th smallest time): a field's p99 over its 30
+//! nudges is its largest, a screen's or a group's over all its fields' nudges leaves out the
+//! slowest 1 %. Budgets are reported, not asserted.
 //!
 //! Last, an edit made while a costly part runs on the workbench's worker (the acceleration
 //! studies, the events sensitivity): the mass nudged, and nudged back once that part has run
