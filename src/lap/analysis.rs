@@ -133,8 +133,9 @@ impl Laps {
                 .map(Arc::new)
                 .map_err(|e| format!("{}: {e}", shape.source))
         };
-        // The laps are independent of each other: run side by side.
-        let ((autocross, selected), endurance) = rayon::join(
+        // The laps are independent of each other: run side by side, the selected lap's
+        // tables made while the endurance (the longer of the two) still runs.
+        let ((autocross, selected, tables), endurance) = rayon::join(
             || {
                 let (autocross, selected) = rayon::join(
                     || run(&inputs.autocross),
@@ -146,7 +147,8 @@ impl Laps {
                     },
                 );
                 let selected = selected.unwrap_or_else(|| autocross.clone());
-                (autocross, selected)
+                let tables = Laps::build_tables(&selected);
+                (autocross, selected, tables)
             },
             || {
                 run(&inputs.endurance).and_then(|lap| {
@@ -155,14 +157,12 @@ impl Laps {
                 })
             },
         );
-        let mut laps = Laps {
+        Laps {
             autocross,
             endurance,
             selected,
-            tables: Vec::new(),
-        };
-        laps.tables = laps.build_tables();
-        laps
+            tables,
+        }
     }
 
     /// The laps while the solve's second wave has not run them yet: every lap says so, and

@@ -1,6 +1,8 @@
 //! The lap tables (`lap_trace`, `lap_sectors`, `lap_corners`, of the selected lap) and the
 //! `lap` object of `report --json`: one model for screen, report and CSV.
 
+use std::sync::Arc;
+
 use serde_json::{Value as Json, json};
 
 use super::analysis::{Endurance, Laps};
@@ -101,10 +103,10 @@ fn direction(d: f64) -> &'static str {
 }
 
 impl Laps {
-    /// The tables of the selected lap; a lap without a solution holds one row of missing
-    /// cells saying why.
-    pub(super) fn build_tables(&self) -> Vec<Table> {
-        let (trace, sectors, corners) = match &self.selected {
+    /// The tables of the selected lap `selected`; a lap without a solution holds one row of
+    /// missing cells saying why.
+    pub(super) fn build_tables(selected: &Result<Arc<Lap>, String>) -> Vec<Table> {
+        let (trace, sectors, corners) = match selected {
             Ok(lap) => (
                 trace_rows(lap),
                 lap.sectors
@@ -140,8 +142,7 @@ impl Laps {
                 missing_row(CORNER_COLUMNS.len(), e),
             ),
         };
-        let name = self
-            .selected
+        let name = selected
             .as_ref()
             .map_or_else(|_| "(no track)".to_string(), |l| l.track.clone());
         vec![
