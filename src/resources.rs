@@ -4,21 +4,25 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, PoisonError};
-use std::time::SystemTime;
+use std::time::{Duration, UNIX_EPOCH};
 
 /// Which version of a file was loaded; `None` for a path with no file on disk (a built-in
 /// copy, which never changes). The modification time is the file system's stamp of the file,
-/// compared for equality only: no clock is read and no time enters a result.
+/// kept as its distance after (`Ok`) or before (`Err`) the Unix epoch and compared for
+/// equality only: no clock is read and no time enters a result.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Stamp {
-    modified: SystemTime,
+    modified: Result<Duration, Duration>,
     len: u64,
 }
 
 fn stamp(path: &Path) -> Option<Stamp> {
     let meta = std::fs::metadata(path).ok()?;
+    let modified = meta.modified().ok()?;
     Some(Stamp {
-        modified: meta.modified().ok()?,
+        modified: modified
+            .duration_since(UNIX_EPOCH)
+            .map_err(|before| before.duration()),
         len: meta.len(),
     })
 }
